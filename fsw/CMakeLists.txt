@@ -1,0 +1,39 @@
+# Flight software. C99 only, nothing outside fsw/ is included or linked.
+set(FSW_DIR ${CMAKE_CURRENT_SOURCE_DIR})
+
+# Generated ICD pack/unpack (cantools generate_c_source output, checked for drift by the icd-drift test).
+file(GLOB ICD_SOURCES CONFIGURE_DEPENDS ${FSW_DIR}/icd/gen/*.c)
+add_library(fsw_icd STATIC ${ICD_SOURCES})
+target_include_directories(fsw_icd PUBLIC ${FSW_DIR}/icd/gen)
+target_compile_options(fsw_icd PRIVATE ${FSW_C_WARNINGS})
+
+# HESSI ACS (HESSI spec Sec 4-7): no OS, no heap, no stdio.
+file(GLOB HESSI_SOURCES CONFIGURE_DEPENDS ${FSW_DIR}/hessi/*.c)
+add_library(fsw_hessi STATIC ${HESSI_SOURCES})
+target_include_directories(fsw_hessi PUBLIC ${FSW_DIR}/hessi ${FSW_DIR}/hal/include)
+target_link_libraries(fsw_hessi PUBLIC fsw_icd m)
+target_compile_options(fsw_hessi PRIVATE ${FSW_C_WARNINGS})
+
+# HAL: the only flight code that touches the OS (SocketCAN, process main loop).
+file(GLOB HAL_SOURCES CONFIGURE_DEPENDS ${FSW_DIR}/hal/*.c)
+list(FILTER HAL_SOURCES EXCLUDE REGEX ".*/main_[a-z_]*\\.c$")
+add_library(fsw_hal STATIC ${HAL_SOURCES})
+target_include_directories(fsw_hal PUBLIC ${FSW_DIR}/hal/include)
+target_compile_options(fsw_hal PRIVATE ${FSW_C_WARNINGS})
+target_compile_definitions(fsw_hal PRIVATE _POSIX_C_SOURCE=200809L _DEFAULT_SOURCE)
+
+# The HESSI flight node as its own process (socketcan transport).
+add_executable(hessi_fsw ${FSW_DIR}/hal/main_hessi.c)
+target_link_libraries(hessi_fsw PRIVATE fsw_hessi fsw_hal)
+target_compile_options(hessi_fsw PRIVATE ${FSW_C_WARNINGS})
+
+# Flight-code rule check: no fsw/ object may reference the malloc family, and only hal/ may
+# reference stdio or clocks. Runs on every build of the libraries; the build fails on a hit.
+foreach(lib fsw_icd fsw_hessi)
+  add_custom_command(TARGET ${lib} POST_BUILD
+    COMMAND sh ${PROJECT_SOURCE_DIR}/cmake/check_fsw_symbols.sh $<TARGET_FILE:${lib}> strict
+    VERBATIM)
+endforeach()
+add_custom_command(TARGET fsw_hal POST_BUILD
+  COMMAND sh ${PROJECT_SOURCE_DIR}/cmake/check_fsw_symbols.sh $<TARGET_FILE:fsw_hal> hal
+  VERBATIM)

@@ -1,0 +1,280 @@
+// main_hessi.cpp - pil_hessi: runs a HESSI scenario in lockstep, inproc or over SocketCAN.
+// Usually started by ./pil run (tools/pil), which resolves ground-command names against the DBC.
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <fstream>
+#include <iostream>
+#include <memory>
+#include <nlohmann/json.hpp>
+#include <sstream>
+#include <string>
+
+#include "core/rng.hpp"
+#include "hessi/hessi_sim.hpp"
+#include "lockstep.hpp"
+
+extern "C" {
+#include "hessi_acs.h"
+#include "hessi_icd.h"
+}
+
+using nlohmann::json;
+
+namespace {
+
+constexpr double kDeg = M_PI / 180.0;
+
+void usage(std::FILE* f) {
+    std::fprintf(f,
+                 "usage: pil_hessi --scenario FILE.json [--bus inproc|socketcan:IF] [--seed N]\n"
+                 "                 [--speed X] [--out DIR] [--duration S] [--fsw PATH] [--no-spawn]\n"
+                 "                 [--kill-fsw-at S] [--dead-ticks N] [--tick-timeout-ms MS]\n"
+                 "\n"
+                 "Runs one HESSI scenario in lockstep at 8 Hz: the simulator (truth, magnetometer, torque\n"
+                 "rods) against the HESSI ACS flight node, and writes bus.log (candump -l, simulation\n"
+                 "time), truth.csv and run.json into DIR.\n"
+                 "  --bus inproc           flight node linked into this process (default)\n"
+                 "  --bus socketcan:IF     flight node is its own process on interface IF; started by\n"
+                 "                         this program (--fsw PATH, default ../fsw/hessi_fsw next to\n"
+                 "                         this binary) unless --no-spawn\n"
+                 "  --seed N               seed of every random stream (initial conditions, noise)\n"
+                 "  --speed X              pace to X times real time (0 = as fast as possible)\n"
+                 "  --kill-fsw-at S        kill the flight node at simulation time S (dead-node test)\n"
+                 "  --dead-ticks N         consecutive missed DONEs before a node is declared dead\n"
+                 "  --tick-timeout-ms MS   socketcan: wall time to wait for DONE before a tick counts missed\n"
+                 "The scenario file's keys are described in hil/scenarios/README.md.\n");
+}
+
+double num_or_range(const json& v, sim::Rng& rng) {
+    if (v.is_array() && v.size() == 2) return rng.uniform(v[0].get<double>(), v[1].get<double>());
+    return v.get<double>();
+}
+
+double angle_or_random(const json& obj, const char* key, sim::Rng& rng) {
+    if (!obj.contains(key) || obj[key].is_string()) return rng.uniform(0.0, 2.0 * M_PI);  // "random"
+    return obj[key].get<double>() * kDeg;
+}
+
+Eigen::Quaterniond random_quaternion(sim::Rng& rng) {
+    // Shoemake's uniform random rotation.
+    const double u1 = rng.uniform(), u2 = rng.uniform(), u3 = rng.uniform();
+    const double a = std::sqrt(1.0 - u1), b = std::sqrt(u1);
+    Eigen::Quaterniond q(b * std::cos(2 * M_PI * u3), a * std::sin(2 * M_PI * u2), a * std::cos(2 * M_PI * u2),
+                         b * std::sin(2 * M_PI * u3));
+    return q.normalized();
+}
+
+std::string dirname_of(const std::string& p) {
+    const auto s = p.find_last_of('/');
+    return s == std::string::npos ? "." : p.substr(0, s);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+    std::string scenario_path, bus = "inproc", out_dir = ".", fsw_path;
+    uint64_t seed = 1;
+    double speed = 0.0, duration_override = -1.0, kill_at = -1.0;
+    bool spawn = true;
+    int dead_ticks = -1, tick_timeout_ms = -1;
+    for (int i = 1; i < argc; ++i) {
+        const std::string a = argv[i];
+        auto need = [&](const char* what) -> std::string {
+            if (i + 1 >= argc) {
+                std::fprintf(stderr, "pil_hessi: %s needs a value\n", what);
+                std::exit(2);
+            }
+            return argv[++i];
+        };
+        try {
+            if (a == "--help" || a == "-h") {
+                usage(stdout);
+                return 0;
+            } else if (a == "--scenario") scenario_path = need("--scenario");
+            else if (a == "--bus") bus = need("--bus");
+            else if (a == "--seed") seed = std::stoull(need("--seed"));
+            else if (a == "--speed") speed = std::stod(need("--speed"));
+            else if (a == "--out") out_dir = need("--out");
+            else if (a == "--duration") duration_override = std::stod(need("--duration"));
+            else if (a == "--fsw") fsw_path = need("--fsw");
+            else if (a == "--no-spawn") spawn = false;
+            else if (a == "--kill-fsw-at") kill_at = std::stod(need("--kill-fsw-at"));
+            else if (a == "--dead-ticks") dead_ticks = std::stoi(need("--dead-ticks"));
+            else if (a == "--tick-timeout-ms") tick_timeout_ms = std::stoi(need("--tick-timeout-ms"));
+            else {
+                std::fprintf(stderr, "pil_hessi: unknown argument '%s' (see --help)\n", a.c_str());
+                return 2;
+            }
+        } catch (const std::exception&) {
+            std::fprintf(stderr, "pil_hessi: bad value for %s\n", a.c_str());
+            return 2;
+        }
+    }
+    if (scenario_path.empty()) {
+        usage(stderr);
+        return 2;
+    }
+    if (speed < 0.0) {
+        std::fprintf(stderr, "pil_hessi: --speed must be >= 0\n");
+        return 2;
+    }
+    json sc;
+    try {
+        std::ifstream in(scenario_path);
+        if (!in) throw std::runtime_error("cannot read " + scenario_path);
+        sc = json::parse(in);
+    } catch (const std::exception& e) {
+        std::fprintf(stderr, "pil_hessi: scenario %s: %s\n", scenario_path.c_str(), e.what());
+        return 2;
+    }
+    ::mkdir(out_dir.c_str(), 0755);
+
+    try {
+        // ---------------------------------------------------------------- simulator config
+        sim::Rng ic = sim::Rng::stream(seed, "scenario.initial");
+        sim::HessiSimConfig cfg;
+        cfg.seed = seed;
+        const json orbit = sc.value("orbit", json::object());
+        cfg.orbit.altitude_m = orbit.value("altitude_km", 600.0) * 1e3;
+        cfg.orbit.inclination_rad = orbit.value("inclination_deg", 38.0) * kDeg;
+        cfg.orbit.raan_rad = angle_or_random(orbit, "raan_deg", ic);
+        cfg.orbit.arg_latitude0_rad = angle_or_random(orbit, "arg_lat_deg", ic);
+        cfg.field.theta0_rad = angle_or_random(orbit, "earth_angle_deg", ic);
+
+        const json init = sc.value("initial", json::object());
+        cfg.initial.q_ib = (init.value("attitude", std::string("random")) == "random") ? random_quaternion(ic)
+                                                                                      : Eigen::Quaterniond::Identity();
+        const double wt = num_or_range(init.value("transverse_rate_deg_s", json(6.0)), ic) * kDeg;
+        const double phi = ic.uniform(0.0, 2.0 * M_PI);
+        const double wz = num_or_range(init.value("spin_rate_deg_s", json(3.0)), ic) * kDeg;
+        cfg.initial.omega_b = Eigen::Vector3d(wt * std::cos(phi), wt * std::sin(phi), wz);
+
+        const json s = sc.value("sim", json::object());
+        if (s.contains("inertia_kgm2")) {
+            const auto d = s["inertia_kgm2"].get<std::vector<double>>();
+            if (d.size() != 3) throw std::runtime_error("sim.inertia_kgm2 must have 3 entries");
+            cfg.inertia = Eigen::Vector3d(d[0], d[1], d[2]).asDiagonal();
+        }
+        cfg.gravity_gradient = s.value("gravity_gradient", true);
+        cfg.substeps = s.value("substeps", 4);
+        cfg.mag.noise_sigma_T = s.value("mag_noise_sigma_T", sim::kMagNoiseSigmaT);
+        if (s.value("mag_tqr_coupling", std::string("zero")) == "P21") cfg.mag.tqr_coupling_V_per_A = sim::kMagTqrCouplingP21;
+        if (s.contains("residual_dipole_Am2")) {
+            const auto d = s["residual_dipole_Am2"].get<std::vector<double>>();
+            cfg.tqr.residual_dipole_Am2 = Eigen::Vector3d(d.at(0), d.at(1), d.at(2));
+        }
+        cfg.sc_time_epoch_ticks = s.value("sc_time_epoch_ticks", 0u);
+
+        // ---------------------------------------------------------------- run config
+        hil::RunConfig rc;
+        rc.scenario = sc.value("name", std::string("unnamed"));
+        rc.seed = seed;
+        rc.tick_us = sc.value("tick_us", 125000ull);
+        const double dur = duration_override > 0 ? duration_override : sc.value("duration_s", 600.0);
+        rc.duration_us = uint64_t(std::llround(dur * 1e6));
+        rc.truth_period_us = uint64_t(std::llround(sc.value("truth_period_s", 1.0) * 1e6));
+        rc.dead_ticks = uint32_t(dead_ticks > 0 ? dead_ticks : sc.value("dead_ticks", 8));
+        rc.tick_timeout_ms = tick_timeout_ms > 0 ? tick_timeout_ms : sc.value("tick_timeout_ms", 2000);
+        rc.speed = speed;
+        rc.out_dir = out_dir;
+        rc.step_id = HESSI_ICD_STEP_FRAME_ID;
+        rc.ping_id = HESSI_ICD_PING_FRAME_ID;
+        rc.stop_flag = HESSI_STEP_FLAG_STOP;
+        rc.progress_every_s = sc.value("progress_every_s", 0.0);
+        uint8_t seq = 0;
+        for (const auto& g : sc.value("ground", json::array())) {
+            hessi_icd_param_set_t m{};
+            if (!g.contains("param_id"))
+                throw std::runtime_error("ground entry without param_id (run through ./pil, which resolves names)");
+            m.param_id = g["param_id"].get<uint16_t>();
+            m.cmd_seq = g.value("seq", seq);
+            ++seq;
+            m.cmd_flags = g.value("flags", uint8_t(0));
+            m.param_value = g["value"].get<float>();
+            hil::ScheduledFrame sf;
+            sf.t_us = uint64_t(std::llround(g.value("t_s", 0.0) * 1e6));
+            sf.frame.id = HESSI_ICD_PARAM_SET_FRAME_ID;
+            sf.frame.dlc = uint8_t(hessi_icd_param_set_pack(sf.frame.data, &m, 8));
+            rc.ground.push_back(sf);
+        }
+        std::stable_sort(rc.ground.begin(), rc.ground.end(),
+                         [](const hil::ScheduledFrame& a, const hil::ScheduledFrame& b) { return a.t_us < b.t_us; });
+        for (const auto& f : sc.value("faults", json::array()))
+            if (f.contains("kill_node"))
+                rc.kills.emplace_back(uint64_t(std::llround(f.value("t_s", 0.0) * 1e6)), f["kill_node"].get<std::string>());
+        if (kill_at >= 0) rc.kills.emplace_back(uint64_t(std::llround(kill_at * 1e6)), "ACS");
+        std::sort(rc.kills.begin(), rc.kills.end());
+
+        // ---------------------------------------------------------------- nodes and transport
+        static hessi_acs_t acs;  // the linked flight node (inproc); one state struct
+        hessi_acs_init(&acs);
+        hil::NodeSpec node;
+        node.name = "ACS";
+        node.done_id = HESSI_ICD_DONE_ACS_FRAME_ID;
+        node.hello_id = HESSI_ICD_HELLO_ACS_FRAME_ID;
+        std::unique_ptr<hil::Transport> transport;
+        hil::InprocTransport* inproc = nullptr;
+        std::string transport_name;
+        if (bus == "inproc") {
+            node.ops = &HESSI_ACS_OPS;
+            node.node = &acs;
+            auto t = std::make_unique<hil::InprocTransport>(std::vector<hil::NodeSpec>{node}, rc.step_id);
+            inproc = t.get();
+            transport = std::move(t);
+            transport_name = "inproc";
+        } else if (bus.rfind("socketcan:", 0) == 0 && bus.size() > 10) {
+            if (spawn) {
+                if (fsw_path.empty()) {
+                    char self[4096];
+                    const ssize_t n = ::readlink("/proc/self/exe", self, sizeof(self) - 1);
+                    self[n > 0 ? n : 0] = '\0';
+                    fsw_path = dirname_of(dirname_of(self)) + "/fsw/hessi_fsw";
+                }
+                node.spawn_argv = {fsw_path, "--bus", bus};
+            }
+            transport = std::make_unique<hil::SocketcanTransport>(bus.substr(10), std::vector<hil::NodeSpec>{node}, out_dir);
+            transport_name = bus;
+        } else {
+            std::fprintf(stderr, "pil_hessi: --bus must be inproc or socketcan:<if>, got '%s'\n", bus.c_str());
+            return 2;
+        }
+
+        sim::HessiSim model(cfg);
+        std::fprintf(stderr,
+                     "pil: %s on %s, seed %llu, %.0f s: orbit %.0f km / %.1f deg, tip-off |w_t| = %.2f deg/s, "
+                     "spin %.2f deg/s\n",
+                     rc.scenario.c_str(), transport_name.c_str(), (unsigned long long)seed, dur,
+                     cfg.orbit.altitude_m / 1e3, cfg.orbit.inclination_rad / kDeg, wt / kDeg, wz / kDeg);
+        const hil::RunResult r = hil::run_lockstep(rc, model, *transport, {node});
+        if (auto* sct = dynamic_cast<hil::SocketcanTransport*>(transport.get())) sct->reap(5000);
+
+        std::ostringstream extra;
+        extra.precision(10);
+        extra << "  \"initial\": {\"q_ib\": [" << cfg.initial.q_ib.w() << ", " << cfg.initial.q_ib.x() << ", "
+              << cfg.initial.q_ib.y() << ", " << cfg.initial.q_ib.z() << "], \"omega_b\": [" << cfg.initial.omega_b.x()
+              << ", " << cfg.initial.omega_b.y() << ", " << cfg.initial.omega_b.z()
+              << "], \"raan_deg\": " << cfg.orbit.raan_rad / kDeg << ", \"arg_lat_deg\": "
+              << cfg.orbit.arg_latitude0_rad / kDeg << ", \"altitude_km\": " << cfg.orbit.altitude_m / 1e3
+              << ", \"inclination_deg\": " << cfg.orbit.inclination_rad / kDeg << "},\n";
+        extra << "  \"sim\": {\"tqr_frames\": " << model.tqr_frames() << ", \"bad_frames\": " << model.bad_frames()
+              << "}";
+        if (inproc) {
+            extra << ",\n  \"fsw_cycle\": {\"source\": \"inproc\", \"steps\": " << inproc->steps()
+                  << ", \"mean_us\": " << inproc->cycle_mean_us() << ", \"worst_us\": " << inproc->cycle_worst_us()
+                  << "}";
+        }
+        hil::write_run_json(out_dir + "/run.json", rc, r, transport_name, extra.str());
+        std::fprintf(stderr, "pil: done: %.1f sim s in %.2f wall s (%.0fx real time), %llu frames\n", r.sim_seconds,
+                     r.wall_seconds, r.wall_seconds > 0 ? r.sim_seconds / r.wall_seconds : 0.0,
+                     (unsigned long long)r.frames_logged);
+        return r.handshake_ok ? 0 : 3;
+    } catch (const std::exception& e) {
+        std::fprintf(stderr, "pil_hessi: error: %s\n", e.what());
+        return 1;
+    }
+}

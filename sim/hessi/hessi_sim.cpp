@@ -1,0 +1,116 @@
+// hessi_sim.cpp - HESSI simulator glue: truth, devices, frames (see hessi_sim.hpp).
+#include "hessi/hessi_sim.hpp"
+
+#include <cstring>
+
+#include "env/gravity_gradient.hpp"
+#include "hessi_icd.h"
+
+namespace sim {
+
+HessiSim::HessiSim(const HessiSimConfig& cfg)
+    : cfg_(cfg),
+      body_(cfg.inertia, cfg.initial),
+      orbit_(cfg.orbit),
+      field_(cfg.field),
+      mag_(cfg.mag),
+      rods_(cfg.tqr),
+      mag_rng_(Rng::stream(cfg.seed, "hessi.mag")) {}
+
+Eigen::Vector3d HessiSim::field_body(double t_s, const RigidBodyState& x) const {
+    const Eigen::Vector3d r = orbit_.position_eci(t_s);
+    return x.q_ib.conjugate() * field_.B_eci(r, t_s);
+}
+
+void HessiSim::sensor_frames(uint64_t t_us, std::vector<CanFrame>& out) {
+    t_s_ = double(t_us) / 1e6;
+    {
+        // SC_time: spacecraft clock in 1/8-s ticks (P-24)
+        hessi_icd_sc_time_t m{};
+        m.sc_time = uint32_t(cfg_.sc_time_epoch_ticks + t_us / 125000u);
+        m.sc_time_seq = sc_seq_++;
+        CanFrame f;
+        f.id = HESSI_ICD_SC_TIME_FRAME_ID;
+        f.dlc = uint8_t(hessi_icd_sc_time_pack(f.data, &m, sizeof(f.data)));
+        out.push_back(f);
+    }
+    {
+        // MAG sampled at t_k with the rod currents flowing now (commanded at tick k-1: P-13)
+        const Eigen::Vector3d B = field_body(t_s_, body_.state());
+        const MagnetometerSample s = mag_.sample(B, rods_.current_A(), mag_rng_);
+        hessi_icd_mag_t m{};
+        m.mag1 = s.field_counts[0];
+        m.mag2 = s.field_counts[1];
+        m.mag3 = s.field_counts[2];
+        m.mag_temp = s.temperature_counts;
+        CanFrame f;
+        f.id = HESSI_ICD_MAG_FRAME_ID;
+        f.dlc = uint8_t(hessi_icd_mag_pack(f.data, &m, sizeof(f.data)));
+        out.push_back(f);
+    }
+}
+
+void HessiSim::on_frame(const CanFrame& f, uint64_t) {
+    if (f.id != HESSI_ICD_TQR_CMD_FRAME_ID) return;  // telemetry and acks are not for the sim
+    hessi_icd_tqr_cmd_t m{};
+    if (f.dlc != HESSI_ICD_TQR_CMD_LENGTH || hessi_icd_tqr_cmd_unpack(&m, f.data, f.dlc) != 0) {
+        ++bad_frames_;
+        return;
+    }
+    rods_.command({m.ix, m.iy, m.iz});  // zero-order hold over the next tick
+    ++tqr_frames_;
+}
+
+void HessiSim::propagate(uint64_t t0_us, uint64_t t1_us) {
+    const double t0 = double(t0_us) / 1e6;
+    const double dt = double(t1_us - t0_us) / 1e6;
+    const TorqueFunction torque = [this](double t, const RigidBodyState& x) {
+        const Eigen::Vector3d B = field_body(t, x);
+        Eigen::Vector3d T = rods_.torque_b(B);
+        if (cfg_.gravity_gradient)
+            T += gravity_gradient_torque(body_.inertia(), x.q_ib, orbit_.position_eci(t));
+        return T;
+    };
+    body_.propagate(t0, dt, cfg_.substeps, torque);
+    t_s_ = double(t1_us) / 1e6;
+    const Eigen::Vector3d B = field_body(t_s_, body_.state());
+    last_torque_tqr_ = rods_.torque_b(B);
+    last_torque_gg_ = cfg_.gravity_gradient
+                          ? gravity_gradient_torque(body_.inertia(), body_.state().q_ib, orbit_.position_eci(t_s_))
+                          : Eigen::Vector3d::Zero();
+}
+
+std::vector<std::string> HessiSim::truth_columns() const {
+    return {"qw", "qx", "qy", "qz",                       // q_ib (body -> inertial)
+            "wx", "wy", "wz",                             // body rate, rad/s
+            "w_transverse",                               // |(wx, wy)|, rad/s
+            "h_x", "h_y", "h_z",                          // angular momentum, inertial, N m s
+            "spin_axis_to_h_deg",                         // angle between +Z_B and H
+            "bx", "by", "bz",                             // true field in body, T
+            "mx", "my", "mz",                             // applied rod dipole, A m2
+            "ix", "iy", "iz",                             // rod currents, A
+            "tq_x", "tq_y", "tq_z",                       // rod torque, N m (body)
+            "tgg_x", "tgg_y", "tgg_z",                    // gravity-gradient torque, N m (body)
+            "r_x", "r_y", "r_z"};                         // position, ECI, m
+}
+
+void HessiSim::truth_row(std::vector<double>& row) const {
+    const RigidBodyState& x = body_.state();
+    const Eigen::Vector3d H = body_.angular_momentum_inertial();
+    const Eigen::Vector3d z_i = x.q_ib * Eigen::Vector3d::UnitZ();
+    const double c = std::max(-1.0, std::min(1.0, z_i.dot(H.normalized())));
+    const Eigen::Vector3d B = field_body(t_s_, x);
+    const Eigen::Vector3d m = rods_.dipole_b();
+    const Eigen::Vector3d I = rods_.current_A();
+    const Eigen::Vector3d r = orbit_.position_eci(t_s_);
+    row = {x.q_ib.w(), x.q_ib.x(), x.q_ib.y(), x.q_ib.z(),
+           x.omega_b.x(), x.omega_b.y(), x.omega_b.z(),
+           std::hypot(x.omega_b.x(), x.omega_b.y()),
+           H.x(), H.y(), H.z(), std::acos(c) * 180.0 / M_PI,
+           B.x(), B.y(), B.z(), m.x(), m.y(), m.z(), I.x(), I.y(), I.z(),
+           last_torque_tqr_.x(), last_torque_tqr_.y(), last_torque_tqr_.z(),
+           last_torque_gg_.x(), last_torque_gg_.y(), last_torque_gg_.z(),
+           r.x(), r.y(), r.z()};
+}
+
+}  // namespace sim

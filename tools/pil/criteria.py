@@ -1,0 +1,182 @@
+"""Pass/fail criteria of a scenario, evaluated on simulator truth (truth.csv), on the run record
+(run.json) and, for mode sequences and counters, on decoded telemetry (telemetry.csv).
+
+Each criterion in a scenario file is {"id", "description", "metric", "limit", ...}; `metric` names
+a function below, which returns the measured figure; the comparison `op` (default "<=") decides.
+"""
+import math
+
+import numpy as np
+
+RAD2DEG = 180.0 / math.pi
+
+
+def _window(t, t0, t1):
+    t = np.asarray(t)
+    return (t >= t0) & (t <= t1)
+
+
+def _col(data, name):
+    if name not in data:
+        raise KeyError(f"column {name} not in data")
+    return np.asarray(data[name], dtype=float)
+
+
+# ----------------------------------------------------------------------------- metrics
+
+def truth_max_abs(ctx, c):
+    """max |truth[column]| * scale over [t0, t1] (defaults: whole run)."""
+    tr = ctx["truth"]
+    t = _col(tr, "t_s")
+    t0, t1 = c.get("t0_s", 0.0), c.get("t1_s", t[-1])
+    m = _window(t, t0, t1)
+    vals = [np.nanmax(np.abs(_col(tr, col)[m])) for col in c["columns"]]
+    return max(vals) * c.get("scale", 1.0)
+
+
+def truth_max_abs_error(ctx, c):
+    """max |truth[column] - target| over [t0, t1]."""
+    tr = ctx["truth"]
+    t = _col(tr, "t_s")
+    m = _window(t, c.get("t0_s", 0.0), c.get("t1_s", t[-1]))
+    return float(np.nanmax(np.abs(_col(tr, c["column"])[m] - c["target"]))) * c.get("scale", 1.0)
+
+
+def truth_first_time_below(ctx, c):
+    """First time after which |truth[column]|*scale stays below `threshold` to the end of the
+    window; inf if it never settles."""
+    tr = ctx["truth"]
+    t = _col(tr, "t_s")
+    x = np.abs(_col(tr, c["column"])) * c.get("scale", 1.0)
+    t1 = c.get("t1_s", t[-1])
+    m = t <= t1
+    t, x = t[m], x[m]
+    above = np.nonzero(x >= c["threshold"])[0]
+    if len(above) == 0:
+        return float(t[0])
+    if above[-1] == len(t) - 1:
+        return math.inf
+    return float(t[above[-1] + 1])
+
+
+def telemetry_transition_time(ctx, c):
+    """Simulation time of the first change of telemetry `column` from value `from` to `to`
+    (inf if it never happens)."""
+    tl = ctx["telemetry"]
+    t = _col(tl, "t_s")
+    x = _col(tl, c["column"])
+    ok = ~np.isnan(x)
+    t, x = t[ok], x[ok]
+    for i in range(1, len(x)):
+        if x[i - 1] == c["from"] and x[i] == c["to"]:
+            return float(t[i])
+    return math.inf
+
+
+def telemetry_value_before(ctx, c):
+    """Max |value| of telemetry `column` wherever it differs from `expected` before time t1_s
+    (0 when it always equals `expected`)."""
+    tl = ctx["telemetry"]
+    t = _col(tl, "t_s")
+    x = _col(tl, c["column"])
+    m = (t < c["t1_s"]) & ~np.isnan(x)
+    bad = x[m][x[m] != c["expected"]]
+    return float(np.max(np.abs(bad))) if len(bad) else 0.0
+
+
+def telemetry_final(ctx, c):
+    """Largest last-reported value among telemetry `columns` (e.g. error counters)."""
+    tl = ctx["telemetry"]
+    out = 0.0
+    for col in c["columns"]:
+        x = _col(tl, col)
+        x = x[~np.isnan(x)]
+        if len(x) == 0:
+            raise KeyError(f"telemetry column {col} never reported")
+        out = max(out, float(x[-1]))
+    return out
+
+
+def telemetry_seq_gaps(ctx, c):
+    """Frames lost according to the telemetry sequence counters (8-bit, wrapping)."""
+    tl = ctx["telemetry"]
+    lost = 0
+    for col in c["columns"]:
+        x = _col(tl, col)
+        x = x[~np.isnan(x)].astype(int)
+        d = np.diff(x) % 256
+        lost += int(np.sum(d - 1))
+    return float(lost)
+
+
+def telemetry_ack_status(ctx, c):
+    """CMD_ACK status of the n-th (default first) acknowledgement of command `cmd` (a DBC name);
+    -1 if it was never acknowledged. 0 = ACCEPTED, 2 = OUT_OF_RANGE, ... (hessi.dbc VAL_)."""
+    from . import icd
+    cid = icd.resolve_command(icd.load(ctx.get("spacecraft", "hessi")), c["cmd"])
+    tl = ctx["telemetry"]
+    ids = _col(tl, "ACK.ID")
+    st = _col(tl, "ACK.STATUS")
+    hits = [s for i, s in zip(ids, st) if i == cid]
+    n = c.get("nth", 0)
+    return float(hits[n]) if len(hits) > n else -1.0
+
+
+def truth_max_abs_after(ctx, c):
+    """max |truth[column]| over t >= t0_s (e.g. dipole after a commanded Idle)."""
+    return truth_max_abs(ctx, dict(c, t1_s=float(_col(ctx["truth"], "t_s")[-1])))
+
+
+def dead_nodes(ctx, c):
+    return float(sum(1 for n in ctx["run"]["nodes"] if n["dead"]))
+
+
+def node_dead_at(ctx, c):
+    """Simulation time at which node `node` was declared dead (inf if never)."""
+    for n in ctx["run"]["nodes"]:
+        if n["name"] == c["node"]:
+            return n["dead_at_s"] if n["dead"] else math.inf
+    raise KeyError(f"node {c['node']} not in run")
+
+
+def sim_time(ctx, c):
+    return float(ctx["run"]["sim_seconds"])
+
+
+METRICS = {f.__name__: f for f in [
+    truth_max_abs, truth_max_abs_error, truth_max_abs_after, telemetry_ack_status, truth_first_time_below, telemetry_transition_time,
+    telemetry_value_before, telemetry_final, telemetry_seq_gaps, dead_nodes, node_dead_at, sim_time]}
+
+OPS = {
+    "<=": lambda m, l: m <= l,
+    "<": lambda m, l: m < l,
+    ">=": lambda m, l: m >= l,
+    ">": lambda m, l: m > l,
+    "==": lambda m, l: m == l,
+    "in": lambda m, l: l[0] <= m <= l[1],
+}
+
+
+def evaluate(criteria, ctx):
+    """Returns the summary's criteria list [{id, description, measured, limit, pass}]."""
+    out = []
+    for c in criteria:
+        entry = {"id": c["id"], "description": c["description"], "limit": c["limit"],
+                 "op": c.get("op", "<="), "units": c.get("units", "")}
+        needs = c.get("needs_full_run", False)
+        if needs and ctx.get("truncated"):
+            entry.update(measured=None, passed=None, note="not evaluated: run shorter than the scenario")
+            entry["pass"] = None
+            out.append(entry)
+            continue
+        try:
+            measured = METRICS[c["metric"]](ctx, c)
+            ok = bool(OPS[entry["op"]](measured, c["limit"]))
+        except (KeyError, IndexError, ValueError) as e:
+            measured, ok = None, False
+            entry["note"] = f"could not evaluate: {e}"
+        entry["measured"] = None if measured is None or (isinstance(measured, float) and math.isnan(measured)) \
+            else (measured if math.isfinite(measured) else str(measured))
+        entry["pass"] = ok
+        out.append(entry)
+    return out

@@ -1,0 +1,123 @@
+"""The bus ICD as the ground tools see it: cantools on fsw/icd/<spacecraft>.dbc, python-can for logs."""
+import csv
+import math
+import os
+
+import can
+import cantools
+
+ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
+DBC = {"hessi": os.path.join(ROOT, "fsw", "icd", "hessi.dbc")}
+
+# Frames that are lockstep bookkeeping, not telemetry (kept in bus.log, left out of telemetry.csv).
+LOCKSTEP = {"STEP", "PING", "HELLO_ACS", "DONE_ACS"}
+
+_cache = {}
+
+
+def load(spacecraft="hessi"):
+    if spacecraft not in _cache:
+        _cache[spacecraft] = cantools.database.load_file(DBC[spacecraft])
+    return _cache[spacecraft]
+
+
+def command_ids(db):
+    """Ground-command names -> PARAM_ID (from the PARAM_SET value table)."""
+    sig = db.get_message_by_name("PARAM_SET").get_signal_by_name("PARAM_ID")
+    return {str(name): int(value) for value, name in sig.choices.items()}
+
+
+def command_names(db):
+    return {v: k for k, v in command_ids(db).items()}
+
+
+def resolve_command(db, name):
+    ids = command_ids(db)
+    key = name.upper()
+    if key not in ids:
+        close = [n for n in ids if key in n or n in key][:5]
+        hint = f" (did you mean {', '.join(close)}?)" if close else ""
+        raise SystemExit(f"pil: unknown ground command '{name}'{hint}; see ./pil cmd --list")
+    return ids[key]
+
+
+def read_log(path):
+    """Yield python-can Messages from a candump -l log (python-can's own reader)."""
+    with can.LogReader(path) as reader:
+        for msg in reader:
+            yield msg
+
+
+def decode_log(path, out_csv, spacecraft="hessi", include_sensors=True):
+    """bus.log -> telemetry.csv: one row per simulation time stamp (two when a frame repeats within
+    one stamp, e.g. two acknowledgements), one column per signal
+    (MESSAGE.SIGNAL, engineering units). The TLM_PARAM and CMD_ACK multiplexed values are
+    spread into P.<NAME> and ACK.<NAME> columns. Returns (rows, columns)."""
+    db = load(spacecraft)
+    names = command_names(db)
+    by_id = {m.frame_id: m for m in db.messages}
+    columns = ["t_s"]
+    colset = set(columns)
+    rows = []
+    cur = None
+    cur_t = None
+    for msg in read_log(path):
+        m = by_id.get(msg.arbitration_id)
+        if m is None or m.name in LOCKSTEP:
+            continue
+        if not include_sensors and m.senders == ["SIM"]:
+            continue
+        try:
+            vals = m.decode(bytes(msg.data), decode_choices=False, scaling=True)
+        except Exception:  # a malformed frame is visible in bus.log; telemetry skips it
+            continue
+        t = round(msg.timestamp, 6)
+        if t != cur_t:
+            if cur is not None:
+                rows.append(cur)
+            cur = {"t_s": t}
+            cur_t = t
+        if m.name == "TLM_PARAM":
+            items = {"P." + names.get(int(vals["TLM_PARAM_ID"]), str(int(vals["TLM_PARAM_ID"]))):
+                     vals["TLM_PARAM_VALUE"]}
+        elif m.name == "CMD_ACK":
+            nm = names.get(int(vals["ACK_PARAM_ID"]), str(int(vals["ACK_PARAM_ID"])))
+            items = {"ACK.ID": int(vals["ACK_PARAM_ID"]), "ACK.NAME": nm, "ACK.SEQ": int(vals["ACK_SEQ"]),
+                     "ACK.STATUS": int(vals["ACK_STATUS"]), "ACK.VALUE": vals["ACK_VALUE"]}
+        elif m.name == "PARAM_SET":
+            nm = names.get(int(vals["PARAM_ID"]), str(int(vals["PARAM_ID"])))
+            items = {"CMD.ID": int(vals["PARAM_ID"]), "CMD.NAME": nm, "CMD.SEQ": int(vals["CMD_SEQ"]),
+                     "CMD.VALUE": vals["PARAM_VALUE"], "CMD.FLAGS": int(vals["CMD_FLAGS"])}
+        else:
+            items = {f"{m.name}.{k}": v for k, v in vals.items()}
+        if any(k in cur for k in items):
+            rows.append(cur)  # a second frame of the same kind at this time stamp: new row, no loss
+            cur = {"t_s": t}
+        for k, v in items.items():
+            if k not in colset:
+                colset.add(k)
+                columns.append(k)
+            cur[k] = v
+    if cur is not None:
+        rows.append(cur)
+    with open(out_csv, "w", newline="") as f:
+        w = csv.DictWriter(f, fieldnames=columns, restval="")
+        w.writeheader()
+        for r in rows:
+            w.writerow({k: (f"{v:.9g}" if isinstance(v, float) else v) for k, v in r.items()})
+    return len(rows), columns
+
+
+def read_csv_columns(path):
+    """CSV -> dict of column name -> list of floats (NaN where empty or not numeric)."""
+    with open(path, newline="") as f:
+        r = csv.reader(f)
+        header = next(r)
+        cols = {h: [] for h in header}
+        for row in r:
+            for h, v in zip(header, row):
+                try:
+                    cols[h].append(float(v) if v != "" else math.nan)
+                except ValueError:
+                    cols[h].append(math.nan)
+    return cols

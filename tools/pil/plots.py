@@ -1,0 +1,109 @@
+"""Plots of a run (PNG): body rates, spin estimate against truth, dipole commands, field."""
+import os
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+import numpy as np  # noqa: E402
+
+RAD2DEG = 180.0 / np.pi
+
+
+def _get(d, k):
+    return np.asarray(d[k], dtype=float) if k in d else None
+
+
+def _series(tl, col):
+    t = _get(tl, "t_s")
+    x = _get(tl, col)
+    if x is None:
+        return None, None
+    m = ~np.isnan(x)
+    return t[m], x[m]
+
+
+def make_plots(out_dir, truth, telem, title):
+    pdir = os.path.join(out_dir, "plots")
+    os.makedirs(pdir, exist_ok=True)
+    made = []
+    t = _get(truth, "t_s")
+    th = t / 3600.0
+
+    # 1. body rates (truth)
+    fig, ax = plt.subplots(2, 1, figsize=(10, 7), sharex=True)
+    for k, lab in (("wx", "ω_x"), ("wy", "ω_y"), ("wz", "ω_z")):
+        ax[0].plot(th, _get(truth, k) * RAD2DEG, label=lab, lw=0.8)
+    ax[0].set_ylabel("body rate [deg/s]")
+    ax[0].legend(loc="upper right")
+    ax[0].grid(alpha=0.3)
+    ax[1].semilogy(th, np.maximum(_get(truth, "w_transverse") * RAD2DEG, 1e-5), lw=0.8, label="|ω⊥| truth")
+    ax[1].set_ylabel("transverse rate [deg/s]")
+    ax[1].set_xlabel("simulation time [h]")
+    ax[1].grid(alpha=0.3, which="both")
+    ax[1].legend(loc="upper right")
+    fig.suptitle(f"{title}: body rates (simulator truth)")
+    fig.tight_layout()
+    p = os.path.join(pdir, "rates.png")
+    fig.savefig(p, dpi=110)
+    plt.close(fig)
+    made.append(p)
+
+    # 2. spin estimate vs truth
+    ts, ws = _series(telem, "TLM_A.SPIN_RATE_EST")
+    fig, ax = plt.subplots(figsize=(10, 4.5))
+    ax.plot(th, _get(truth, "wz"), lw=1.0, label="ω_z truth")
+    if ts is not None:
+        ax.plot(ts / 3600.0, ws, lw=0.8, label="Ω̂ flight estimate (TLM_A.SPIN_RATE_EST)")
+    ax.set_ylabel("spin rate [rad/s]")
+    ax.set_xlabel("simulation time [h]")
+    ax.grid(alpha=0.3)
+    ax.legend(loc="best")
+    fig.suptitle(f"{title}: spin-rate estimate vs truth")
+    fig.tight_layout()
+    p = os.path.join(pdir, "spin.png")
+    fig.savefig(p, dpi=110)
+    plt.close(fig)
+    made.append(p)
+
+    # 3. dipole commands
+    fig, ax = plt.subplots(2, 1, figsize=(10, 7), sharex=True)
+    for k in ("MX", "MY", "MZ"):
+        tt, x = _series(telem, f"TLM_DIPOLE.{k}")
+        if tt is not None:
+            ax[0].plot(tt / 3600.0, x, lw=0.5, label=f"{k} commanded (telemetry)")
+    ax[0].set_ylabel("dipole [A·m²]")
+    ax[0].legend(loc="upper right", fontsize=8)
+    ax[0].grid(alpha=0.3)
+    mag = np.sqrt(sum(_get(truth, k) ** 2 for k in ("mx", "my", "mz")))
+    ax[1].plot(th, mag, lw=0.6, label="|m| applied (truth)")
+    ax[1].axhline(60.0, color="r", ls="--", lw=0.8, label="60 A·m² limit")
+    ax[1].set_ylabel("|dipole| [A·m²]")
+    ax[1].set_xlabel("simulation time [h]")
+    ax[1].legend(loc="lower right", fontsize=8)
+    ax[1].grid(alpha=0.3)
+    fig.suptitle(f"{title}: torque-rod dipole")
+    fig.tight_layout()
+    p = os.path.join(pdir, "dipole.png")
+    fig.savefig(p, dpi=110)
+    plt.close(fig)
+    made.append(p)
+
+    # 4. field: truth vs flight's filtered field
+    fig, ax = plt.subplots(figsize=(10, 4.5))
+    for k, tk in (("bx", "MAGX"), ("by", "MAGY"), ("bz", "MAGZ")):
+        ax.plot(th, _get(truth, k) * 1e6, lw=0.8, label=f"{k} truth")
+        tt, x = _series(telem, f"TLM_MAG.{tk}")
+        if tt is not None:
+            ax.plot(tt / 3600.0, x * 1e6, lw=0.5, ls="--", label=f"{tk} flight B_f")
+    ax.set_ylabel("field [µT]")
+    ax.set_xlabel("simulation time [h]")
+    ax.grid(alpha=0.3)
+    ax.legend(loc="upper right", fontsize=8, ncol=2)
+    fig.suptitle(f"{title}: magnetic field in body axes")
+    fig.tight_layout()
+    p = os.path.join(pdir, "field.png")
+    fig.savefig(p, dpi=110)
+    plt.close(fig)
+    made.append(p)
+    return made

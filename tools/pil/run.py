@@ -1,0 +1,222 @@
+"""./pil run: one scenario, end to end (DESIGN.md sec 8).
+
+Resolves the scenario (ground-command names against the DBC), picks the transport, runs the
+lockstep binary (which writes bus.log, truth.csv, run.json), records the bus with the real
+candump -l when on SocketCAN, then decodes telemetry, evaluates the criteria, draws the plots and
+writes summary.json.
+"""
+import glob
+import json
+import os
+import signal
+import shutil
+import subprocess
+import sys
+import time
+
+from . import criteria as crit
+from . import icd
+
+ROOT = icd.ROOT
+SCENARIO_DIR = os.path.join(ROOT, "hil", "scenarios")
+
+
+def log(msg):
+    print(f"pil: {msg}", file=sys.stderr, flush=True)
+
+
+def scenario_names():
+    return sorted(os.path.splitext(os.path.basename(p))[0] for p in glob.glob(os.path.join(SCENARIO_DIR, "*.json")))
+
+
+def load_scenario(name):
+    path = name if name.endswith(".json") and os.path.exists(name) else os.path.join(SCENARIO_DIR, name + ".json")
+    if not os.path.exists(path):
+        raise SystemExit(f"pil: no scenario '{name}'; known: {', '.join(scenario_names())}")
+    with open(path) as f:
+        try:
+            return json.load(f)
+        except json.JSONDecodeError as e:
+            raise SystemExit(f"pil: scenario {path}: {e}")
+
+
+def default_bus():
+    if os.path.exists("/sys/class/net/vcan0"):
+        return "socketcan:vcan0", "vcan0 exists"
+    return "inproc", "no vcan0 interface on this kernel"
+
+
+def resolve(sc):
+    db = icd.load(sc.get("spacecraft", "hessi"))
+    out = dict(sc)
+    ground = []
+    for g in sc.get("ground", []):
+        g = dict(g)
+        if "cmd" in g:
+            g["param_id"] = icd.resolve_command(db, g["cmd"])
+        ground.append(g)
+    out["ground"] = ground
+    return out
+
+
+def binary(build_dir, spacecraft):
+    exe = os.path.join(build_dir, "hil", f"pil_{spacecraft}")
+    if not os.path.exists(exe):
+        raise SystemExit(f"pil: {exe} not built")
+    return exe
+
+
+def start_candump(ifname, out_dir):
+    """The real can-utils recorder, alongside the runner's own simulation-time log."""
+    if shutil.which("candump") is None:
+        log("candump not installed: no real candump recording")
+        return None
+    p = subprocess.Popen(["candump", "-l", ifname], cwd=out_dir, stdout=subprocess.DEVNULL,
+                         stderr=subprocess.DEVNULL)
+    time.sleep(0.3)
+    return p
+
+
+def stop_candump(p, out_dir):
+    if p is None:
+        return None
+    time.sleep(0.3)
+    p.send_signal(signal.SIGINT)  # the process this run started, by its pid
+    try:
+        p.wait(timeout=5)
+    except subprocess.TimeoutExpired:
+        p.kill()
+        p.wait()
+    logs = sorted(glob.glob(os.path.join(out_dir, "candump-*.log")))
+    if not logs:
+        return None
+    dst = os.path.join(out_dir, "candump.log")
+    os.replace(logs[-1], dst)
+    return dst
+
+
+def run(args):
+    sc = load_scenario(args.scenario)
+    name = sc.get("name", args.scenario)
+    spacecraft = sc.get("spacecraft", "hessi")
+    bus = args.bus
+    if bus is None:
+        bus, why = default_bus()
+        log(f"transport: {bus} ({why}; use --bus to choose)")
+    else:
+        log(f"transport: {bus}")
+    out_dir = args.out or os.path.join(ROOT, "runs", f"{name}-{time.strftime('%Y%m%d-%H%M%S')}")
+    os.makedirs(out_dir, exist_ok=True)
+    resolved = resolve(sc)
+    rpath = os.path.join(out_dir, "scenario.json")
+    with open(rpath, "w") as f:
+        json.dump(resolved, f, indent=2)
+
+    cmd = [binary(args.build_dir, spacecraft), "--scenario", rpath, "--bus", bus, "--seed", str(args.seed),
+           "--speed", str(args.speed), "--out", out_dir]
+    if args.duration:
+        cmd += ["--duration", str(args.duration)]
+    if args.kill_fsw_at is not None:
+        cmd += ["--kill-fsw-at", str(args.kill_fsw_at)]
+    if args.dead_ticks:
+        cmd += ["--dead-ticks", str(args.dead_ticks)]
+    if args.tick_timeout_ms:
+        cmd += ["--tick-timeout-ms", str(args.tick_timeout_ms)]
+    cd = start_candump(bus.split(":", 1)[1], out_dir) if bus.startswith("socketcan:") and not args.no_candump else None
+    t0 = time.time()
+    try:
+        r = subprocess.run(cmd)
+    finally:
+        candump_log = stop_candump(cd, out_dir)
+    if r.returncode != 0:
+        raise SystemExit(f"pil: lockstep run failed (exit {r.returncode}); see output above")
+    return post_process(out_dir, sc, args, time.time() - t0, candump_log)
+
+
+def post_process(out_dir, sc, args, wall_total, candump_log=None):
+    name = sc.get("name", args.scenario)
+    with open(os.path.join(out_dir, "run.json")) as f:
+        runrec = json.load(f)
+    nrows, _ = icd.decode_log(os.path.join(out_dir, "bus.log"), os.path.join(out_dir, "telemetry.csv"),
+                              sc.get("spacecraft", "hessi"))
+    truth = icd.read_csv_columns(os.path.join(out_dir, "truth.csv"))
+    telem = icd.read_csv_columns(os.path.join(out_dir, "telemetry.csv"))
+    fsw_log = os.path.join(out_dir, "ACS.log")
+    if "fsw_cycle" not in runrec and os.path.exists(fsw_log):
+        runrec["fsw_cycle"] = parse_fsw_cycle(fsw_log)
+    truncated = runrec["sim_seconds"] + 1e-6 < sc.get("duration_s", 0)
+    ctx = {"truth": truth, "telemetry": telem, "run": runrec, "truncated": truncated}
+    criteria_list = sc.get("criteria", [])
+    if args.kill_fsw_at is not None:
+        criteria_list = [c for c in criteria_list if c["metric"] != "dead_nodes"] + [{
+            "id": "DESIGN-4-DEAD", "description": "flight node killed: declared dead after dead_ticks missed ticks",
+            "metric": "node_dead_at", "node": "ACS", "op": "in",
+            "limit": [args.kill_fsw_at, args.kill_fsw_at + (runrec["dead_ticks"] + 1) * runrec["tick_us"] / 1e6]}]
+    results = crit.evaluate(criteria_list, ctx)
+    evaluated = [c for c in results if c["pass"] is not None]
+    summary = {
+        "scenario": name,
+        "seed": runrec["seed"],
+        "transport": runrec["transport"],
+        "sim_seconds": runrec["sim_seconds"],
+        "wall_seconds": round(runrec["wall_seconds"], 3),
+        "pass": bool(evaluated) and all(c["pass"] for c in evaluated),
+        "truncated": truncated,
+        "criteria": results,
+        "dead_nodes": [n["name"] for n in runrec["nodes"] if n["dead"]],
+        "nodes": runrec["nodes"],
+        "overruns": runrec["overruns"],
+        "frames_logged": runrec["frames_logged"],
+        "fsw_cycle": runrec.get("fsw_cycle"),
+        "initial": runrec.get("initial"),
+        "files": {"bus_log": "bus.log", "truth": "truth.csv", "telemetry": "telemetry.csv",
+                  "candump": os.path.basename(candump_log) if candump_log else None},
+    }
+    if not args.no_plots:
+        made = __import__("tools.pil.plots", fromlist=["make_plots"]).make_plots(out_dir, truth, telem, name)
+        summary["files"]["plots"] = [os.path.relpath(p, out_dir) for p in made]
+    with open(os.path.join(out_dir, "summary.json"), "w") as f:
+        json.dump(summary, f, indent=2)
+    print_summary(summary, out_dir)
+    return summary
+
+
+def parse_fsw_cycle(path):
+    import re
+    with open(path, errors="replace") as f:
+        for line in f:
+            m = re.search(r"(\d+) steps, cycle mean ([\d.]+) us, worst ([\d.]+) us", line)
+            if m:
+                return {"source": "socketcan process (hal)", "steps": int(m.group(1)),
+                        "mean_us": float(m.group(2)), "worst_us": float(m.group(3))}
+    return None
+
+
+def _fmt(v):
+    if v is None:
+        return "-"
+    if isinstance(v, float):
+        return f"{v:.4g}"
+    if isinstance(v, list):
+        return "[" + ", ".join(_fmt(x) for x in v) + "]"
+    return str(v)
+
+
+def print_summary(s, out_dir):
+    print(f"\n=== {s['scenario']}  seed {s['seed']}  {s['transport']}  "
+          f"{s['sim_seconds']:.1f} sim s in {s['wall_seconds']:.1f} wall s"
+          f"{'  (TRUNCATED run)' if s['truncated'] else ''}")
+    for c in s["criteria"]:
+        st = "PASS" if c["pass"] else ("skip" if c["pass"] is None else "FAIL")
+        print(f"  [{st}] {c['id']:<16} {c['description']}\n"
+              f"         measured {_fmt(c['measured'])} {c['units']}  (limit {c['op']} {_fmt(c['limit'])})"
+              + (f"  {c['note']}" if c.get("note") else ""))
+    if s["dead_nodes"]:
+        print(f"  dead nodes: {', '.join(s['dead_nodes'])}")
+    if s.get("fsw_cycle"):
+        fc = s["fsw_cycle"]
+        print(f"  flight cycle: mean {fc['mean_us']:.1f} us, worst {fc['worst_us']:.1f} us ({fc['source']})")
+    print(f"  RESULT: {'PASS' if s['pass'] else 'FAIL'}")
+    print(f"  run folder: {out_dir}")
+    if s["files"].get("plots"):
+        print(f"  plots: {os.path.join(out_dir, 'plots')}/ ({', '.join(os.path.basename(p) for p in s['files']['plots'])})")

@@ -1,0 +1,122 @@
+"""Set-up that ./pil does before anything else: Debian packages, the Python venv, the build.
+
+Standard library only: this runs under the system python3 before the venv exists.
+Each step is skipped when already current (a stamp or a quick check), so a second call
+neither reinstalls nor rebuilds.
+"""
+import hashlib
+import os
+import shutil
+import subprocess
+import sys
+
+ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
+VENV = os.path.join(ROOT, ".venv")
+VENV_PY = os.path.join(VENV, "bin", "python")
+REQS = os.path.join(ROOT, "tools", "requirements.txt")
+
+# Debian 12 packages the bench needs (build, simulator, harness, vcan VM).
+DEBIAN_PACKAGES = [
+    "build-essential", "cmake", "ninja-build", "pkg-config",
+    "libeigen3-dev", "libgtest-dev", "nlohmann-json3-dev",
+    "python3", "python3-venv",
+    "can-utils", "iproute2", "kmod",
+    "qemu-system-x86", "busybox-static", "cpio",
+]
+
+BUILDS = {
+    "release": ("build", ["-DCMAKE_BUILD_TYPE=RelWithDebInfo"]),
+    "san": ("build-san", ["-DCMAKE_BUILD_TYPE=Debug", "-DPIL_SANITIZE=ON"]),
+}
+
+
+def log(msg):
+    print(f"pil: {msg}", file=sys.stderr, flush=True)
+
+
+def in_vm():
+    return os.environ.get("PIL_IN_VM") == "1"
+
+
+def missing_packages():
+    missing = []
+    for p in DEBIAN_PACKAGES:
+        r = subprocess.run(["dpkg-query", "-W", "-f=${Status}", p], capture_output=True, text=True)
+        if r.returncode != 0 or "install ok installed" not in r.stdout:
+            missing.append(p)
+    return missing
+
+
+def ensure_packages():
+    if shutil.which("dpkg-query") is None:
+        log("not a Debian system: install the equivalents of: " + " ".join(DEBIAN_PACKAGES))
+        return
+    missing = missing_packages()
+    if not missing:
+        return
+    if os.geteuid() != 0:
+        sys.exit("pil: missing Debian packages: %s\n     run: sudo apt-get install -y %s"
+                 % (" ".join(missing), " ".join(missing)))
+    log("installing Debian packages: " + " ".join(missing))
+    env = dict(os.environ, DEBIAN_FRONTEND="noninteractive")
+    subprocess.run(["apt-get", "update", "-qq"], check=True, env=env)
+    subprocess.run(["apt-get", "install", "-y", "-qq", "--no-install-recommends"] + missing,
+                   check=True, env=env)
+
+
+def _reqs_hash():
+    with open(REQS, "rb") as f:
+        return hashlib.sha256(f.read()).hexdigest()
+
+
+def ensure_venv():
+    stamp = os.path.join(VENV, ".pil-requirements.sha256")
+    want = _reqs_hash()
+    if os.path.exists(VENV_PY) and os.path.exists(stamp) and open(stamp).read().strip() == want:
+        return
+    base = "/usr/bin/python3" if os.path.exists("/usr/bin/python3") else sys.executable
+    if not os.path.exists(VENV_PY):
+        log(f"creating Python virtual environment {VENV} ({base})")
+        subprocess.run([base, "-m", "venv", VENV], check=True)
+    log("installing pinned Python packages (tools/requirements.txt)")
+    subprocess.run([VENV_PY, "-m", "pip", "install", "-q", "--disable-pip-version-check",
+                    "-r", REQS], check=True)
+    with open(stamp, "w") as f:
+        f.write(want + "\n")
+
+
+def build(kind="release", quiet=True):
+    """Configure once, then let ninja decide what is out of date."""
+    sub, flags = BUILDS[kind]
+    bdir = os.path.join(ROOT, sub)
+    if not os.path.exists(os.path.join(bdir, "build.ninja")):
+        log(f"configuring {sub}/")
+        subprocess.run(["cmake", "-S", ROOT, "-B", bdir, "-G", "Ninja",
+                        f"-DPIL_PYTHON={VENV_PY}"] + flags, check=True,
+                       stdout=subprocess.DEVNULL if quiet else None)
+    r = subprocess.run(["cmake", "--build", bdir], capture_output=True, text=True)
+    if r.returncode != 0:
+        sys.stdout.write(r.stdout[-20000:])
+        sys.stderr.write(r.stderr[-20000:])
+        sys.exit(f"pil: build of {sub}/ failed")
+    if "no work to do" not in r.stdout:
+        log(f"built {sub}/")
+    return bdir
+
+
+def ensure_all(kinds=("release",)):
+    if in_vm():
+        return  # the VM sees the host's tree read-only, already set up
+    ensure_packages()
+    ensure_venv()
+    for k in kinds:
+        build(k)
+
+
+def reexec_in_venv():
+    """Continue in the venv's interpreter (cantools, python-can, numpy, matplotlib)."""
+    if os.path.realpath(sys.prefix) == os.path.realpath(VENV):
+        return
+    if not os.path.exists(VENV_PY):
+        sys.exit("pil: no .venv yet: run ./pil demo or ./pil test once (set-up)")
+    os.execv(VENV_PY, [VENV_PY] + sys.argv)

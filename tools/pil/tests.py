@@ -1,0 +1,216 @@
+"""./pil test: every test tier, in order; each prints what it checks and a PASS/FAIL line.
+
+  unit       ctest on build/: the GoogleTest executable, the ICD drift check, the flight-code
+             symbol-rule self-test, the Python tool tests
+  sanitizer  ctest on build-san/ (ASan + UBSan) and the in-process scenarios on the sanitizer build
+  scenarios  every scenario in-process, and determinism (same seed -> byte-identical bus.log)
+  vm         SocketCAN in the qemu VM: a scenario over vcan0 with real candump, equality of its frames
+             with the in-process run, live ./pil cmd + ./pil monitor, dead-node detection
+"""
+import argparse
+import filecmp
+import json
+import os
+import shutil
+import subprocess
+import sys
+import time
+
+from . import icd
+from . import run as runmod
+
+ROOT = icd.ROOT
+PIL = os.path.join(ROOT, "pil")
+TEST_RUNS = os.path.join(ROOT, "runs", "test")
+
+INPROC_SCENARIOS = ["hessi-acquisition", "hessi-acquisition-4dps", "hessi-commands"]
+VM_DURATION_S = 60.0      # socketcan run in the VM (TCG is slow; the inproc twin is compared frame by frame)
+VM_SEED = 11
+
+
+def log(msg):
+    print(f"pil test: {msg}", file=sys.stderr, flush=True)
+
+
+def _ns(scenario, out, **kw):
+    d = dict(scenario=scenario, bus="inproc", seed=1, speed=0.0, out=out, duration=None, kill_fsw_at=None,
+             dead_ticks=None, tick_timeout_ms=None, no_plots=False, no_candump=False,
+             build_dir=os.path.join(ROOT, "build"))
+    d.update(kw)
+    return argparse.Namespace(**d)
+
+
+class Tally:
+    def __init__(self):
+        self.passed, self.failed = [], []
+
+    def check(self, name, ok, detail=""):
+        (self.passed if ok else self.failed).append(name)
+        print(f"[{'PASS' if ok else 'FAIL'}] {name}" + (f": {detail}" if detail else ""), flush=True)
+        return ok
+
+
+def _ctest(build, label, t):
+    r = subprocess.run(["ctest", "--test-dir", os.path.join(ROOT, build), "--output-on-failure", "-j2"])
+    t.check(f"{label}: ctest in {build}/", r.returncode == 0, f"exit {r.returncode}")
+
+
+def tier_unit(t):
+    _ctest("build", "unit", t)
+
+
+def tier_sanitizer(t):
+    _ctest("build-san", "sanitizer", t)
+    for sc in INPROC_SCENARIOS:
+        out = os.path.join(TEST_RUNS, f"san-{sc}")
+        s = runmod.run(_ns(sc, out, no_plots=True, build_dir=os.path.join(ROOT, "build-san")))
+        t.check(f"sanitizer: {sc} in-process on the ASan+UBSan build", s["pass"],
+                f"{s['sim_seconds']:.0f} sim s in {s['wall_seconds']:.1f} s")
+
+
+def tier_scenarios(t):
+    for sc in INPROC_SCENARIOS:
+        out = os.path.join(TEST_RUNS, sc)
+        s = runmod.run(_ns(sc, out))
+        t.check(f"scenario {sc} (inproc)", s["pass"])
+    # determinism: same seed, same build -> the same bus log, byte for byte
+    a = os.path.join(TEST_RUNS, "hessi-acquisition", "bus.log")
+    out_b = os.path.join(TEST_RUNS, "determinism-repeat")
+    runmod.run(_ns("hessi-acquisition", out_b, no_plots=True))
+    b = os.path.join(out_b, "bus.log")
+    t.check("determinism: hessi-acquisition seed 1 twice gives a byte-identical bus.log",
+            filecmp.cmp(a, b, shallow=False), f"{os.path.getsize(a)} bytes")
+    out_c = os.path.join(TEST_RUNS, "determinism-other-seed")
+    runmod.run(_ns("hessi-acquisition", out_c, no_plots=True, seed=2))
+    t.check("determinism: a different seed gives a different bus.log",
+            not filecmp.cmp(a, os.path.join(out_c, "bus.log"), shallow=False))
+
+
+def _frames(path, skip_ids=(0x012, 0x013)):
+    """(id, data hex, timestamp) of every frame, lockstep handshake excluded."""
+    out = []
+    with open(path) as f:
+        for line in f:
+            parts = line.split()
+            if len(parts) < 3:
+                continue
+            cid, _, data = parts[2].partition("#")
+            if int(cid, 16) in skip_ids:
+                continue
+            out.append((int(cid, 16), data.upper(), parts[0]))
+    return out
+
+
+def tier_vm(t):
+    out = os.path.join(TEST_RUNS, "vm")
+    shutil.rmtree(out, ignore_errors=True)
+    os.makedirs(out)
+    t0 = time.time()
+    r = subprocess.run([PIL, "vm", "--rw", out, "--timeout", "1500", "--", PIL, "_vmtests", "--out", out])
+    log(f"VM tier took {time.time() - t0:.0f} s")
+    res_path = os.path.join(out, "vmtests.json")
+    if not os.path.exists(res_path):
+        t.check("vm: tests ran inside the virtual machine", False, f"./pil vm exit {r.returncode}, no results")
+        return
+    with open(res_path) as f:
+        res = json.load(f)
+    for name, ok, detail in res["checks"]:
+        t.check(f"vm: {name}", ok, detail)
+    # the same scenario and seed in-process must give the same frames, in the same order, with the
+    # same simulation time stamps, as the SocketCAN run inside the VM
+    sc_out = os.path.join(out, "socketcan")
+    inp_out = os.path.join(out, "inproc-twin")
+    runmod.run(_ns("hessi-acquisition", inp_out, no_plots=True, seed=VM_SEED, duration=VM_DURATION_S))
+    fa = _frames(os.path.join(sc_out, "bus.log"))
+    fb = _frames(os.path.join(inp_out, "bus.log"))
+    first_diff = next((i for i, (x, y) in enumerate(zip(fa, fb)) if x != y), None)
+    t.check("vm: socketcan:vcan0 bus.log == inproc bus.log (IDs, data, simulation time stamps, order)",
+            len(fa) == len(fb) and first_diff is None and len(fa) > 0,
+            f"{len(fa)} vs {len(fb)} frames" + (f", first difference at frame {first_diff}: {fa[first_diff]} vs "
+                                                 f"{fb[first_diff]}" if first_diff is not None else ""))
+    cd = os.path.join(sc_out, "candump.log")
+    if os.path.exists(cd):
+        fc = [(i, d) for i, d, _ in _frames(cd)]
+        fd = [(i, d) for i, d, _ in fb]
+        t.check("vm: the real candump -l recording holds the same frames in the same order",
+                fc == fd, f"{len(fc)} vs {len(fd)} frames")
+    else:
+        t.check("vm: the real candump -l recording exists", False)
+
+
+def inside_vm(out):
+    """Runs inside the VM (./pil _vmtests): the SocketCAN checks; results -> out/vmtests.json."""
+    checks = []
+
+    def check(name, ok, detail=""):
+        checks.append((name, bool(ok), detail))
+        print(f"[{'PASS' if ok else 'FAIL'}] {name}: {detail}", flush=True)
+
+    have = os.path.exists("/sys/class/net/vcan0")
+    check("vcan0 exists in the VM", have)
+    if have:
+        # 1. scenario over real SocketCAN, flight node as its own process, real candump -l
+        s = runmod.run(_ns("hessi-acquisition", os.path.join(out, "socketcan"), bus="socketcan:vcan0",
+                           seed=VM_SEED, duration=VM_DURATION_S, no_plots=True))
+        check("hessi-acquisition over socketcan:vcan0 (truncated run: health criteria)", s["pass"],
+              f"{s['sim_seconds']:.0f} sim s in {s['wall_seconds']:.1f} s wall")
+        # 2. live commanding and monitoring during a running PIL (paced so that it lasts)
+        live_out = os.path.join(out, "live")
+        env = dict(os.environ)
+        p = subprocess.Popen([PIL, "run", "hessi-acquisition", "--bus", "socketcan:vcan0", "--speed", "2",
+                              "--duration", "60", "--out", live_out, "--no-plots", "--seed", "3"], env=env)
+        try:
+            time.sleep(6.0)
+            r1 = subprocess.run([PIL, "cmd", "ACQ_SPIN_COM", "0.05", "--bus", "socketcan:vcan0", "--timeout", "15"],
+                                capture_output=True, text=True)
+            check("./pil cmd ACQ_SPIN_COM 0.05 during the run: accepted", r1.returncode == 0,
+                  (r1.stdout + r1.stderr).strip().replace("\n", " | "))
+            r2 = subprocess.run([PIL, "cmd", "ACQ_GAIN", "2e11", "--bus", "socketcan:vcan0", "--timeout", "15"],
+                                capture_output=True, text=True)
+            check("./pil cmd ACQ_GAIN 2e11 (above its 1e11 range): rejected OUT_OF_RANGE",
+                  r2.returncode == 1 and "OUT_OF_RANGE" in r2.stdout, (r2.stdout + r2.stderr).strip().replace("\n", " | "))
+            r3 = subprocess.run([PIL, "monitor", "--bus", "socketcan:vcan0", "--until", "P.ACQ_SPIN_COM=0.05",
+                                 "--duration", "25"], capture_output=True, text=True)
+            check("./pil monitor shows the new ACQ_SPIN_COM in telemetry", r3.returncode == 0,
+                  r3.stdout.strip().splitlines()[-1] if r3.stdout.strip() else r3.stderr.strip()[-200:])
+            r4 = subprocess.run([PIL, "monitor", "--bus", "socketcan:vcan0", "--until", "P.ACQ_GAIN=1e11",
+                                 "--duration", "25"], capture_output=True, text=True)
+            check("./pil monitor shows ACQ_GAIN unchanged (1e11) after the rejected command", r4.returncode == 0,
+                  r4.stdout.strip().splitlines()[-1] if r4.stdout.strip() else r4.stderr.strip()[-200:])
+        finally:
+            rc = p.wait(timeout=600)
+        check("live run finished and passed its health criteria", rc == 0, f"exit {rc}")
+        # 3. dead node: kill the flight process mid-run; the simulator declares it dead and finishes
+        s = runmod.run(_ns("hessi-acquisition", os.path.join(out, "dead"), bus="socketcan:vcan0", seed=5,
+                           duration=40.0, kill_fsw_at=20.0, dead_ticks=8, tick_timeout_ms=500, no_plots=True))
+        check("flight process killed at 20 s: declared dead after 8 missed ticks, run finished",
+              s["pass"] and s["dead_nodes"] == ["ACS"] and s["sim_seconds"] >= 40.0 - 1e-6,
+              f"dead nodes {s['dead_nodes']}, sim {s['sim_seconds']:.1f} s")
+    with open(os.path.join(out, "vmtests.json"), "w") as f:
+        json.dump({"checks": checks}, f, indent=2)
+    return 0 if all(ok for _, ok, _ in checks) else 1
+
+
+TIERS = [("unit", tier_unit), ("sanitizer", tier_sanitizer), ("scenarios", tier_scenarios), ("vm", tier_vm)]
+
+
+def run_tiers(selected=None):
+    t = Tally()
+    t0 = time.time()
+    for name, fn in TIERS:
+        if selected and name not in selected:
+            continue
+        log(f"--- tier {name} ---")
+        ts = time.time()
+        try:
+            fn(t)
+        except SystemExit as e:
+            t.check(f"{name}: tier ran to completion", False, str(e))
+        except Exception as e:  # a crash in one tier is a failure, not the end of the report
+            t.check(f"{name}: tier ran to completion", False, repr(e))
+        log(f"--- tier {name}: {time.time() - ts:.0f} s ---")
+    print(f"\npil test: {len(t.passed) + len(t.failed)} checks in {time.time() - t0:.0f} s")
+    for n in t.failed:
+        print(f"  FAILED: {n}")
+    print(f"{len(t.passed)} passed, {len(t.failed)} failed")
+    return 0 if not t.failed else 1

@@ -1,0 +1,9 @@
+# One GoogleTest executable covering fsw and sim units, run by ctest.
+find_package(GTest REQUIRED)
+file(GLOB UT_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+add_executable(unit_tests ${UT_SOURCES})
+target_link_libraries(unit_tests PRIVATE fsw_hessi sim pil_harness GTest::gtest GTest::gtest_main)
+target_compile_options(unit_tests PRIVATE -Wall -Wextra -Werror -Wno-missing-field-initializers)
+target_compile_definitions(unit_tests PRIVATE PIL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+include(GoogleTest)
+gtest_discover_tests(unit_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)

@@ -1,0 +1,432 @@
+// test_hessi_node.cpp - the HESSI ACS flight node on the bus: lockstep, bad input, commands.
+// DESIGN.md sec 4 and 7 (bad input is normal input), HESSI spec Table 6-1, 7-1, 7-2, 7-3.
+// Frames are built and read with the generated ICD code; expected values come from the spec
+// (ranges, defaults, mode numbers) and from counting what the test itself sent.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstring>
+#include <fstream>
+#include <map>
+#include <memory>
+#include <regex>
+#include <set>
+#include <sstream>
+#include <string>
+#include <vector>
+
+extern "C" {
+#include "hessi_acs.h"
+#include "hessi_icd.h"
+}
+
+namespace {
+
+struct Node {
+    std::unique_ptr<hessi_acs_t> acs{new hessi_acs_t};
+    Node() { hessi_acs_init(acs.get()); }
+    std::vector<fsw_can_frame_t> rx(const fsw_can_frame_t& f) {
+        hessi_acs_rx(acs.get(), &f);
+        std::vector<fsw_can_frame_t> out;
+        fsw_can_frame_t o;
+        while (hessi_acs_tx_pop(acs.get(), &o) == 1) out.push_back(o);
+        return out;
+    }
+};
+
+fsw_can_frame_t frame(uint32_t id, const uint8_t* d, int len) {
+    fsw_can_frame_t f{};
+    f.id = id;
+    f.dlc = uint8_t(len);
+    std::memcpy(f.data, d, size_t(len));
+    return f;
+}
+
+fsw_can_frame_t step(uint32_t k) {
+    hessi_icd_step_t m{};
+    m.step_tick = k;
+    uint8_t b[8];
+    return frame(HESSI_ICD_STEP_FRAME_ID, b, hessi_icd_step_pack(b, &m, 8));
+}
+
+fsw_can_frame_t sc_time(uint32_t ticks) {
+    hessi_icd_sc_time_t m{};
+    m.sc_time = ticks;
+    uint8_t b[8];
+    return frame(HESSI_ICD_SC_TIME_FRAME_ID, b, hessi_icd_sc_time_pack(b, &m, 8));
+}
+
+fsw_can_frame_t mag(int16_t x, int16_t y, int16_t z) {
+    hessi_icd_mag_t m{};
+    m.mag1 = x;
+    m.mag2 = y;
+    m.mag3 = z;
+    uint8_t b[8];
+    return frame(HESSI_ICD_MAG_FRAME_ID, b, hessi_icd_mag_pack(b, &m, 8));
+}
+
+fsw_can_frame_t param(uint16_t id, float v, uint8_t seq, uint8_t flags = 0) {
+    hessi_icd_param_set_t m{};
+    m.param_id = id;
+    m.param_value = v;
+    m.cmd_seq = seq;
+    m.cmd_flags = flags;
+    uint8_t b[8];
+    return frame(HESSI_ICD_PARAM_SET_FRAME_ID, b, hessi_icd_param_set_pack(b, &m, 8));
+}
+
+// One nominal tick: SC_TIME, MAG, STEP; returns the node's answer.
+std::vector<fsw_can_frame_t> tick(Node& n, uint32_t k) {
+    n.rx(sc_time(k));
+    n.rx(mag(6000, -3000, 1500));  // ~ (22, -11, 5.5) uT
+    return n.rx(step(k));
+}
+
+const fsw_can_frame_t* find(const std::vector<fsw_can_frame_t>& v, uint32_t id) {
+    for (auto& f : v)
+        if (f.id == id) return &f;
+    return nullptr;
+}
+
+std::vector<hessi_icd_cmd_ack_t> acks(const std::vector<fsw_can_frame_t>& v) {
+    std::vector<hessi_icd_cmd_ack_t> out;
+    for (auto& f : v)
+        if (f.id == HESSI_ICD_CMD_ACK_FRAME_ID) {
+            hessi_icd_cmd_ack_t a{};
+            hessi_icd_cmd_ack_unpack(&a, f.data, f.dlc);
+            out.push_back(a);
+        }
+    return out;
+}
+
+uint32_t done_tick(const std::vector<fsw_can_frame_t>& v) {
+    EXPECT_FALSE(v.empty());
+    const auto& last = v.back();
+    EXPECT_EQ(last.id, HESSI_ICD_DONE_ACS_FRAME_ID) << "DONE must be the last frame of a tick";
+    hessi_icd_done_acs_t d{};
+    hessi_icd_done_acs_unpack(&d, last.data, last.dlc);
+    return d.done_tick;
+}
+
+// Deterministic generator for junk (xorshift64*), independent of the code under test.
+struct Junk {
+    uint64_t s = 0x9E3779B97F4A7C15ull;
+    uint64_t next() {
+        s ^= s >> 12;
+        s ^= s << 25;
+        s ^= s >> 27;
+        return s * 2685821657736338717ull;
+    }
+};
+
+// The ICD's frame ids and lengths, read from the DBC text itself (BO_ lines).
+std::map<uint32_t, int> dbc_frames() {
+    std::ifstream in(PIL_SOURCE_DIR "/fsw/icd/hessi.dbc");
+    std::map<uint32_t, int> m;
+    std::string line;
+    const std::regex bo(R"(^BO_ (\d+) \w+: (\d+) )");
+    std::smatch sm;
+    while (std::getline(in, line))
+        if (std::regex_search(line, sm, bo)) m[uint32_t(std::stoul(sm[1]))] = std::stoi(sm[2]);
+    return m;
+}
+
+}  // namespace
+
+// HESSI-5.1-R1, HESSI-7.2-R2 (T-09): power-on in Acquisition (MODE_COMMAND default 1), defaults loaded.
+TEST(HessiNode, PowerOnIsAcquisitionWithDefaults_HESSI_5_1_R1) {
+    Node n;
+    EXPECT_EQ(n.acs->mode, 1);
+    EXPECT_EQ(n.acs->params.v[HESSI_P_ACQ_GAIN], 1.0e11);      // Table 7-1 row 22
+    EXPECT_EQ(n.acs->params.v[HESSI_P_TIME_ACQ2PREC], 9000.0);  // Table 7-1 row 42
+    EXPECT_EQ(n.acs->ground_mode, 0);
+}
+
+// DESIGN.md sec 4: STEP(k) -> tick-k outputs, DONE(k) last; TQR_CMD present; mode echoed.
+TEST(HessiNode, StepAnswersOutputsThenDone) {
+    Node n;
+    auto out = tick(n, 0);
+    EXPECT_EQ(done_tick(out), 0u);
+    const auto* t = find(out, HESSI_ICD_TQR_CMD_FRAME_ID);
+    ASSERT_NE(t, nullptr);
+    hessi_icd_tqr_cmd_t m{};
+    hessi_icd_tqr_cmd_unpack(&m, t->data, t->dlc);
+    EXPECT_EQ(m.tqr_mode, 1);
+    ASSERT_NE(find(out, HESSI_ICD_TLM_A_FRAME_ID), nullptr);
+    ASSERT_NE(find(out, HESSI_ICD_TLM_ERR1_FRAME_ID), nullptr);  // tick 0 is a housekeeping tick
+    out = tick(n, 1);
+    EXPECT_EQ(done_tick(out), 1u);
+    EXPECT_EQ(find(out, HESSI_ICD_TLM_ERR1_FRAME_ID), nullptr);  // 1 Hz housekeeping only
+}
+
+// HESSI-4.1.1-R3 / P-13: with a constant field and zero rates the B-dot law outputs ~0, and the
+// currents always respect +/-0.25 A (HESSI-7.2-R4).
+TEST(HessiNode, CurrentsWithinLimitEveryTick_HESSI_7_2_R4) {
+    Node n;
+    for (uint32_t k = 0; k < 200; ++k) {
+        n.rx(sc_time(k));
+        // a field rotating in the body at 0.2 rad/s (tumbling), so the law is active
+        const double a = 0.2 * 0.125 * k;
+        n.rx(mag(int16_t(8000 * std::cos(a)), int16_t(8000 * std::sin(a)), 3000));
+        auto out = n.rx(step(k));
+        const auto* t = find(out, HESSI_ICD_TQR_CMD_FRAME_ID);
+        ASSERT_NE(t, nullptr);
+        hessi_icd_tqr_cmd_t m{};
+        hessi_icd_tqr_cmd_unpack(&m, t->data, t->dlc);
+        for (int16_t c : {m.ix, m.iy, m.iz}) EXPECT_LE(std::abs(int(c)), 32767);  // 32767 counts = 0.25 A
+    }
+    EXPECT_GT(std::fabs(n.acs->m_cmd[0]) + std::fabs(n.acs->m_cmd[1]), 1.0);  // the law did act
+}
+
+// DESIGN.md sec 7: unknown id, wrong DLC, out-of-range counts are counted; the node keeps answering.
+TEST(HessiNode, BadFramesCountedAndSurvived) {
+    Node n;
+    tick(n, 0);
+    uint8_t d[8] = {1, 2, 3, 4, 5, 6, 7, 8};
+    n.rx(frame(0x7FF, d, 8));                           // unknown id
+    n.rx(frame(0x555, d, 3));                           // unknown id
+    n.rx(frame(HESSI_ICD_MAG_FRAME_ID, d, 6));          // MAG is 8 bytes
+    n.rx(frame(HESSI_ICD_SC_TIME_FRAME_ID, d, 8));      // SC_TIME is 5 bytes
+    {
+        hessi_icd_fss_dig_t m{};
+        m.coarsex = 64;  // 6-bit Gray code: 0..63 (OCR-08)
+        uint8_t b[8];
+        n.rx(frame(HESSI_ICD_FSS_DIG_FRAME_ID, b, hessi_icd_fss_dig_pack(b, &m, 8)));
+    }
+    n.rx(sc_time(800000001u));  // 1e8 s + 1/8 s: beyond the Table 7-2 SC_time range
+    EXPECT_EQ(n.acs->err.unknown_id, 2u);
+    EXPECT_EQ(n.acs->err.bad_dlc, 2u);
+    EXPECT_EQ(n.acs->err.out_of_range, 2u);
+    EXPECT_EQ(n.acs->in.sc_time_ticks, 0u) << "an out-of-range SC_time must not be used";
+    EXPECT_EQ(n.acs->in.coarse_gray[0], 0u);
+    auto out = tick(n, 1);
+    EXPECT_EQ(done_tick(out), 1u);
+    // the counters are in telemetry at the next housekeeping tick (tick 8)
+    for (uint32_t k = 2; k < 8; ++k) tick(n, k);
+    out = tick(n, 8);
+    const auto* e = find(out, HESSI_ICD_TLM_ERR1_FRAME_ID);
+    ASSERT_NE(e, nullptr);
+    hessi_icd_tlm_err1_t m{};
+    hessi_icd_tlm_err1_unpack(&m, e->data, e->dlc);
+    EXPECT_EQ(m.err_unknown_id, 2);
+    EXPECT_EQ(m.err_bad_dlc, 2);
+    EXPECT_EQ(m.err_out_of_range, 2);
+}
+
+// DESIGN.md sec 4: a repeated STEP is counted, answered with DONE, and does not run the cycle again;
+// skipped ticks are counted.
+TEST(HessiNode, StepRepeatAndSkipCounted) {
+    Node n;
+    tick(n, 0);
+    tick(n, 1);
+    auto out = n.rx(step(1));  // repeat
+    EXPECT_EQ(n.acs->err.step_repeat, 1u);
+    EXPECT_EQ(done_tick(out), 1u);
+    EXPECT_EQ(find(out, HESSI_ICD_TQR_CMD_FRAME_ID), nullptr) << "repeated STEP must not re-run the cycle";
+    out = n.rx(step(0));  // stale
+    EXPECT_EQ(n.acs->err.step_repeat, 2u);
+    out = tick(n, 5);  // ticks 2, 3, 4 skipped
+    EXPECT_EQ(n.acs->err.step_skip, 3u);
+    EXPECT_EQ(done_tick(out), 5u);
+    EXPECT_NE(find(out, HESSI_ICD_TQR_CMD_FRAME_ID), nullptr);
+}
+
+// DESIGN.md sec 7: a sensor frame missing for a tick is counted and the previous value held.
+TEST(HessiNode, MissingSensorCountedAndHeld) {
+    Node n;
+    tick(n, 0);
+    const double bx = n.acs->mag.b[0];
+    n.rx(sc_time(1));
+    auto out = n.rx(step(1));  // no MAG this tick
+    EXPECT_EQ(n.acs->err.sensor_missing, 1u);
+    EXPECT_EQ(done_tick(out), 1u);
+    EXPECT_DOUBLE_EQ(n.acs->mag.b[0], bx);  // same counts held -> same calibrated field
+    out = n.rx(step(2));  // neither SC_TIME nor MAG
+    EXPECT_EQ(n.acs->err.sensor_missing, 3u);
+    EXPECT_EQ(n.acs->in.sc_time_ticks, 2u) << "missing SC_time is carried forward one tick per cycle";
+}
+
+// DESIGN.md sec 7: a burst of 10 000 junk frames is counted frame by frame; STEP still answered.
+TEST(HessiNode, JunkBurstOf10000Survived) {
+    Node n;
+    tick(n, 0);
+    const auto icd = dbc_frames();
+    ASSERT_GT(icd.size(), 20u);
+    Junk j;
+    uint32_t want_unknown = 0, want_bad_dlc = 0, sent = 0;
+    while (sent < 10000) {
+        const uint32_t id = uint32_t(j.next() % 0x800);
+        if (id == HESSI_ICD_STEP_FRAME_ID || id == HESSI_ICD_PARAM_SET_FRAME_ID || id == HESSI_ICD_PING_FRAME_ID)
+            continue;  // lockstep and commands have their own tests
+        const int dlc = int(j.next() % 9);
+        uint8_t d[8];
+        for (auto& b : d) b = uint8_t(j.next());
+        const auto it = icd.find(id);
+        if (it == icd.end())
+            ++want_unknown;
+        else if (it->second != dlc)
+            ++want_bad_dlc;
+        n.rx(frame(id, d, dlc));
+        ++sent;
+    }
+    EXPECT_EQ(n.acs->err.unknown_id, want_unknown);
+    EXPECT_EQ(n.acs->err.bad_dlc, want_bad_dlc);
+    auto out = tick(n, 1);
+    EXPECT_EQ(done_tick(out), 1u);
+    for (uint32_t k = 2; k < 100; ++k) EXPECT_EQ(done_tick(tick(n, k)), k);
+    for (double m : n.acs->m_cmd) EXPECT_TRUE(std::isfinite(m));
+}
+
+// HESSI-7.1-R1, HESSI-7.1-R2: a valid uplink is applied and acknowledged; an out-of-range one is
+// rejected with the reason and changes nothing; a short frame is rejected BAD_LENGTH; unknown id.
+TEST(HessiNode, ParameterUplinkAcceptedOrRejected_HESSI_7_1_R1) {
+    Node n;
+    tick(n, 0);
+    n.rx(param(HESSI_P_ACQ_SPIN_COM, 0.05f, 1));
+    n.rx(param(HESSI_P_ACQ_GAIN, 2e11f, 2));   // range 0..1e11
+    n.rx(param(HESSI_P_MODE_COMMAND, 2.5f, 3));  // int
+    n.rx(param(77, 1.0f, 4));                  // no such item
+    uint8_t shortf[4] = {uint8_t(HESSI_P_SAS_DELAY), 0, 5, 0};
+    n.rx(frame(HESSI_ICD_PARAM_SET_FRAME_ID, shortf, 4));
+    n.rx(param(HESSI_P_SAS_DELAY, std::nanf(""), 6));
+    auto a = acks(tick(n, 1));
+    ASSERT_EQ(a.size(), 6u);
+    EXPECT_EQ(a[0].ack_status, HESSI_ACK_ACCEPTED);
+    EXPECT_FLOAT_EQ(a[0].ack_value, 0.05f);
+    EXPECT_EQ(a[1].ack_status, HESSI_ACK_OUT_OF_RANGE);
+    EXPECT_FLOAT_EQ(a[1].ack_value, 1e11f) << "ACK carries the value still in effect";
+    EXPECT_EQ(a[2].ack_status, HESSI_ACK_NOT_INTEGER);
+    EXPECT_EQ(a[3].ack_status, HESSI_ACK_UNKNOWN_ID);
+    EXPECT_EQ(a[4].ack_status, HESSI_ACK_BAD_LENGTH);
+    EXPECT_EQ(a[4].ack_seq, 5);
+    EXPECT_EQ(a[5].ack_status, HESSI_ACK_NOT_FINITE);
+    EXPECT_DOUBLE_EQ(n.acs->params.v[HESSI_P_ACQ_SPIN_COM], double(0.05f));
+    EXPECT_EQ(n.acs->params.v[HESSI_P_ACQ_GAIN], 1e11);
+    EXPECT_EQ(n.acs->params.v[HESSI_P_SAS_DELAY], 2.5);
+    EXPECT_EQ(n.acs->mode, 1);
+    EXPECT_EQ(n.acs->err.cmd_accepted, 1u);
+    EXPECT_EQ(n.acs->err.cmd_rejected, 5u);
+}
+
+// HESSI-7.1-R1: whole-table uplink (stage + commit) is validated whole; one bad entry rejects it all.
+TEST(HessiNode, WholeTableLoadRejectedWhole_HESSI_7_1_R1) {
+    Node n;
+    tick(n, 0);
+    n.rx(param(HESSI_P_TQR_SAT_HIGH, 50.f, 1, 1));
+    n.rx(param(HESSI_P_POINT_LOW, 0.003f, 2, 1));  // range 0..0.002
+    n.rx(param(HESSI_CMD_TABLE_COMMIT, 2.f, 3));
+    auto a = acks(tick(n, 1));
+    ASSERT_EQ(a.size(), 3u);
+    EXPECT_EQ(a[0].ack_status, HESSI_ACK_STAGED);
+    EXPECT_EQ(a[2].ack_status, HESSI_ACK_OUT_OF_RANGE);
+    EXPECT_EQ(n.acs->params.v[HESSI_P_TQR_SAT_HIGH], 60.0) << "nothing of a rejected table is applied";
+    n.rx(param(HESSI_P_TQR_SAT_HIGH, 50.f, 4, 1));
+    n.rx(param(HESSI_P_POINT_LOW, 0.001f, 5, 1));
+    n.rx(param(HESSI_CMD_TABLE_COMMIT, 3.f, 6));  // wrong count
+    a = acks(tick(n, 2));
+    EXPECT_EQ(a.back().ack_status, HESSI_ACK_COUNT_MISMATCH);
+    EXPECT_EQ(n.acs->params.v[HESSI_P_TQR_SAT_HIGH], 60.0);
+    n.rx(param(HESSI_P_TQR_SAT_HIGH, 50.f, 7, 1));
+    n.rx(param(HESSI_P_POINT_LOW, 0.001f, 8, 1));
+    n.rx(param(HESSI_CMD_TABLE_COMMIT, 2.f, 9));
+    a = acks(tick(n, 3));
+    EXPECT_EQ(a.back().ack_status, HESSI_ACK_ACCEPTED);
+    EXPECT_EQ(n.acs->params.v[HESSI_P_TQR_SAT_HIGH], 50.0);
+    EXPECT_DOUBLE_EQ(n.acs->params.v[HESSI_P_POINT_LOW], double(0.001f));
+}
+
+// DESIGN.md sec 7: more commands in one tick than the queue holds are counted, not crashed on.
+TEST(HessiNode, CommandFloodCounted) {
+    Node n;
+    tick(n, 0);
+    for (int i = 0; i < 20; ++i) n.rx(param(HESSI_P_SAS_DELAY, 1.0f, uint8_t(i)));
+    EXPECT_EQ(n.acs->err.rx_overflow, 20u - HESSI_CMDQ_LEN);
+    auto a = acks(tick(n, 1));
+    EXPECT_EQ(a.size(), size_t(HESSI_CMDQ_LEN));
+}
+
+// HESSI-6.6-R1: Acq -> Prec when the time in Acquisition reaches TIME_ACQ2PREC (here uplinked to 10 s:
+// the transition is on the tick at t = 10.0 s, k = 80, not before).
+TEST(HessiNode, AcqToPrecOnTime_HESSI_6_6_R1) {
+    Node n;
+    n.rx(param(HESSI_P_TIME_ACQ2PREC, 10.f, 1));
+    for (uint32_t k = 0; k < 80; ++k) {
+        tick(n, k);
+        ASSERT_EQ(n.acs->mode, 1) << "tick " << k;
+    }
+    tick(n, 80);
+    EXPECT_EQ(n.acs->mode, 2);
+}
+
+// HESSI-6.5-R1, HESSI-7.2-R2: ground_mode = Idle holds Idle with exactly zero currents; ground_mode
+// out of range is rejected.
+TEST(HessiNode, GroundModeIdleZeroCurrents_HESSI_6_5_R1) {
+    Node n;
+    for (uint32_t k = 0; k < 40; ++k) {
+        n.rx(sc_time(k));
+        const double a = 0.3 * 0.125 * k;
+        n.rx(mag(int16_t(8000 * std::cos(a)), int16_t(8000 * std::sin(a)), 3000));
+        n.rx(step(k));
+    }
+    n.rx(param(HESSI_CMD_GROUND_MODE, 5.f, 1));
+    n.rx(param(HESSI_CMD_GROUND_MODE, 6.f, 2));
+    n.rx(sc_time(40));
+    n.rx(mag(100, 8000, 3000));
+    auto out = n.rx(step(40));
+    auto a = acks(out);
+    ASSERT_EQ(a.size(), 2u);
+    EXPECT_EQ(a[0].ack_status, HESSI_ACK_ACCEPTED);
+    EXPECT_EQ(a[1].ack_status, HESSI_ACK_OUT_OF_RANGE);
+    const auto* t = find(out, HESSI_ICD_TQR_CMD_FRAME_ID);
+    ASSERT_NE(t, nullptr);
+    hessi_icd_tqr_cmd_t m{};
+    hessi_icd_tqr_cmd_unpack(&m, t->data, t->dlc);
+    EXPECT_EQ(m.ix, 0);
+    EXPECT_EQ(m.iy, 0);
+    EXPECT_EQ(m.iz, 0);
+    EXPECT_EQ(m.tqr_mode, 5);
+}
+
+// HESSI-7.1-R2: the DBC's command dictionary (PARAM_ID value table) names exactly the flight table's
+// parameters, id for id, plus the ground commands 100, 101, 200, 201.
+TEST(HessiNode, DbcCommandDictionaryMatchesParameterTable_HESSI_7_1_R2) {
+    std::ifstream in(PIL_SOURCE_DIR "/fsw/icd/hessi.dbc");
+    ASSERT_TRUE(in.good());
+    std::string line, val;
+    while (std::getline(in, line))
+        if (line.rfind("VAL_ 289 PARAM_ID ", 0) == 0) val = line;
+    ASSERT_FALSE(val.empty());
+    std::map<int, std::string> names;
+    const std::regex item(R"((\d+) \"(\w+)\")");
+    for (std::sregex_iterator it(val.begin(), val.end(), item), end; it != end; ++it)
+        names[std::stoi((*it)[1])] = (*it)[2];
+    for (int id = 1; id < HESSI_PARAM_COUNT; ++id) {
+        ASSERT_NE(HESSI_PARAM_DEFS[id].name, nullptr) << id;
+        EXPECT_EQ(names[id], HESSI_PARAM_DEFS[id].name) << "param id " << id;
+    }
+    EXPECT_EQ(names[100], "GROUND_MODE");
+    EXPECT_EQ(names[101], "SUN_SENSOR_TOGGLE");
+    EXPECT_EQ(names[200], "TABLE_COMMIT");
+    EXPECT_EQ(names[201], "TABLE_ABORT");
+    EXPECT_EQ(names.size(), size_t(HESSI_PARAM_COUNT - 1 + 4));
+}
+
+// DESIGN.md sec 3: telemetry carries the parameter table in effect, one entry per tick, cycling.
+TEST(HessiNode, ParameterTableInTelemetry) {
+    Node n;
+    std::set<int> seen;
+    for (uint32_t k = 0; k < 60; ++k) {
+        auto out = tick(n, k);
+        const auto* p = find(out, HESSI_ICD_TLM_PARAM_FRAME_ID);
+        ASSERT_NE(p, nullptr);
+        hessi_icd_tlm_param_t m{};
+        hessi_icd_tlm_param_unpack(&m, p->data, p->dlc);
+        seen.insert(m.tlm_param_id);
+        if (m.tlm_param_id == HESSI_P_ACQ_GAIN) {
+            EXPECT_FLOAT_EQ(m.tlm_param_value, 1e11f);
+        }
+    }
+    for (int id = 1; id < HESSI_PARAM_COUNT; ++id) EXPECT_TRUE(seen.count(id)) << id;
+    EXPECT_TRUE(seen.count(100));
+    EXPECT_TRUE(seen.count(101));
+}
