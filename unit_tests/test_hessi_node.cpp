@@ -430,3 +430,23 @@ TEST(HessiNode, ParameterTableInTelemetry) {
     EXPECT_TRUE(seen.count(100));
     EXPECT_TRUE(seen.count(101));
 }
+
+// DESIGN.md sec 4 (pre-run handshake): PING is answered by HELLO with the session echoed; the
+// handshake is not simulation traffic and does not change the tick-0 answer.
+TEST(HessiNode, PingAnsweredWithHelloNotCounted) {
+    Node n;
+    hessi_icd_ping_t p{};
+    p.ping_session = 0xC0FFEEu;
+    uint8_t b[8];
+    auto out = n.rx(frame(HESSI_ICD_PING_FRAME_ID, b, hessi_icd_ping_pack(b, &p, 8)));
+    ASSERT_EQ(out.size(), 1u);
+    ASSERT_EQ(out[0].id, HESSI_ICD_HELLO_ACS_FRAME_ID);
+    hessi_icd_hello_acs_t h{};
+    hessi_icd_hello_acs_unpack(&h, out[0].data, out[0].dlc);
+    EXPECT_EQ(h.hello_session, 0xC0FFEEu);
+    EXPECT_EQ(h.hello_icd_version, HESSI_ICD_VERSION);
+    out = tick(n, 0);
+    hessi_icd_done_acs_t d{};
+    hessi_icd_done_acs_unpack(&d, out.back().data, out.back().dlc);
+    EXPECT_EQ(d.done_rx_frames, 3u);  // SC_TIME, MAG, STEP; not the PING
+}

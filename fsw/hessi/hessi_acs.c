@@ -691,6 +691,10 @@ void hessi_acs_rx(void *node, const fsw_can_frame_t *frame)
     if (acs == NULL || frame == NULL) {
         return;
     }
+    if (frame->id == HESSI_ICD_PING_FRAME_ID && frame->dlc == HESSI_ICD_PING_LENGTH) {
+        rx_ping(acs, frame); /* pre-run handshake: not simulation traffic, not counted */
+        return;
+    }
     acs->rx_frames_tick++;
     len = icd_length(frame->id);
     if (len == 0u) {
@@ -708,9 +712,6 @@ void hessi_acs_rx(void *node, const fsw_can_frame_t *frame)
     switch (frame->id) {
     case HESSI_ICD_STEP_FRAME_ID:
         rx_step(acs, frame);
-        break;
-    case HESSI_ICD_PING_FRAME_ID:
-        rx_ping(acs, frame);
         break;
     default:
         rx_sensor(acs, frame);

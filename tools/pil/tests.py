@@ -130,10 +130,11 @@ def tier_vm(t):
                                                  f"{fb[first_diff]}" if first_diff is not None else ""))
     cd = os.path.join(sc_out, "candump.log")
     if os.path.exists(cd):
+        # the real recorder (wall-clock stamps) and the runner's simulation-time log saw one bus
         fc = [(i, d) for i, d, _ in _frames(cd)]
-        fd = [(i, d) for i, d, _ in fb]
-        t.check("vm: the real candump -l recording holds the same frames in the same order",
-                fc == fd, f"{len(fc)} vs {len(fd)} frames")
+        fd = [(i, d) for i, d, _ in fa]
+        t.check("vm: the real candump -l recording holds the same frames, in the same order, as bus.log",
+                fc == fd and len(fc) > 0, f"{len(fc)} vs {len(fd)} frames")
     else:
         t.check("vm: the real candump -l recording exists", False)
 

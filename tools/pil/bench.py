@@ -1,0 +1,76 @@
+"""./pil bench: speed of the bench and of the flight node (figures, never pass/fail).
+
+  - simulated seconds per wall second of hessi-acquisition, inproc (native) and over SocketCAN in
+    the qemu VM (emulated: TCG, so not a figure for real hardware);
+  - the same ratio for the simulator stepping alone with the flight node absent (the baseline of the
+    same run: lockstep and flight-code cost are the difference);
+  - the flight node's mean and worst cycle time (STEP received to DONE queued), inproc and as its own
+    process on vcan0 in the VM.
+"""
+import argparse
+import json
+import os
+import subprocess
+import sys
+
+from . import icd
+from . import run as runmod
+
+ROOT = icd.ROOT
+OUT = os.path.join(ROOT, "runs", "bench")
+
+
+def _lockstep_only(duration, out, kill_at=None):
+    """The lockstep binary alone (no decoding or plots), as the ratio's measurement."""
+    sc = runmod.resolve(runmod.load_scenario("hessi-acquisition"))
+    os.makedirs(out, exist_ok=True)
+    path = os.path.join(out, "scenario.json")
+    with open(path, "w") as f:
+        json.dump(sc, f)
+    cmd = [os.path.join(ROOT, "build", "hil", "pil_hessi"), "--scenario", path, "--out", out,
+           "--duration", str(duration), "--seed", "1"]
+    if kill_at is not None:
+        cmd += ["--kill-fsw-at", str(kill_at), "--dead-ticks", "1"]
+    subprocess.run(cmd, check=True, stderr=subprocess.DEVNULL)
+    with open(os.path.join(out, "run.json")) as f:
+        return json.load(f)
+
+
+def run(args):
+    rows = []
+    r = _lockstep_only(args.duration, os.path.join(OUT, "inproc"))
+    rows.append(("inproc (native)", r["sim_seconds"], r["wall_seconds"], r.get("fsw_cycle")))
+    b = _lockstep_only(args.duration, os.path.join(OUT, "inproc-no-fsw"), kill_at=0.0)
+    rows.append(("inproc, flight node absent (baseline)", b["sim_seconds"], b["wall_seconds"], None))
+    if not args.no_vm:
+        vm_out = os.path.join(OUT, "vm")
+        rc = subprocess.run([os.path.join(ROOT, "pil"), "vm", "--rw", OUT, "--", os.path.join(ROOT, "pil"), "run",
+                             "hessi-acquisition", "--bus", "socketcan:vcan0", "--duration", str(args.vm_duration),
+                             "--no-plots", "--out", vm_out], stdout=subprocess.DEVNULL).returncode
+        if rc in (0, 1) and os.path.exists(os.path.join(vm_out, "summary.json")):
+            with open(os.path.join(vm_out, "summary.json")) as f:
+                s = json.load(f)
+            rows.append(("socketcan:vcan0 in the VM (EMULATED, TCG)", s["sim_seconds"], s["wall_seconds"],
+                         s.get("fsw_cycle")))
+        else:
+            print(f"pil bench: VM run failed (exit {rc})", file=sys.stderr)
+    print("\nhessi-acquisition, seed 1")
+    print(f"{'configuration':<44} {'sim s':>8} {'wall s':>8} {'sim/wall':>10} {'cycle mean':>11} {'cycle worst':>12}")
+    for name, sim_s, wall_s, cyc in rows:
+        ratio = sim_s / wall_s if wall_s > 0 else float("nan")
+        cm = f"{cyc['mean_us']:.2f} us" if cyc else "-"
+        cw = f"{cyc['worst_us']:.1f} us" if cyc else "-"
+        print(f"{name:<44} {sim_s:>8.0f} {wall_s:>8.2f} {ratio:>10.0f} {cm:>11} {cw:>12}")
+    if len(rows) >= 2 and rows[0][2] > 0:
+        print(f"\nlockstep + flight node cost: {rows[0][2] / rows[1][2]:.2f}x the simulator-alone wall time")
+    print("cycle time: inproc measured around the node's STEP handler in the harness; socketcan measured by the "
+          "node process's HAL (STEP received to DONE sent), both wall clock, on a shared machine")
+    return 0
+
+
+if __name__ == "__main__":
+    ap = argparse.ArgumentParser()
+    ap.add_argument("--duration", type=float, default=9000.0)
+    ap.add_argument("--vm-duration", type=float, default=300.0)
+    ap.add_argument("--no-vm", action="store_true")
+    sys.exit(run(ap.parse_args()))
