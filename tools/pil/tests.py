@@ -73,6 +73,14 @@ def tier_scenarios(t):
         out = os.path.join(TEST_RUNS, sc)
         s = runmod.run(_ns(sc, out))
         t.check(f"scenario {sc} (inproc)", s["pass"])
+    # the stock cantools command line decodes the run's bus.log (candump -l format)
+    with open(os.path.join(TEST_RUNS, "hessi-acquisition", "bus.log")) as f:
+        head = "".join(f.readline() for _ in range(200))
+    r = subprocess.run([sys.executable, "-m", "cantools", "decode", icd.DBC["hessi"]], input=head,
+                       capture_output=True, text=True)
+    t.check("cantools decode fsw/icd/hessi.dbc < bus.log prints decoded telemetry",
+            r.returncode == 0 and "TLM_A(" in r.stdout and "SPIN_RATE_EST:" in r.stdout and "rad/s" in r.stdout,
+            f"{r.stdout.count('::')} frames decoded")
     # determinism: same seed, same build -> the same bus log, byte for byte
     a = os.path.join(TEST_RUNS, "hessi-acquisition", "bus.log")
     out_b = os.path.join(TEST_RUNS, "determinism-repeat")
