@@ -47,7 +47,9 @@ public:
     ~BusLog() {
         if (f_) std::fclose(f_);
     }
+    bool enabled = true;
     void write(uint64_t t_us, const fsw_can_frame_t& fr) {
+        if (!enabled) return;
         static const char hex[] = "0123456789ABCDEF";
         char data[17];
         for (unsigned i = 0; i < fr.dlc && i < 8; ++i) {
@@ -312,6 +314,15 @@ RunResult run_lockstep(const RunConfig& cfg, sim::SimModel& model, Transport& bu
             std::fprintf(truth, "\n");
             next_truth += cfg.truth_period_us;
         }
+        log.enabled = cfg.bus_log_every_ticks <= 1 || (k % cfg.bus_log_every_ticks) == 0;
+        if (cfg.ground_hook) {
+            std::vector<fsw_can_frame_t> extra;
+            cfg.ground_hook(k, t, extra);
+            for (auto& g : extra) {
+                log.write(t, g);
+                bus.send(g);
+            }
+        }
         while (ground_pos < cfg.ground.size() && cfg.ground[ground_pos].t_us <= t) {
             log.write(t, cfg.ground[ground_pos].frame);
             bus.send(cfg.ground[ground_pos].frame);
@@ -361,7 +372,10 @@ RunResult run_lockstep(const RunConfig& cfg, sim::SimModel& model, Transport& bu
                         ++n.r.late_frames;
                 }
             }
-            if (!lockstep_frame) model.on_frame(to_sim(f), t);
+            if (!lockstep_frame) {
+                model.on_frame(to_sim(f), t);
+                if (cfg.observe) cfg.observe(f, t);
+            }
         }
         for (auto& n : ns) {
             if (n.r.dead) continue;
@@ -389,6 +403,7 @@ RunResult run_lockstep(const RunConfig& cfg, sim::SimModel& model, Transport& bu
     // Frames a node sends after the last DONE (none expected) still belong in the log.
     if (!bus.is_inproc()) {
         fsw_can_frame_t f;
+        log.enabled = true;
         while (bus.recv(f, 100)) log.write(n_ticks * cfg.tick_us, f);
     }
     std::fclose(truth);
@@ -410,6 +425,7 @@ void write_run_json(const std::string& path, const RunConfig& cfg, const RunResu
     std::fprintf(f, "  \"tick_us\": %llu,\n  \"frames_logged\": %llu,\n  \"speed\": %g,\n  \"overruns\": %llu,\n",
                  (unsigned long long)cfg.tick_us, (unsigned long long)r.frames_logged, cfg.speed,
                  (unsigned long long)r.overruns);
+    std::fprintf(f, "  \"bus_log_every_ticks\": %u,\n", cfg.bus_log_every_ticks);
     std::fprintf(f, "  \"dead_ticks\": %u,\n  \"handshake_ok\": %s,\n  \"nodes\": [", cfg.dead_ticks,
                  r.handshake_ok ? "true" : "false");
     for (size_t i = 0; i < r.nodes.size(); ++i) {

@@ -120,6 +120,14 @@ struct RunConfig {
     std::vector<ScheduledFrame> ground;            ///< sorted by t_us
     std::vector<std::pair<uint64_t, std::string>> kills;  ///< (t_us, node name)
     double progress_every_s = 0.0;    ///< 0 = every 10 % of the run
+    /// bus.log holds every frame of ticks k with k % bus_log_every_ticks == 0 (1 = every frame).
+    /// Long scenarios decimate to keep the log and its decoding small; the run record says so.
+    uint32_t bus_log_every_ticks = 1;
+    /// Ground operator: called every tick before the scheduled ground frames; may append frames
+    /// (e.g. a command that waits for a telemetry condition).
+    std::function<void(uint64_t tick, uint64_t t_us, std::vector<fsw_can_frame_t>& out)> ground_hook;
+    /// Sees every frame received from the bus (telemetry for the ground operator).
+    std::function<void(const fsw_can_frame_t& f, uint64_t t_us)> observe;
 };
 
 struct NodeResult {

@@ -187,6 +187,16 @@ int main(int argc, char** argv) {
         rc.stop_flag = HESSI_STEP_FLAG_STOP;
         rc.progress_every_s = sc.value("progress_every_s", 0.0);
         uint8_t seq = 0;
+        // Ground operator: timed entries ({t_s, ...}) go out at their time; sequential entries
+        // ({when_mode, delay_s, ...} or {delay_s, ...}) fire in order, each after the previous one,
+        // once telemetry (TLM_A.MODE of the last tick) shows `when_mode`, plus `delay_s`.
+        struct Sequential {
+            int when_mode = -1;
+            uint64_t delay_us = 0;
+            fsw_can_frame_t frame{};
+            std::string what;
+        };
+        auto sequential = std::make_shared<std::vector<Sequential>>();
         for (const auto& g : sc.value("ground", json::array())) {
             hessi_icd_param_set_t m{};
             if (!g.contains("param_id"))
@@ -196,12 +206,56 @@ int main(int argc, char** argv) {
             ++seq;
             m.cmd_flags = g.value("flags", uint8_t(0));
             m.param_value = g["value"].get<float>();
-            hil::ScheduledFrame sf;
-            sf.t_us = uint64_t(std::llround(g.value("t_s", 0.0) * 1e6));
-            sf.frame.id = HESSI_ICD_PARAM_SET_FRAME_ID;
-            sf.frame.dlc = uint8_t(hessi_icd_param_set_pack(sf.frame.data, &m, 8));
-            rc.ground.push_back(sf);
+            fsw_can_frame_t fr{};
+            fr.id = HESSI_ICD_PARAM_SET_FRAME_ID;
+            fr.dlc = uint8_t(hessi_icd_param_set_pack(fr.data, &m, 8));
+            if (g.contains("t_s")) {
+                hil::ScheduledFrame sf;
+                sf.t_us = uint64_t(std::llround(g["t_s"].get<double>() * 1e6));
+                sf.frame = fr;
+                rc.ground.push_back(sf);
+            } else {
+                Sequential q;
+                q.when_mode = g.value("when_mode", -1);
+                q.delay_us = uint64_t(std::llround(g.value("delay_s", 0.0) * 1e6));
+                q.frame = fr;
+                q.what = g.value("cmd", std::string("id ") + std::to_string(m.param_id)) + " = " +
+                         std::to_string(g["value"].get<double>());
+                sequential->push_back(q);
+            }
         }
+        struct OperatorState {
+            size_t pos = 0;
+            int mode = -1;
+            bool armed = false;
+            uint64_t armed_us = 0;
+            std::vector<std::pair<double, std::string>> fired;
+        };
+        auto op = std::make_shared<OperatorState>();
+        if (!sequential->empty()) {
+            rc.observe = [op](const fsw_can_frame_t& f, uint64_t) {
+                if (f.id != HESSI_ICD_TLM_A_FRAME_ID || f.dlc != HESSI_ICD_TLM_A_LENGTH) return;
+                hessi_icd_tlm_a_t m{};
+                if (hessi_icd_tlm_a_unpack(&m, f.data, f.dlc) == 0) op->mode = m.mode;
+            };
+            rc.ground_hook = [op, sequential](uint64_t, uint64_t t, std::vector<fsw_can_frame_t>& out) {
+                while (op->pos < sequential->size()) {
+                    const Sequential& q = (*sequential)[op->pos];
+                    if (!op->armed) {
+                        if (q.when_mode >= 0 && op->mode != q.when_mode) return;
+                        op->armed = true;
+                        op->armed_us = t;
+                    }
+                    if (t < op->armed_us + q.delay_us) return;
+                    out.push_back(q.frame);
+                    op->fired.emplace_back(double(t) / 1e6, q.what);
+                    std::fprintf(stderr, "pil: t=%.3f s: ground operator sends %s\n", double(t) / 1e6, q.what.c_str());
+                    op->armed = false;
+                    ++op->pos;
+                }
+            };
+        }
+        rc.bus_log_every_ticks = sc.value("bus_log_every_ticks", 1u);
         std::stable_sort(rc.ground.begin(), rc.ground.end(),
                          [](const hil::ScheduledFrame& a, const hil::ScheduledFrame& b) { return a.t_us < b.t_us; });
         for (const auto& f : sc.value("faults", json::array()))
@@ -261,6 +315,10 @@ int main(int argc, char** argv) {
               << "], \"raan_deg\": " << cfg.orbit.raan_rad / kDeg << ", \"arg_lat_deg\": "
               << cfg.orbit.arg_latitude0_rad / kDeg << ", \"altitude_km\": " << cfg.orbit.altitude_m / 1e3
               << ", \"inclination_deg\": " << cfg.orbit.inclination_rad / kDeg << "},\n";
+        extra << "  \"ground_operator\": [";
+        for (size_t i = 0; i < op->fired.size(); ++i)
+            extra << (i ? ", " : "") << "{\"t_s\": " << op->fired[i].first << ", \"cmd\": \"" << op->fired[i].second << "\"}";
+        extra << "],\n";
         extra << "  \"sim\": {\"tqr_frames\": " << model.tqr_frames() << ", \"bad_frames\": " << model.bad_frames()
               << "}";
         if (inproc) {

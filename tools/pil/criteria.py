@@ -22,14 +22,40 @@ def _col(data, name):
     return np.asarray(data[name], dtype=float)
 
 
+def mode_entry_time(ctx, mode, nth=0):
+    """Simulation time at which telemetry TLM_A.MODE first (nth) becomes `mode` (inf if never)."""
+    tl = ctx["telemetry"]
+    t = _col(tl, "t_s")
+    x = _col(tl, "TLM_A.MODE")
+    ok = ~np.isnan(x)
+    t, x = t[ok], x[ok]
+    n = 0
+    for i in range(len(x)):
+        if x[i] == mode and (i == 0 or x[i - 1] != mode):
+            if n == nth:
+                return float(t[i])
+            n += 1
+    return math.inf
+
+
+def _t0(ctx, c, default=0.0):
+    """Window start: t0_s, or {"t0_after_mode": {"mode": m, "offset_s": x}} = entry of mode m + x."""
+    if "t0_after_mode" in c:
+        a = c["t0_after_mode"]
+        return mode_entry_time(ctx, a["mode"], a.get("nth", 0)) + a.get("offset_s", 0.0)
+    return c.get("t0_s", default)
+
+
 # ----------------------------------------------------------------------------- metrics
 
 def truth_max_abs(ctx, c):
     """max |truth[column]| * scale over [t0, t1] (defaults: whole run)."""
     tr = ctx["truth"]
     t = _col(tr, "t_s")
-    t0, t1 = c.get("t0_s", 0.0), c.get("t1_s", t[-1])
+    t0, t1 = _t0(ctx, c), c.get("t1_s", t[-1])
     m = _window(t, t0, t1)
+    if not np.any(m):
+        raise ValueError(f"empty window [{t0}, {t1}]")
     vals = [np.nanmax(np.abs(_col(tr, col)[m])) for col in c["columns"]]
     return max(vals) * c.get("scale", 1.0)
 
@@ -127,6 +153,58 @@ def truth_max_abs_after(ctx, c):
     return truth_max_abs(ctx, dict(c, t1_s=float(_col(ctx["truth"], "t_s")[-1])))
 
 
+def telemetry_mode_sequence(ctx, c):
+    """The modes in the order telemetry shows them (consecutive repeats merged), as a list."""
+    x = _col(ctx["telemetry"], "TLM_A.MODE")
+    x = x[~np.isnan(x)].astype(int)
+    seq = [int(x[0])] if len(x) else []
+    for v in x[1:]:
+        if v != seq[-1]:
+            seq.append(int(v))
+    return seq
+
+
+def telemetry_mode_entry(ctx, c):
+    """Simulation time of the first entry into mode `mode` (inf if never)."""
+    return mode_entry_time(ctx, c["mode"], c.get("nth", 0))
+
+
+def telemetry_value_at_mode_entry(ctx, c):
+    """Value of telemetry `column` on the first row at or after the entry into mode `mode`."""
+    te = mode_entry_time(ctx, c["mode"], c.get("nth", 0))
+    tl = ctx["telemetry"]
+    t = _col(tl, "t_s")
+    x = _col(tl, c["column"])
+    idx = np.nonzero((t >= te) & ~np.isnan(x))[0]
+    if not math.isfinite(te) or len(idx) == 0:
+        raise ValueError(f"mode {c['mode']} never entered")
+    return float(x[idx[0]])
+
+
+def truth_spin_phase_drift(ctx, c):
+    """HESSI-3.2-R4 spin-rate stability (digest S-05): the largest |integral over 10 revolutions of
+    (w_z(t) - w_z(t0)) dt| over windows [t0, t0 + 10*2*pi/NORM_SPIN_COM] that start every truth sample
+    after the window start and lie wholly in sunlight; arcsec."""
+    tr = ctx["truth"]
+    t = _col(tr, "t_s")
+    wz = _col(tr, "wz")
+    lit = _col(tr, "sunlit") if "sunlit" in tr else np.ones_like(t)
+    T = c.get("revs", 10) * 2 * math.pi / c.get("omega_s", 1.57)
+    t0, t1 = _t0(ctx, c), c.get("t1_s", t[-1])
+    cum = np.concatenate([[0.0], np.cumsum(0.5 * (wz[1:] + wz[:-1]) * np.diff(t))])
+    worst, n = 0.0, 0
+    for i in np.nonzero((t >= t0) & (t + T <= t1))[0]:
+        j = np.searchsorted(t, t[i] + T)
+        if j >= len(t) or not np.all(lit[i:j + 1] > 0.5):
+            continue
+        drift = abs((cum[j] - cum[i]) - wz[i] * (t[j] - t[i]))
+        worst = max(worst, drift)
+        n += 1
+    if n == 0:
+        raise ValueError("no 10-revolution window wholly in sunlight")
+    return worst * 180.0 / math.pi * 3600.0
+
+
 def dead_nodes(ctx, c):
     return float(sum(1 for n in ctx["run"]["nodes"] if n["dead"]))
 
@@ -145,7 +223,8 @@ def sim_time(ctx, c):
 
 METRICS = {f.__name__: f for f in [
     truth_max_abs, truth_max_abs_error, truth_max_abs_after, telemetry_ack_status, truth_first_time_below, telemetry_transition_time,
-    telemetry_value_before, telemetry_final, telemetry_seq_gaps, dead_nodes, node_dead_at, sim_time]}
+    telemetry_value_before, telemetry_final, telemetry_mode_sequence, telemetry_mode_entry,
+    telemetry_value_at_mode_entry, truth_spin_phase_drift, telemetry_seq_gaps, dead_nodes, node_dead_at, sim_time]}
 
 OPS = {
     "<=": lambda m, l: m <= l,
@@ -153,6 +232,7 @@ OPS = {
     ">=": lambda m, l: m >= l,
     ">": lambda m, l: m > l,
     "==": lambda m, l: m == l,
+    "starts_with": lambda m, l: list(m[:len(l)]) == list(l),
     "in": lambda m, l: l[0] <= m <= l[1],
 }
 
@@ -175,8 +255,10 @@ def evaluate(criteria, ctx):
         except (KeyError, IndexError, ValueError) as e:
             measured, ok = None, False
             entry["note"] = f"could not evaluate: {e}"
-        entry["measured"] = None if measured is None or (isinstance(measured, float) and math.isnan(measured)) \
-            else (measured if math.isfinite(measured) else str(measured))
+        if isinstance(measured, list) or measured is None:
+            entry["measured"] = measured
+        else:
+            entry["measured"] = None if math.isnan(measured) else (measured if math.isfinite(measured) else str(measured))
         entry["pass"] = ok
         out.append(entry)
     return out

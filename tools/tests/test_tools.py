@@ -91,3 +91,35 @@ def test_evaluate_reports_fail_and_truncation():
     assert res[0]["pass"] is False and res[0]["measured"] == 2.0
     assert res[1]["pass"] is None
     assert res[2]["pass"] is False and "could not evaluate" in res[2]["note"]
+
+
+def test_spin_phase_drift_closed_form():
+    # HESSI-3.2-R4 measure: w_z = W + eps*t -> drift over T = 10*2*pi/W is eps*T^2/2 (trapezoid exact)
+    W, eps = 1.57, 1e-6
+    t = np.arange(0.0, 200.0, 0.5)
+    ctx = _ctx(t, wz=W + eps * t, sunlit=np.ones_like(t))
+    T = 10 * 2 * math.pi / W
+    j = int(np.searchsorted(t, T))       # the window ends on the first sample at or after t0 + T
+    want = eps * t[j] ** 2 / 2 * 180 / math.pi * 3600
+    got = criteria.truth_spin_phase_drift(ctx, {"omega_s": W, "t0_s": 0.0})
+    assert math.isclose(got, want, rel_tol=1e-9)
+    # a window touching eclipse is not used
+    lit = np.ones_like(t)
+    lit[(t > 30) & (t < 200)] = 0
+    ctx = _ctx(t, wz=W + eps * t, sunlit=lit)
+    try:
+        criteria.truth_spin_phase_drift(ctx, {"omega_s": W})
+    except ValueError:
+        pass
+    else:
+        raise AssertionError("eclipse windows must be excluded")
+
+
+def test_mode_sequence_and_entry():
+    t = np.arange(0.0, 8.0, 1.0)
+    ctx = _ctx(t)
+    ctx["telemetry"]["TLM_A.MODE"] = [1, 1, 2, 2, 5, 5, 3, 4]
+    ctx["telemetry"]["TLM_A.TO_IDLE_FLAG"] = [0, 0, 0, 0, 2, 2, 0, 0]
+    assert criteria.telemetry_mode_sequence(ctx, {}) == [1, 2, 5, 3, 4]
+    assert criteria.telemetry_mode_entry(ctx, {"mode": 5}) == 4.0
+    assert criteria.telemetry_value_at_mode_entry(ctx, {"mode": 5, "column": "TLM_A.TO_IDLE_FLAG"}) == 2.0
