@@ -48,8 +48,9 @@ public:
         if (f_) std::fclose(f_);
     }
     bool enabled = true;
+    std::vector<uint32_t> always;
     void write(uint64_t t_us, const fsw_can_frame_t& fr) {
-        if (!enabled) return;
+        if (!enabled && std::find(always.begin(), always.end(), fr.id) == always.end()) return;
         static const char hex[] = "0123456789ABCDEF";
         char data[17];
         for (unsigned i = 0; i < fr.dlc && i < 8; ++i) {
@@ -228,6 +229,7 @@ RunResult run_lockstep(const RunConfig& cfg, sim::SimModel& model, Transport& bu
     RunResult res;
     const auto wall0 = Clock::now();
     BusLog log(cfg.out_dir + "/bus.log", bus.channel());
+    log.always = cfg.always_log_ids;
 
     std::FILE* truth = std::fopen((cfg.out_dir + "/truth.csv").c_str(), "w");
     if (!truth) throw std::runtime_error("cannot write truth.csv in " + cfg.out_dir);
@@ -280,7 +282,7 @@ RunResult run_lockstep(const RunConfig& cfg, sim::SimModel& model, Transport& bu
         }
     }
 
-    const uint64_t n_ticks = cfg.duration_us / cfg.tick_us;
+    uint64_t n_ticks = cfg.duration_us / cfg.tick_us;
     const uint64_t progress_every_us =
         cfg.progress_every_s > 0 ? uint64_t(cfg.progress_every_s * 1e6) : std::max<uint64_t>(cfg.duration_us / 10, 1);
     uint64_t next_progress = progress_every_us;
@@ -393,6 +395,10 @@ RunResult run_lockstep(const RunConfig& cfg, sim::SimModel& model, Transport& bu
         }
         model.propagate(t, t + cfg.tick_us);
         res.ticks = k + 1;
+        if (cfg.stop_when && k + 2 < n_ticks && cfg.stop_when(k, t)) {
+            n_ticks = k + 2;  // one more tick, carrying the STOP flag
+            std::fprintf(stderr, "pil: t=%.3f s: scenario stop condition met; last tick next\n", double(t) / 1e6);
+        }
         if (t + cfg.tick_us >= next_progress) {
             std::fprintf(stderr, "pil: sim t = %8.1f / %.1f s (%3.0f%%), wall %.1f s\n",
                          double(t + cfg.tick_us) / 1e6, double(cfg.duration_us) / 1e6,

@@ -123,6 +123,10 @@ struct RunConfig {
     /// bus.log holds every frame of ticks k with k % bus_log_every_ticks == 0 (1 = every frame).
     /// Long scenarios decimate to keep the log and its decoding small; the run record says so.
     uint32_t bus_log_every_ticks = 1;
+    /// Frame ids written to bus.log on every tick regardless of decimation (ground commands, acks).
+    std::vector<uint32_t> always_log_ids;
+    /// Called after every tick; returning true makes the next tick the last one (STOP flag set).
+    std::function<bool(uint64_t tick, uint64_t t_us)> stop_when;
     /// Ground operator: called every tick before the scheduled ground frames; may append frames
     /// (e.g. a command that waits for a telemetry condition).
     std::function<void(uint64_t tick, uint64_t t_us, std::vector<fsw_can_frame_t>& out)> ground_hook;

@@ -232,12 +232,21 @@ int main(int argc, char** argv) {
             std::vector<std::pair<double, std::string>> fired;
         };
         auto op = std::make_shared<OperatorState>();
+        struct ModeChange {
+            double t_s;
+            int mode;
+            int flag;
+        };
+        auto modes = std::make_shared<std::vector<ModeChange>>();
+        rc.observe = [op, modes](const fsw_can_frame_t& f, uint64_t t) {
+            if (f.id != HESSI_ICD_TLM_A_FRAME_ID || f.dlc != HESSI_ICD_TLM_A_LENGTH) return;
+            hessi_icd_tlm_a_t m{};
+            if (hessi_icd_tlm_a_unpack(&m, f.data, f.dlc) != 0) return;
+            op->mode = m.mode;
+            if (modes->empty() || modes->back().mode != m.mode || modes->back().flag != m.to_idle_flag)
+                modes->push_back(ModeChange{double(t) / 1e6, m.mode, m.to_idle_flag});
+        };
         if (!sequential->empty()) {
-            rc.observe = [op](const fsw_can_frame_t& f, uint64_t) {
-                if (f.id != HESSI_ICD_TLM_A_FRAME_ID || f.dlc != HESSI_ICD_TLM_A_LENGTH) return;
-                hessi_icd_tlm_a_t m{};
-                if (hessi_icd_tlm_a_unpack(&m, f.data, f.dlc) == 0) op->mode = m.mode;
-            };
             rc.ground_hook = [op, sequential](uint64_t, uint64_t t, std::vector<fsw_can_frame_t>& out) {
                 while (op->pos < sequential->size()) {
                     const Sequential& q = (*sequential)[op->pos];
@@ -255,6 +264,17 @@ int main(int argc, char** argv) {
                 }
             };
         }
+        if (sc.contains("stop_after_mode")) {
+            // end the run `after_s` after telemetry first shows `mode` (e.g. 2 h into Normal)
+            const int stop_mode = sc["stop_after_mode"].value("mode", 4);
+            const double after_s = sc["stop_after_mode"].value("after_s", 3600.0);
+            rc.stop_when = [modes, stop_mode, after_s](uint64_t, uint64_t t) {
+                for (const auto& mc : *modes)
+                    if (mc.mode == stop_mode) return double(t) / 1e6 >= mc.t_s + after_s;
+                return false;
+            };
+        }
+        rc.always_log_ids = {HESSI_ICD_PARAM_SET_FRAME_ID, HESSI_ICD_CMD_ACK_FRAME_ID};
         rc.bus_log_every_ticks = sc.value("bus_log_every_ticks", 1u);
         std::stable_sort(rc.ground.begin(), rc.ground.end(),
                          [](const hil::ScheduledFrame& a, const hil::ScheduledFrame& b) { return a.t_us < b.t_us; });
@@ -315,6 +335,11 @@ int main(int argc, char** argv) {
               << "], \"raan_deg\": " << cfg.orbit.raan_rad / kDeg << ", \"arg_lat_deg\": "
               << cfg.orbit.arg_latitude0_rad / kDeg << ", \"altitude_km\": " << cfg.orbit.altitude_m / 1e3
               << ", \"inclination_deg\": " << cfg.orbit.inclination_rad / kDeg << "},\n";
+        extra << "  \"mode_log\": [";
+        for (size_t i = 0; i < modes->size(); ++i)
+            extra << (i ? ", " : "") << "{\"t_s\": " << (*modes)[i].t_s << ", \"mode\": " << (*modes)[i].mode
+                  << ", \"to_idle_flag\": " << (*modes)[i].flag << "}";
+        extra << "],\n";
         extra << "  \"ground_operator\": [";
         for (size_t i = 0; i < op->fired.size(); ++i)
             extra << (i ? ", " : "") << "{\"t_s\": " << op->fired[i].first << ", \"cmd\": \"" << op->fired[i].second << "\"}";

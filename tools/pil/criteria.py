@@ -23,7 +23,17 @@ def _col(data, name):
 
 
 def mode_entry_time(ctx, mode, nth=0):
-    """Simulation time at which telemetry TLM_A.MODE first (nth) becomes `mode` (inf if never)."""
+    """Simulation time at which TLM_A.MODE first (nth) becomes `mode` (inf if never). Uses the run
+    record's mode_log (every TLM_A change, exact even when bus.log is decimated) when present."""
+    ml = ctx.get("run", {}).get("mode_log")
+    if ml:
+        n = 0
+        for i, e in enumerate(ml):
+            if e["mode"] == mode and (i == 0 or ml[i - 1]["mode"] != mode):
+                if n == nth:
+                    return float(e["t_s"])
+                n += 1
+        return math.inf
     tl = ctx["telemetry"]
     t = _col(tl, "t_s")
     x = _col(tl, "TLM_A.MODE")
@@ -155,6 +165,13 @@ def truth_max_abs_after(ctx, c):
 
 def telemetry_mode_sequence(ctx, c):
     """The modes in the order telemetry shows them (consecutive repeats merged), as a list."""
+    ml = ctx.get("run", {}).get("mode_log")
+    if ml:
+        seq = []
+        for e in ml:
+            if not seq or seq[-1] != e["mode"]:
+                seq.append(int(e["mode"]))
+        return seq
     x = _col(ctx["telemetry"], "TLM_A.MODE")
     x = x[~np.isnan(x)].astype(int)
     seq = [int(x[0])] if len(x) else []

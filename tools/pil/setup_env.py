@@ -26,7 +26,8 @@ DEBIAN_PACKAGES = [
 
 BUILDS = {
     "release": ("build", ["-DCMAKE_BUILD_TYPE=RelWithDebInfo"]),
-    "san": ("build-san", ["-DCMAKE_BUILD_TYPE=Debug", "-DPIL_SANITIZE=ON"]),
+    # optimised (-O2 -g) so that long in-process scenarios stay affordable under ASan + UBSan
+    "san": ("build-san", ["-DCMAKE_BUILD_TYPE=RelWithDebInfo", "-DPIL_SANITIZE=ON"]),
 }
 
 
@@ -89,11 +90,15 @@ def build(kind="release", quiet=True):
     """Configure once, then let ninja decide what is out of date."""
     sub, flags = BUILDS[kind]
     bdir = os.path.join(ROOT, sub)
-    if not os.path.exists(os.path.join(bdir, "build.ninja")):
+    args = [f"-DPIL_PYTHON={VENV_PY}"] + flags
+    stamp = os.path.join(bdir, ".pil-configure-args")
+    current = open(stamp).read() if os.path.exists(stamp) else None
+    if not os.path.exists(os.path.join(bdir, "build.ninja")) or current != " ".join(args):
         log(f"configuring {sub}/")
-        subprocess.run(["cmake", "-S", ROOT, "-B", bdir, "-G", "Ninja",
-                        f"-DPIL_PYTHON={VENV_PY}"] + flags, check=True,
+        subprocess.run(["cmake", "-S", ROOT, "-B", bdir, "-G", "Ninja"] + args, check=True,
                        stdout=subprocess.DEVNULL if quiet else None)
+        with open(stamp, "w") as f:
+            f.write(" ".join(args))
     r = subprocess.run(["cmake", "--build", bdir], capture_output=True, text=True)
     if r.returncode != 0:
         sys.stdout.write(r.stdout[-20000:])
