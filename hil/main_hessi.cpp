@@ -169,6 +169,11 @@ int main(int argc, char** argv) {
             cfg.tqr.residual_dipole_Am2 = Eigen::Vector3d(d.at(0), d.at(1), d.at(2));
         }
         cfg.sc_time_epoch_ticks = s.value("sc_time_epoch_ticks", 0u);
+        const json sun = sc.value("sun", json::object());
+        cfg.sun.ecliptic_longitude0_rad = angle_or_random(sun, "ecliptic_longitude_deg", ic);
+        cfg.albedo.enabled = s.value("albedo", true);
+        if (s.value("eclipse", std::string("cylindrical")) == "conical") cfg.eclipse.model = sim::EclipseModel::kConical;
+        cfg.css.noise_sigma_A = s.value("css_noise_sigma_A", cfg.css.noise_sigma_A);
 
         // ---------------------------------------------------------------- run config
         hil::RunConfig rc;
@@ -319,6 +324,10 @@ int main(int argc, char** argv) {
         }
 
         sim::HessiSim model(cfg);
+        for (const auto& f : sc.value("faults", json::array()))
+            if (f.contains("device"))
+                model.schedule_fault(uint64_t(std::llround(f.value("t_s", 0.0) * 1e6)), f["device"].get<std::string>(),
+                                     f.value("mode", std::string("dead")));
         std::fprintf(stderr,
                      "pil: %s on %s, seed %llu, %.0f s: orbit %.0f km / %.1f deg, tip-off |w_t| = %.2f deg/s, "
                      "spin %.2f deg/s\n",
@@ -334,7 +343,8 @@ int main(int argc, char** argv) {
               << ", " << cfg.initial.omega_b.y() << ", " << cfg.initial.omega_b.z()
               << "], \"raan_deg\": " << cfg.orbit.raan_rad / kDeg << ", \"arg_lat_deg\": "
               << cfg.orbit.arg_latitude0_rad / kDeg << ", \"altitude_km\": " << cfg.orbit.altitude_m / 1e3
-              << ", \"inclination_deg\": " << cfg.orbit.inclination_rad / kDeg << "},\n";
+              << ", \"inclination_deg\": " << cfg.orbit.inclination_rad / kDeg
+              << ", \"sun_ecliptic_longitude_deg\": " << cfg.sun.ecliptic_longitude0_rad / kDeg << "},\n";
         extra << "  \"mode_log\": [";
         for (size_t i = 0; i < modes->size(); ++i)
             extra << (i ? ", " : "") << "{\"t_s\": " << (*modes)[i].t_s << ", \"mode\": " << (*modes)[i].mode

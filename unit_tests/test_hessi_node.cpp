@@ -75,10 +75,24 @@ fsw_can_frame_t param(uint16_t id, float v, uint8_t seq, uint8_t flags = 0) {
     return frame(HESSI_ICD_PARAM_SET_FRAME_ID, b, hessi_icd_param_set_pack(b, &m, 8));
 }
 
-// One nominal tick: SC_TIME, MAG, STEP; returns the node's answer.
+// The Sun-sensor frames of one tick (eclipse: no light on any sensor, FSS_SPI 0).
+void dark_sun_sensors(Node& n) {
+    uint8_t b[8];
+    hessi_icd_css_a_t ca{};
+    n.rx(frame(HESSI_ICD_CSS_A_FRAME_ID, b, hessi_icd_css_a_pack(b, &ca, 8)));
+    hessi_icd_css_b_t cb{};
+    n.rx(frame(HESSI_ICD_CSS_B_FRAME_ID, b, hessi_icd_css_b_pack(b, &cb, 8)));
+    hessi_icd_fss_ana_t fa{};
+    n.rx(frame(HESSI_ICD_FSS_ANA_FRAME_ID, b, hessi_icd_fss_ana_pack(b, &fa, 8)));
+    hessi_icd_fss_dig_t fd{};
+    n.rx(frame(HESSI_ICD_FSS_DIG_FRAME_ID, b, hessi_icd_fss_dig_pack(b, &fd, 8)));
+}
+
+// One nominal tick: SC_TIME, MAG, the Sun sensors, STEP; returns the node's answer.
 std::vector<fsw_can_frame_t> tick(Node& n, uint32_t k) {
     n.rx(sc_time(k));
     n.rx(mag(6000, -3000, 1500));  // ~ (22, -11, 5.5) uT
+    dark_sun_sensors(n);
     return n.rx(step(k));
 }
 
@@ -168,6 +182,7 @@ TEST(HessiNode, CurrentsWithinLimitEveryTick_HESSI_7_2_R4) {
         // a field rotating in the body at 0.2 rad/s (tumbling), so the law is active
         const double a = 0.2 * 0.125 * k;
         n.rx(mag(int16_t(8000 * std::cos(a)), int16_t(8000 * std::sin(a)), 3000));
+        dark_sun_sensors(n);
         auto out = n.rx(step(k));
         const auto* t = find(out, HESSI_ICD_TQR_CMD_FRAME_ID);
         ASSERT_NE(t, nullptr);
@@ -237,12 +252,13 @@ TEST(HessiNode, MissingSensorCountedAndHeld) {
     tick(n, 0);
     const double bx = n.acs->mag.b[0];
     n.rx(sc_time(1));
+    dark_sun_sensors(n);
     auto out = n.rx(step(1));  // no MAG this tick
     EXPECT_EQ(n.acs->err.sensor_missing, 1u);
     EXPECT_EQ(done_tick(out), 1u);
     EXPECT_DOUBLE_EQ(n.acs->mag.b[0], bx);  // same counts held -> same calibrated field
-    out = n.rx(step(2));  // neither SC_TIME nor MAG
-    EXPECT_EQ(n.acs->err.sensor_missing, 3u);
+    out = n.rx(step(2));  // nothing: SC_TIME, MAG, CSS_A, CSS_B, FSS_ANA, FSS_DIG all missing
+    EXPECT_EQ(n.acs->err.sensor_missing, 7u);
     EXPECT_EQ(n.acs->in.sc_time_ticks, 2u) << "missing SC_time is carried forward one tick per cycle";
 }
 
@@ -366,12 +382,14 @@ TEST(HessiNode, GroundModeIdleZeroCurrents_HESSI_6_5_R1) {
         n.rx(sc_time(k));
         const double a = 0.3 * 0.125 * k;
         n.rx(mag(int16_t(8000 * std::cos(a)), int16_t(8000 * std::sin(a)), 3000));
+        dark_sun_sensors(n);
         n.rx(step(k));
     }
     n.rx(param(HESSI_CMD_GROUND_MODE, 5.f, 1));
     n.rx(param(HESSI_CMD_GROUND_MODE, 6.f, 2));
     n.rx(sc_time(40));
     n.rx(mag(100, 8000, 3000));
+    dark_sun_sensors(n);
     auto out = n.rx(step(40));
     auto a = acks(out);
     ASSERT_EQ(a.size(), 2u);
@@ -448,5 +466,5 @@ TEST(HessiNode, PingAnsweredWithHelloNotCounted) {
     out = tick(n, 0);
     hessi_icd_done_acs_t d{};
     hessi_icd_done_acs_unpack(&d, out.back().data, out.back().dlc);
-    EXPECT_EQ(d.done_rx_frames, 3u);  // SC_TIME, MAG, STEP; not the PING
+    EXPECT_EQ(d.done_rx_frames, 7u);  // SC_TIME, MAG, CSS_A, CSS_B, FSS_ANA, FSS_DIG, STEP; not the PING
 }

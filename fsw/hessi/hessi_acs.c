@@ -29,7 +29,9 @@ enum {
     SEQ_TLM_ERR1,
     SEQ_TLM_ERR2,
     SEQ_TLM_PARAM,
-    SEQ_SC_UNUSED
+    SEQ_TLM_CSS,
+    SEQ_TLM_FSS,
+    SEQ_TLM_SAS
 };
 
 #define TQR_LSB_A (0.25 / 32767.0)       /* A per count, TQR_CMD IX/IY/IZ (hessi.dbc) */
@@ -38,6 +40,10 @@ enum {
 #define W_LSB (0.1 / 32767.0)            /* rad/s per count, WX/WY */
 #define BF_LSB (1.0e-4 / 32767.0)        /* T per count, MAGX-Z */
 #define DIPOLE_LSB (100.0 / 32767.0)     /* A.m2 per count, MX-MZ */
+#define CSS_LSB_A 2.5e-8                 /* A per count, CSS1-8 (hessi.dbc) */
+#define FSS_LSB_V (5.0 / 32768.0)        /* V per count, SINX..COSY (hessi.dbc) */
+#define UNIT_LSB (1.0 / 32767.0)         /* per count, CSSX..FSSZ, SASZ */
+#define SAS_XY_LSB 1.0e-6                /* per count, SASX/SASY */
 #define HOUSEKEEPING_PERIOD_TICKS 8u     /* 1 Hz status and counters */
 
 /* ---------------------------------------------------------------- helpers */
@@ -117,6 +123,9 @@ void hessi_acs_init(hessi_acs_t *acs)
     acs->candidate = acs->params;
     hessi_mag_cal_default(&acs->mag_cal);
     hessi_mag_init(&acs->mag);
+    hessi_css_cal_default(&acs->css_cal);
+    hessi_css_init(&acs->css);
+    hessi_sas_init(&acs->sas);
     hessi_acq_reset(&acs->acq);
     /* HESSI-5.1-R1, HESSI-7.2-R2: power-on mode is MODE_COMMAND (default 1 = Acquisition). */
     acs->mode = (uint8_t)acs->params.v[HESSI_P_MODE_COMMAND];
@@ -191,6 +200,7 @@ static void rx_sensor(hessi_acs_t *acs, const fsw_can_frame_t *frame)
         in->css_counts[1] = m.css2;
         in->css_counts[2] = m.css3;
         in->css_counts[3] = m.css4;
+        in->css_a_fresh = true;
         break;
     }
     case HESSI_ICD_CSS_B_FRAME_ID: {
@@ -200,6 +210,7 @@ static void rx_sensor(hessi_acs_t *acs, const fsw_can_frame_t *frame)
         in->css_counts[5] = m.css6;
         in->css_counts[6] = m.css7;
         in->css_counts[7] = m.css8;
+        in->css_b_fresh = true;
         break;
     }
     case HESSI_ICD_FSS_ANA_FRAME_ID: {
@@ -209,6 +220,7 @@ static void rx_sensor(hessi_acs_t *acs, const fsw_can_frame_t *frame)
         in->fss_ana_counts[1] = m.cosx;
         in->fss_ana_counts[2] = m.siny;
         in->fss_ana_counts[3] = m.cosy;
+        in->fss_ana_fresh = true;
         break;
     }
     case HESSI_ICD_FSS_DIG_FRAME_ID: {
@@ -223,6 +235,7 @@ static void rx_sensor(hessi_acs_t *acs, const fsw_can_frame_t *frame)
         in->coarse_gray[0] = m.coarsex;
         in->coarse_gray[1] = m.coarsey;
         in->fss_spi = m.fss_spi;
+        in->fss_dig_fresh = true;
         break;
     }
     case HESSI_ICD_SAS_X_FRAME_ID: {
@@ -236,6 +249,7 @@ static void rx_sensor(hessi_acs_t *acs, const fsw_can_frame_t *frame)
         in->sas_x[5] = m.sasx6;
         in->sas_x[6] = m.sasx7;
         in->sas_x[7] = m.sasx8;
+        in->sas_x_fresh = true;
         break;
     }
     case HESSI_ICD_SAS_Y_FRAME_ID: {
@@ -249,6 +263,7 @@ static void rx_sensor(hessi_acs_t *acs, const fsw_can_frame_t *frame)
         in->sas_y[5] = m.sasy6;
         in->sas_y[6] = m.sasy7;
         in->sas_y[7] = m.sasy8;
+        in->sas_y_fresh = true;
         break;
     }
     case HESSI_ICD_SAS_T_FRAME_ID: {
@@ -259,6 +274,15 @@ static void rx_sensor(hessi_acs_t *acs, const fsw_can_frame_t *frame)
             return;
         }
         in->sas_time_ticks = m.sas_time;
+        in->sas_pkt_ctr = m.sas_pkt_ctr;
+        /* SAS_T closes a packet: both halves must have arrived since the previous one */
+        if (in->sas_x_fresh && in->sas_y_fresh) {
+            in->sas_packet_pending = true;
+        } else {
+            acs->err.sas_incomplete++;
+        }
+        in->sas_x_fresh = false;
+        in->sas_y_fresh = false;
         break;
     }
     default:
@@ -524,6 +548,35 @@ static void send_outputs(hessi_acs_t *acs, uint32_t tick)
         tx_push(acs, HESSI_ICD_TLM_MAG_FRAME_ID, buf, hessi_icd_tlm_mag_pack(buf, &m, sizeof(buf)));
     }
     {
+        struct hessi_icd_tlm_css_t m;
+        m.cssx = to_i16(acs->sense.s_css[0], UNIT_LSB);
+        m.cssy = to_i16(acs->sense.s_css[1], UNIT_LSB);
+        m.cssz = to_i16(acs->sense.s_css[2], UNIT_LSB);
+        m.css_k = acs->css.k;
+        m.css_spi = acs->sense.spi_css;
+        m.tlm_css_seq = next_seq(acs, SEQ_TLM_CSS);
+        tx_push(acs, HESSI_ICD_TLM_CSS_FRAME_ID, buf, hessi_icd_tlm_css_pack(buf, &m, sizeof(buf)));
+    }
+    {
+        struct hessi_icd_tlm_fss_t m;
+        m.fssx = to_i16(acs->sense.s_fss[0], UNIT_LSB);
+        m.fssy = to_i16(acs->sense.s_fss[1], UNIT_LSB);
+        m.fssz = to_i16(acs->sense.s_fss[2], UNIT_LSB);
+        m.fss_spi_tlm = acs->sense.spi_fss;
+        m.tlm_fss_seq = next_seq(acs, SEQ_TLM_FSS);
+        tx_push(acs, HESSI_ICD_TLM_FSS_FRAME_ID, buf, hessi_icd_tlm_fss_pack(buf, &m, sizeof(buf)));
+    }
+    {
+        struct hessi_icd_tlm_sas_t m;
+        m.sasx = to_i16(acs->sense.s_sas[0], SAS_XY_LSB);
+        m.sasy = to_i16(acs->sense.s_sas[1], SAS_XY_LSB);
+        m.sasz = to_i16(acs->sense.s_sas[2], UNIT_LSB);
+        m.sas_n = acs->sas.n_valid;
+        m.sas_spi = acs->sense.spi_sas;
+        m.tlm_sas_seq = next_seq(acs, SEQ_TLM_SAS);
+        tx_push(acs, HESSI_ICD_TLM_SAS_FRAME_ID, buf, hessi_icd_tlm_sas_pack(buf, &m, sizeof(buf)));
+    }
+    {
         struct hessi_icd_tlm_spin_t m;
         m.omega_x_est = to_i16(acs->mag.axis[0].omega, SPIN_LSB);
         m.omega_y_est = to_i16(acs->mag.axis[1].omega, SPIN_LSB);
@@ -561,9 +614,9 @@ static void send_outputs(hessi_acs_t *acs, uint32_t tick)
         double timer = acs->acq2norm_timer / 4.0;
         memset(&s, 0, sizeof(s));
         s.fsw_tick = tick;
-        s.st_css_spi = 0u;
-        s.st_sas_spi = 0u;
-        s.st_fss_spi = acs->in.fss_spi;
+        s.st_css_spi = acs->sense.spi_css;
+        s.st_sas_spi = acs->sense.spi_sas;
+        s.st_fss_spi = acs->sense.spi_fss;
         s.st_point_check = (uint8_t)acs->params.v[HESSI_P_POINT_CHECK];
         s.st_spin_check = (uint8_t)acs->params.v[HESSI_P_SPIN_CHECK];
         s.st_omega_valid = acs->mag.omega_valid ? 1u : 0u;
@@ -604,6 +657,49 @@ static void send_done(hessi_acs_t *acs, uint32_t tick)
     acs->rx_frames_tick = 0u;
 }
 
+/** Sec 4.2-4.4 on this cycle's counts, then the sense picture for the mode laws. */
+static void sun_processing(hessi_acs_t *acs, double t_c)
+{
+    double css_a[8];
+    double fss_v[4];
+    hessi_sense_t *s = &acs->sense;
+    uint32_t i;
+
+    /* HESSI-4.2-R1..R8: CSS counts -> A (hessi.dbc LSB 25 nA) -> Sun vector */
+    for (i = 0u; i < 8u; ++i) {
+        css_a[i] = (double)acs->in.css_counts[i] * CSS_LSB_A;
+    }
+    hessi_css_step(&acs->css, &acs->params, &acs->css_cal, css_a);
+
+    /* HESSI-4.3-R1..R8: FSS Gray codes and sin/cos volts -> aspect angles -> Sun vector */
+    for (i = 0u; i < 4u; ++i) {
+        fss_v[i] = (double)acs->in.fss_ana_counts[i] * FSS_LSB_V;
+    }
+    hessi_fss_decode(&acs->params, acs->in.coarse_gray[0], acs->in.coarse_gray[1], fss_v, &acs->fss);
+
+    /* HESSI-4.4-R1..R6: a packet completed since the last cycle, read now; propagate every cycle */
+    if (acs->in.sas_packet_pending) {
+        hessi_sas_packet(&acs->sas, acs->in.sas_x, acs->in.sas_y,
+                         (double)acs->in.sas_time_ticks * HESSI_TICK_S, t_c);
+        acs->in.sas_packet_pending = false;
+    }
+    hessi_sas_step(&acs->sas, &acs->params, acs->mag.omega_hat, t_c);
+
+    s->t_c = t_c;
+    for (i = 0u; i < 3u; ++i) {
+        s->b[i] = acs->mag.b[i];
+        s->bf[i] = acs->mag.bf[i];
+        s->s_css[i] = acs->css.s[i];
+        s->s_fss[i] = acs->fss.s[i];
+        s->s_sas[i] = acs->sas.s[i];
+    }
+    s->omega_hat = acs->mag.omega_hat;
+    s->omega_valid = acs->mag.omega_valid;
+    s->spi_css = acs->css.spi;
+    s->spi_fss = (acs->in.fss_spi != 0u && acs->fss.valid != 0u) ? 1u : 0u; /* HESSI-4.3-R8 */
+    s->spi_sas = acs->sas.spi;
+}
+
 static void run_cycle(hessi_acs_t *acs, uint32_t tick)
 {
     double volts[3];
@@ -617,11 +713,28 @@ static void run_cycle(hessi_acs_t *acs, uint32_t tick)
             acs->in.sc_time_ticks++; /* hold the clock running: one 1/8-s tick per cycle */
         }
     }
+    /* MAG, CSS and FSS frames are also required every tick; previous counts held when missing */
     if (!acs->in.mag_fresh) {
-        acs->err.sensor_missing++; /* previous counts held */
+        acs->err.sensor_missing++;
+    }
+    if (!acs->in.css_a_fresh) {
+        acs->err.sensor_missing++;
+    }
+    if (!acs->in.css_b_fresh) {
+        acs->err.sensor_missing++;
+    }
+    if (!acs->in.fss_ana_fresh) {
+        acs->err.sensor_missing++;
+    }
+    if (!acs->in.fss_dig_fresh) {
+        acs->err.sensor_missing++;
     }
     acs->in.sc_time_fresh = false;
     acs->in.mag_fresh = false;
+    acs->in.css_a_fresh = false;
+    acs->in.css_b_fresh = false;
+    acs->in.fss_ana_fresh = false;
+    acs->in.fss_dig_fresh = false;
     t_c = (double)acs->in.sc_time_ticks * HESSI_TICK_S;
 
     /* 3. sensor processing, sec 4.1 (HESSI-4.1.1-R1..R4, HESSI-4.1.2-R1..R6) */
@@ -631,6 +744,7 @@ static void run_cycle(hessi_acs_t *acs, uint32_t tick)
     if (acs->in.mag_ever) {
         hessi_mag_step(&acs->mag, &acs->params, &acs->mag_cal, volts, acs->i_prev, t_c, HESSI_TICK_S);
     }
+    sun_processing(acs, t_c);
 
     /* 4. ground commands, in arrival order */
     for (i = 0u; i < acs->cmdq_n; ++i) {

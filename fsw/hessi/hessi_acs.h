@@ -24,6 +24,8 @@
 #include "hessi_acq.h"
 #include "hessi_mag.h"
 #include "hessi_params.h"
+#include "hessi_sense.h"
+#include "hessi_sun.h"
 
 #ifdef __cplusplus
 extern "C" {
@@ -72,6 +74,7 @@ typedef struct {
     uint32_t step_repeat;    /* STEP(k) with k <= last handled tick */
     uint32_t step_skip;      /* ticks missing between two STEPs */
     uint32_t sensor_missing; /* required sensor frame absent for a tick (previous value held) */
+    uint32_t sas_incomplete; /* SAS_T without both SAS_X and SAS_Y since the previous SAS_T */
     uint32_t rx_overflow;    /* ground commands dropped: command queue full */
     uint32_t cmd_accepted;
     uint32_t cmd_rejected;
@@ -97,8 +100,16 @@ typedef struct {
     int8_t sas_x[8];
     int8_t sas_y[8];
     uint32_t sas_time_ticks;
+    uint8_t sas_pkt_ctr;
+    bool sas_x_fresh;   /* SAS_X received since the last SAS_T */
+    bool sas_y_fresh;
+    bool sas_packet_pending; /* SAS_T completed a packet: handed to sec 4.4 at the next cycle */
     bool sc_time_fresh; /* received since the last STEP */
     bool mag_fresh;
+    bool css_a_fresh;
+    bool css_b_fresh;
+    bool fss_ana_fresh;
+    bool fss_dig_fresh;
     bool sc_time_ever;
     bool mag_ever;
 } hessi_inputs_t;
@@ -112,6 +123,11 @@ typedef struct {
 
     hessi_mag_cal_t mag_cal;
     hessi_mag_state_t mag;
+    hessi_css_cal_t css_cal;
+    hessi_css_state_t css;
+    hessi_fss_out_t fss;
+    hessi_sas_state_t sas;
+    hessi_sense_t sense; /* this cycle's processed sensor picture (sec 4 -> sec 5-6) */
     hessi_acq_state_t acq;
     hessi_inputs_t in;
 

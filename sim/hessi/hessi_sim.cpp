@@ -15,7 +15,30 @@ HessiSim::HessiSim(const HessiSimConfig& cfg)
       field_(cfg.field),
       mag_(cfg.mag),
       rods_(cfg.tqr),
-      mag_rng_(Rng::stream(cfg.seed, "hessi.mag")) {}
+      mag_rng_(Rng::stream(cfg.seed, "hessi.mag")),
+      sun_(cfg.sun),
+      eclipse_(cfg.eclipse),
+      albedo_(cfg.albedo),
+      css_(cfg.css),
+      fss_(cfg.fss),
+      sas_([&] {
+          SasConfig c = cfg.sas;
+          c.time_epoch_ticks = cfg.sc_time_epoch_ticks;
+          return c;
+      }()),
+      css_rng_(Rng::stream(cfg.seed, "hessi.css")),
+      fss_rng_(Rng::stream(cfg.seed, "hessi.fss")),
+      sas_rng_(Rng::stream(cfg.seed, "hessi.sas")) {}
+
+Eigen::Vector3d HessiSim::sun_body(double t_s, const RigidBodyState& x) const {
+    return x.q_ib.conjugate() * sun_.direction_from(orbit_.position_eci(t_s), t_s);
+}
+
+void HessiSim::schedule_fault(uint64_t t_us, const std::string& device, const std::string& mode) {
+    if (device != "FSS" || mode != "dead")
+        throw std::invalid_argument("HessiSim: unknown fault " + device + "/" + mode + " (known: FSS/dead)");
+    faults_.push_back(Fault{t_us, device, mode});
+}
 
 Eigen::Vector3d HessiSim::field_body(double t_s, const RigidBodyState& x) const {
     const Eigen::Vector3d r = orbit_.position_eci(t_s);
@@ -24,6 +47,8 @@ Eigen::Vector3d HessiSim::field_body(double t_s, const RigidBodyState& x) const 
 
 void HessiSim::sensor_frames(uint64_t t_us, std::vector<CanFrame>& out) {
     t_s_ = double(t_us) / 1e6;
+    for (const auto& f : faults_)
+        if (f.t_us <= t_us && f.device == "FSS" && !fss_.failed()) fss_.set_failed(true);
     {
         // SC_time: spacecraft clock in 1/8-s ticks (P-24)
         hessi_icd_sc_time_t m{};
@@ -47,6 +72,79 @@ void HessiSim::sensor_frames(uint64_t t_us, std::vector<CanFrame>& out) {
         f.id = HESSI_ICD_MAG_FRAME_ID;
         f.dlc = uint8_t(hessi_icd_mag_pack(f.data, &m, sizeof(f.data)));
         out.push_back(f);
+    }
+    // Sun sensors, all sampled at t_k
+    const Eigen::Vector3d r = orbit_.position_eci(t_s_);
+    const Eigen::Vector3d S = sun_body(t_s_, body_.state());
+    sunlit_ = eclipse_.sunlit_fraction(r, sun_.position_eci(t_s_));
+    {
+        const Eigen::Vector3d nadir_b = body_.state().q_ib.conjugate() * (-r.normalized());
+        const double earth = albedo_.earth_factor(r, sun_.direction_eci(t_s_));
+        const CssSample c = css_.sample(S, sunlit_, nadir_b, earth, css_rng_);
+        hessi_icd_css_a_t a{};
+        a.css1 = c.counts[0];
+        a.css2 = c.counts[1];
+        a.css3 = c.counts[2];
+        a.css4 = c.counts[3];
+        CanFrame fa;
+        fa.id = HESSI_ICD_CSS_A_FRAME_ID;
+        fa.dlc = uint8_t(hessi_icd_css_a_pack(fa.data, &a, sizeof(fa.data)));
+        out.push_back(fa);
+        hessi_icd_css_b_t b{};
+        b.css5 = c.counts[4];
+        b.css6 = c.counts[5];
+        b.css7 = c.counts[6];
+        b.css8 = c.counts[7];
+        CanFrame fb;
+        fb.id = HESSI_ICD_CSS_B_FRAME_ID;
+        fb.dlc = uint8_t(hessi_icd_css_b_pack(fb.data, &b, sizeof(fb.data)));
+        out.push_back(fb);
+    }
+    {
+        const FssSample s = fss_.sample(S, sunlit_, fss_rng_);
+        hessi_icd_fss_ana_t a{};
+        a.sinx = s.sin_x;
+        a.cosx = s.cos_x;
+        a.siny = s.sin_y;
+        a.cosy = s.cos_y;
+        CanFrame fa;
+        fa.id = HESSI_ICD_FSS_ANA_FRAME_ID;
+        fa.dlc = uint8_t(hessi_icd_fss_ana_pack(fa.data, &a, sizeof(fa.data)));
+        out.push_back(fa);
+        hessi_icd_fss_dig_t d{};
+        d.coarsex = s.coarse_x;
+        d.coarsey = s.coarse_y;
+        d.fss_spi = s.spi;
+        d.fss_seq = fss_seq_++;
+        CanFrame fd;
+        fd.id = HESSI_ICD_FSS_DIG_FRAME_ID;
+        fd.dlc = uint8_t(hessi_icd_fss_dig_pack(fd.data, &d, sizeof(fd.data)));
+        out.push_back(fd);
+    }
+    if (const auto pkt = sas_.tick(t_us, S, sunlit_, sas_rng_)) {
+        hessi_icd_sas_x_t x{};
+        hessi_icd_sas_y_t y{};
+        int8_t* xs[8] = {&x.sasx1, &x.sasx2, &x.sasx3, &x.sasx4, &x.sasx5, &x.sasx6, &x.sasx7, &x.sasx8};
+        int8_t* ys[8] = {&y.sasy1, &y.sasy2, &y.sasy3, &y.sasy4, &y.sasy5, &y.sasy6, &y.sasy7, &y.sasy8};
+        for (int i = 0; i < 8; ++i) {
+            *xs[i] = pkt->x[size_t(i)];
+            *ys[i] = pkt->y[size_t(i)];
+        }
+        CanFrame fx;
+        fx.id = HESSI_ICD_SAS_X_FRAME_ID;
+        fx.dlc = uint8_t(hessi_icd_sas_x_pack(fx.data, &x, sizeof(fx.data)));
+        out.push_back(fx);
+        CanFrame fy;
+        fy.id = HESSI_ICD_SAS_Y_FRAME_ID;
+        fy.dlc = uint8_t(hessi_icd_sas_y_pack(fy.data, &y, sizeof(fy.data)));
+        out.push_back(fy);
+        hessi_icd_sas_t_t tt{};
+        tt.sas_time = pkt->time_ticks;
+        tt.sas_pkt_ctr = uint8_t(pkt->counter & 0xFFu);
+        CanFrame ft;
+        ft.id = HESSI_ICD_SAS_T_FRAME_ID;
+        ft.dlc = uint8_t(hessi_icd_sas_t_pack(ft.data, &tt, sizeof(ft.data)));
+        out.push_back(ft);
     }
 }
 
@@ -91,7 +189,11 @@ std::vector<std::string> HessiSim::truth_columns() const {
             "ix", "iy", "iz",                             // rod currents, A
             "tq_x", "tq_y", "tq_z",                       // rod torque, N m (body)
             "tgg_x", "tgg_y", "tgg_z",                    // gravity-gradient torque, N m (body)
-            "r_x", "r_y", "r_z"};                         // position, ECI, m
+            "r_x", "r_y", "r_z",                          // position, ECI, m
+            "sun_bx", "sun_by", "sun_bz",                 // Sun direction in body
+            "sunlit",                                     // 1 sunlit, 0 umbra (fraction if conical)
+            "sun_angle_deg",                              // angle between +Z_B and the Sun (pointing error)
+            "h_sun_angle_deg"};                           // angle between H and the Sun
 }
 
 void HessiSim::truth_row(std::vector<double>& row) const {
@@ -103,6 +205,10 @@ void HessiSim::truth_row(std::vector<double>& row) const {
     const Eigen::Vector3d m = rods_.dipole_b();
     const Eigen::Vector3d I = rods_.current_A();
     const Eigen::Vector3d r = orbit_.position_eci(t_s_);
+    const Eigen::Vector3d S = sun_body(t_s_, x);
+    const Eigen::Vector3d sun_i = sun_.direction_from(r, t_s_);
+    const double ch = std::max(-1.0, std::min(1.0, sun_i.dot(H.normalized())));
+    const double lit = eclipse_.sunlit_fraction(r, sun_.position_eci(t_s_));
     row = {x.q_ib.w(), x.q_ib.x(), x.q_ib.y(), x.q_ib.z(),
            x.omega_b.x(), x.omega_b.y(), x.omega_b.z(),
            std::hypot(x.omega_b.x(), x.omega_b.y()),
@@ -110,7 +216,9 @@ void HessiSim::truth_row(std::vector<double>& row) const {
            B.x(), B.y(), B.z(), m.x(), m.y(), m.z(), I.x(), I.y(), I.z(),
            last_torque_tqr_.x(), last_torque_tqr_.y(), last_torque_tqr_.z(),
            last_torque_gg_.x(), last_torque_gg_.y(), last_torque_gg_.z(),
-           r.x(), r.y(), r.z()};
+           r.x(), r.y(), r.z(),
+           S.x(), S.y(), S.z(), lit, std::acos(std::max(-1.0, std::min(1.0, S.z()))) * 180.0 / M_PI,
+           std::acos(ch) * 180.0 / M_PI};
 }
 
 }  // namespace sim

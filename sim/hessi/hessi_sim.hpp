@@ -3,8 +3,9 @@
 // field, gravity gradient, magnetometer and torque rods as devices producing and consuming the
 // counts of fsw/icd/hessi.dbc.
 //
-// Not modelled yet (issue "HESSI ACS complete"): Sun, eclipse, CSS/FSS/SAS devices (their frames are
-// not sent), albedo, residual-dipole and other disturbance sets beyond gravity gradient.
+// Sun (mean-Sun ephemeris), Earth shadow, albedo on the CSS, the 8 CSS, the FSS and the SAS (packets
+// with their 2.5 s delay) produce the Table 7-2 Sun-sensor counts. Disturbances: gravity gradient and
+// a residual body dipole; device faults are scheduled in simulation time.
 #pragma once
 
 #include <Eigen/Core>
@@ -16,10 +17,16 @@
 #include "core/rigid_body.hpp"
 #include "core/rng.hpp"
 #include "core/sim_model.hpp"
+#include "devices/css.hpp"
+#include "devices/fss.hpp"
 #include "devices/magnetometer.hpp"
+#include "devices/sas.hpp"
 #include "devices/torque_rod.hpp"
+#include "env/albedo.hpp"
+#include "env/eclipse.hpp"
 #include "env/magfield.hpp"
 #include "env/orbit.hpp"
+#include "env/sun.hpp"
 
 namespace sim {
 
@@ -29,6 +36,12 @@ struct HessiSimConfig {
     DipoleFieldConfig field;
     MagnetometerConfig mag;
     TorqueRodConfig tqr;
+    SunConfig sun;
+    EclipseConfig eclipse;
+    AlbedoConfig albedo;
+    CssConfig css;
+    FssConfig fss;
+    SasConfig sas;
     RigidBodyState initial;           ///< attitude and body rates at t = 0
     bool gravity_gradient = true;
     int substeps = 4;                 ///< RK4 steps per 125 ms tick
@@ -49,6 +62,9 @@ public:
     const TorqueRods& rods() const { return rods_; }
     Eigen::Vector3d field_body(double t_s, const RigidBodyState& x) const;
     uint64_t tqr_frames() const { return tqr_frames_; }
+    /// Device fault at simulation time t_us: device "FSS" mode "dead" (SPI 0, outputs frozen).
+    void schedule_fault(uint64_t t_us, const std::string& device, const std::string& mode);
+    Eigen::Vector3d sun_body(double t_s, const RigidBodyState& x) const;
     uint64_t bad_frames() const { return bad_frames_; }
 
 private:
@@ -59,8 +75,25 @@ private:
     Magnetometer mag_;
     TorqueRods rods_;
     Rng mag_rng_;
+    SunModel sun_;
+    Eclipse eclipse_;
+    AlbedoModel albedo_;
+    CoarseSunSensors css_;
+    FineSunSensor fss_;
+    SolarAspectSystem sas_;
+    Rng css_rng_;
+    Rng fss_rng_;
+    Rng sas_rng_;
+    double sunlit_ = 1.0;
+    struct Fault {
+        uint64_t t_us;
+        std::string device;
+        std::string mode;
+    };
+    std::vector<Fault> faults_;
     double t_s_ = 0.0;
     uint8_t sc_seq_ = 0;
+    uint8_t fss_seq_ = 0;
     uint64_t tqr_frames_ = 0;
     uint64_t bad_frames_ = 0;
     Eigen::Vector3d last_torque_tqr_ = Eigen::Vector3d::Zero();
