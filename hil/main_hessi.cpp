@@ -147,8 +147,10 @@ int main(int argc, char** argv) {
         cfg.field.theta0_rad = angle_or_random(orbit, "earth_angle_deg", ic);
 
         const json init = sc.value("initial", json::object());
-        cfg.initial.q_ib = (init.value("attitude", std::string("random")) == "random") ? random_quaternion(ic)
-                                                                                      : Eigen::Quaterniond::Identity();
+        const std::string att = init.value("attitude", std::string("random"));
+        if (att == "random") cfg.initial.q_ib = random_quaternion(ic);
+        else if (att == "identity") cfg.initial.q_ib = Eigen::Quaterniond::Identity();
+        else if (att != "sun") throw std::runtime_error("initial.attitude must be random, identity or sun");
         const double wt = num_or_range(init.value("transverse_rate_deg_s", json(6.0)), ic) * kDeg;
         const double phi = ic.uniform(0.0, 2.0 * M_PI);
         const double wz = num_or_range(init.value("spin_rate_deg_s", json(3.0)), ic) * kDeg;
@@ -159,6 +161,14 @@ int main(int argc, char** argv) {
             const auto d = s["inertia_kgm2"].get<std::vector<double>>();
             if (d.size() != 3) throw std::runtime_error("sim.inertia_kgm2 must have 3 entries");
             cfg.inertia = Eigen::Vector3d(d[0], d[1], d[2]).asDiagonal();
+        }
+        if (s.contains("inertia_products_kgm2")) {
+            // [Ixy, Ixz, Iyz], kg m2: imbalance (a 0.1 deg principal-axis tilt is Ixz ~ (Iz - Ix) * 1.75e-3)
+            const auto d = s["inertia_products_kgm2"].get<std::vector<double>>();
+            if (d.size() != 3) throw std::runtime_error("sim.inertia_products_kgm2 must have 3 entries");
+            cfg.inertia(0, 1) = cfg.inertia(1, 0) = d[0];
+            cfg.inertia(0, 2) = cfg.inertia(2, 0) = d[1];
+            cfg.inertia(1, 2) = cfg.inertia(2, 1) = d[2];
         }
         cfg.gravity_gradient = s.value("gravity_gradient", true);
         cfg.substeps = s.value("substeps", 4);
@@ -171,6 +181,18 @@ int main(int argc, char** argv) {
         cfg.sc_time_epoch_ticks = s.value("sc_time_epoch_ticks", 0u);
         const json sun = sc.value("sun", json::object());
         cfg.sun.ecliptic_longitude0_rad = angle_or_random(sun, "ecliptic_longitude_deg", ic);
+        if (att == "sun") {
+            // +Z_B pointed sun_offset_deg away from the Sun (in a seeded direction), seeded roll
+            const sim::SunModel sm(cfg.sun);
+            const sim::CircularOrbit orb(cfg.orbit);
+            const Eigen::Vector3d s_i = sm.direction_from(orb.position_eci(0.0), 0.0);
+            const Eigen::Vector3d perp = s_i.unitOrthogonal();
+            const double az = ic.uniform(0.0, 2.0 * M_PI);
+            const Eigen::Vector3d axis = Eigen::AngleAxisd(az, s_i) * perp;
+            const Eigen::Vector3d z_i = Eigen::AngleAxisd(init.value("sun_offset_deg", 0.0) * kDeg, axis) * s_i;
+            const Eigen::Quaterniond q0 = Eigen::Quaterniond::FromTwoVectors(Eigen::Vector3d::UnitZ(), z_i);
+            cfg.initial.q_ib = (q0 * Eigen::AngleAxisd(ic.uniform(0.0, 2.0 * M_PI), Eigen::Vector3d::UnitZ())).normalized();
+        }
         cfg.albedo.enabled = s.value("albedo", true);
         if (s.value("eclipse", std::string("cylindrical")) == "conical") cfg.eclipse.model = sim::EclipseModel::kConical;
         cfg.css.noise_sigma_A = s.value("css_noise_sigma_A", cfg.css.noise_sigma_A);

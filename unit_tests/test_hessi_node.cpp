@@ -150,10 +150,10 @@ std::map<uint32_t, int> dbc_frames() {
 // HESSI-5.1-R1, HESSI-7.2-R2 (T-09): power-on in Acquisition (MODE_COMMAND default 1), defaults loaded.
 TEST(HessiNode, PowerOnIsAcquisitionWithDefaults_HESSI_5_1_R1) {
     Node n;
-    EXPECT_EQ(n.acs->mode, 1);
+    EXPECT_EQ(n.acs->ctrl.mode, 1);
     EXPECT_EQ(n.acs->params.v[HESSI_P_ACQ_GAIN], 1.0e11);      // Table 7-1 row 22
     EXPECT_EQ(n.acs->params.v[HESSI_P_TIME_ACQ2PREC], 9000.0);  // Table 7-1 row 42
-    EXPECT_EQ(n.acs->ground_mode, 0);
+    EXPECT_EQ(n.acs->ctrl.ground_mode, 0);
 }
 
 // DESIGN.md sec 4: STEP(k) -> tick-k outputs, DONE(k) last; TQR_CMD present; mode echoed.
@@ -319,7 +319,7 @@ TEST(HessiNode, ParameterUplinkAcceptedOrRejected_HESSI_7_1_R1) {
     EXPECT_DOUBLE_EQ(n.acs->params.v[HESSI_P_ACQ_SPIN_COM], double(0.05f));
     EXPECT_EQ(n.acs->params.v[HESSI_P_ACQ_GAIN], 1e11);
     EXPECT_EQ(n.acs->params.v[HESSI_P_SAS_DELAY], 2.5);
-    EXPECT_EQ(n.acs->mode, 1);
+    EXPECT_EQ(n.acs->ctrl.mode, 1);
     EXPECT_EQ(n.acs->err.cmd_accepted, 1u);
     EXPECT_EQ(n.acs->err.cmd_rejected, 5u);
 }
@@ -368,10 +368,10 @@ TEST(HessiNode, AcqToPrecOnTime_HESSI_6_6_R1) {
     n.rx(param(HESSI_P_TIME_ACQ2PREC, 10.f, 1));
     for (uint32_t k = 0; k < 80; ++k) {
         tick(n, k);
-        ASSERT_EQ(n.acs->mode, 1) << "tick " << k;
+        ASSERT_EQ(n.acs->ctrl.mode, 1) << "tick " << k;
     }
     tick(n, 80);
-    EXPECT_EQ(n.acs->mode, 2);
+    EXPECT_EQ(n.acs->ctrl.mode, 2);
 }
 
 // HESSI-6.5-R1, HESSI-7.2-R2: ground_mode = Idle holds Idle with exactly zero currents; ground_mode

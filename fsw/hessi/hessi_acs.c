@@ -100,20 +100,6 @@ static uint8_t next_seq(hessi_acs_t *acs, int slot)
     return s;
 }
 
-static void enter_mode(hessi_acs_t *acs, uint8_t mode)
-{
-    if (mode == acs->mode) {
-        return;
-    }
-    if (acs->mode == (uint8_t)HESSI_MODE_IDLE) {
-        acs->to_idle_flag = 0u; /* any exit from Idle clears the flag (digest E-TRANS) */
-    }
-    acs->mode = mode;
-    acs->t_in_mode = 0.0;
-    acs->acq2norm_timer = 0.0;
-    hessi_acq_reset(&acs->acq); /* P-16: filters start afresh on mode entry */
-}
-
 /* ---------------------------------------------------------------- init */
 
 void hessi_acs_init(hessi_acs_t *acs)
@@ -126,9 +112,8 @@ void hessi_acs_init(hessi_acs_t *acs)
     hessi_css_cal_default(&acs->css_cal);
     hessi_css_init(&acs->css);
     hessi_sas_init(&acs->sas);
-    hessi_acq_reset(&acs->acq);
-    /* HESSI-5.1-R1, HESSI-7.2-R2: power-on mode is MODE_COMMAND (default 1 = Acquisition). */
-    acs->mode = (uint8_t)acs->params.v[HESSI_P_MODE_COMMAND];
+    /* HESSI-5.1-R1, HESSI-7.2-R2 (T-09): power-on mode is MODE_COMMAND (default 1 = Acquisition) */
+    hessi_ctrl_init(&acs->ctrl, &acs->params);
 }
 
 /* ---------------------------------------------------------------- receive */
@@ -364,7 +349,7 @@ static double current_value(const hessi_acs_t *acs, uint16_t id)
         return acs->params.v[id];
     }
     if (id == HESSI_CMD_GROUND_MODE) {
-        return (double)acs->ground_mode;
+        return (double)acs->ctrl.ground_mode;
     }
     if (id == HESSI_CMD_SUN_SENSOR_TOGGLE) {
         return (double)acs->sun_sensor_toggle;
@@ -425,23 +410,19 @@ static void handle_command(hessi_acs_t *acs, const hessi_cmd_t *c)
         }
         st = from_param_status(hessi_params_set(&acs->params, c->id, v));
         if (st == HESSI_ACK_ACCEPTED && c->id == (uint16_t)HESSI_P_MODE_COMMAND) {
-            /* HESSI-7.2-R2: MODE_COMMAND initialises the mode (once). */
-            enter_mode(acs, (uint8_t)acs->params.v[HESSI_P_MODE_COMMAND]);
+            /* HESSI-7.2-R2: MODE_COMMAND initialises the mode (once) */
+            hessi_ctrl_mode_command(&acs->ctrl, &acs->params, (uint8_t)acs->params.v[HESSI_P_MODE_COMMAND]);
         }
         send_ack(acs, c->id, c->seq, st, current_value(acs, c->id));
         return;
     }
     switch (c->id) {
     case HESSI_CMD_GROUND_MODE:
+        /* HESSI-7.2-R2, HESSI-6.6-R8, P-20: only the Table 6-1 ground paths are accepted */
         st = check_int(v, 0.0, 5.0);
-        if (st == HESSI_ACK_ACCEPTED) {
-            acs->ground_mode = (uint8_t)v;
-            if (acs->ground_mode != 0u) {
-                if (acs->ground_mode == (uint8_t)HESSI_MODE_IDLE) {
-                    acs->to_idle_flag = 0u; /* ground-commanded Idle entry */
-                }
-                enter_mode(acs, acs->ground_mode);
-            }
+        if (st == HESSI_ACK_ACCEPTED &&
+            hessi_ctrl_ground_mode(&acs->ctrl, &acs->params, (uint8_t)v) != 0) {
+            st = HESSI_ACK_NOT_ALLOWED;
         }
         break;
     case HESSI_CMD_SUN_SENSOR_TOGGLE:
@@ -476,47 +457,6 @@ static void handle_command(hessi_acs_t *acs, const hessi_cmd_t *c)
 
 /* ---------------------------------------------------------------- cycle */
 
-/**
- * Table 6-1 autonomous transitions. This version implements Acq->Prec on time
- * (HESSI-6.6-R1, TIME_ACQ2PREC, "time since LV release" = time in Acquisition, OCR-24).
- * ground_mode != 0 holds the mode (HESSI-7.2-R2).
- */
-static void mode_logic(hessi_acs_t *acs)
-{
-    if (acs->ground_mode != 0u) {
-        return;
-    }
-    if (acs->mode == (uint8_t)HESSI_MODE_ACQUISITION &&
-        acs->t_in_mode >= acs->params.v[HESSI_P_TIME_ACQ2PREC]) {
-        enter_mode(acs, (uint8_t)HESSI_MODE_PRECESSION);
-    }
-}
-
-static void control(hessi_acs_t *acs)
-{
-    int i;
-    for (i = 0; i < 3; ++i) {
-        acs->m_cmd[i] = 0.0;
-        acs->i_cmd[i] = 0.0;
-    }
-    switch ((hessi_mode_t)acs->mode) {
-    case HESSI_MODE_ACQUISITION:
-        /* HESSI-6.1-R1..R3 */
-        hessi_acq_step(&acs->acq, &acs->params, acs->mag.bf, HESSI_TICK_S, acs->m_cmd, acs->i_cmd);
-        break;
-    case HESSI_MODE_IDLE:
-        /* HESSI-6.5-R1: M = 0, I = 0 */
-        break;
-    case HESSI_MODE_PRECESSION:
-    case HESSI_MODE_SPIN:
-    case HESSI_MODE_NORMAL:
-    case HESSI_MODE_NONE:
-    default:
-        /* NOT IMPLEMENTED in this version (sec 6.2-6.4): zero dipole. */
-        break;
-    }
-}
-
 static void send_outputs(hessi_acs_t *acs, uint32_t tick)
 {
     uint8_t buf[8];
@@ -525,17 +465,17 @@ static void send_outputs(hessi_acs_t *acs, uint32_t tick)
         m.ix = to_i16(acs->i_cmd[0], TQR_LSB_A);
         m.iy = to_i16(acs->i_cmd[1], TQR_LSB_A);
         m.iz = to_i16(acs->i_cmd[2], TQR_LSB_A);
-        m.tqr_mode = acs->mode;
+        m.tqr_mode = acs->ctrl.mode;
         m.tqr_tick_echo = (uint8_t)(tick & 0xFFu);
         tx_push(acs, HESSI_ICD_TQR_CMD_FRAME_ID, buf, hessi_icd_tqr_cmd_pack(buf, &m, sizeof(buf)));
     }
     {
         struct hessi_icd_tlm_a_t m;
         m.spin_rate_est = to_i16(acs->mag.omega_hat, SPIN_LSB);
-        m.wx = 0; /* transverse-rate estimate of sec 6.2.2: not implemented in this version */
-        m.wy = 0;
-        m.mode = acs->mode;
-        m.to_idle_flag = acs->to_idle_flag;
+        m.wx = to_i16(acs->ctrl.w_f[0], W_LSB); /* OCR-29: the filtered estimate the laws use */
+        m.wy = to_i16(acs->ctrl.w_f[1], W_LSB);
+        m.mode = acs->ctrl.mode;
+        m.to_idle_flag = acs->ctrl.to_idle_flag;
         m.tlm_a_seq = next_seq(acs, SEQ_TLM_A);
         tx_push(acs, HESSI_ICD_TLM_A_FRAME_ID, buf, hessi_icd_tlm_a_pack(buf, &m, sizeof(buf)));
     }
@@ -611,18 +551,18 @@ static void send_outputs(hessi_acs_t *acs, uint32_t tick)
         struct hessi_icd_tlm_status_t s;
         struct hessi_icd_tlm_err1_t e1;
         struct hessi_icd_tlm_err2_t e2;
-        double timer = acs->acq2norm_timer / 4.0;
+        double timer = acs->ctrl.acq2norm_timer / 4.0;
         memset(&s, 0, sizeof(s));
         s.fsw_tick = tick;
         s.st_css_spi = acs->sense.spi_css;
         s.st_sas_spi = acs->sense.spi_sas;
         s.st_fss_spi = acs->sense.spi_fss;
-        s.st_point_check = (uint8_t)acs->params.v[HESSI_P_POINT_CHECK];
-        s.st_spin_check = (uint8_t)acs->params.v[HESSI_P_SPIN_CHECK];
+        s.st_point_check = acs->ctrl.point_check;
+        s.st_spin_check = acs->ctrl.spin_check;
         s.st_omega_valid = acs->mag.omega_valid ? 1u : 0u;
         s.st_sun_sensor_toggle = acs->sun_sensor_toggle;
-        s.st_ground_hold = (acs->ground_mode != 0u) ? 1u : 0u;
-        s.st_ground_mode = acs->ground_mode;
+        s.st_ground_hold = (acs->ctrl.ground_mode != 0u) ? 1u : 0u;
+        s.st_ground_mode = acs->ctrl.ground_mode;
         s.st_table_staged = (acs->staged_count > 15u) ? 15u : acs->staged_count;
         s.st_acq2_norm_timer = (timer > 255.0) ? 255u : (uint8_t)timer;
         s.tlm_status_seq = next_seq(acs, SEQ_TLM_STATUS);
@@ -752,16 +692,19 @@ static void run_cycle(hessi_acs_t *acs, uint32_t tick)
     }
     acs->cmdq_n = 0u;
 
-    /* 5. mode transitions, 6. control */
-    mode_logic(acs);
+    /* 5. mode transitions, 6. the law of the (new) mode (sec 5-6, Table 6-1) */
+    for (i = 0u; i < 3u; ++i) {
+        acs->m_cmd[i] = 0.0;
+        acs->i_cmd[i] = 0.0;
+    }
     if (acs->in.mag_ever) {
-        control(acs);
+        hessi_ctrl_step(&acs->ctrl, &acs->params, &acs->sense, acs->sun_sensor_toggle, HESSI_TICK_S,
+                        acs->m_cmd, acs->i_cmd);
     }
     for (i = 0u; i < 3u; ++i) {
         /* commanded now, flowing during the next MAG sample (P-13) */
         acs->i_prev[i] = (double)to_i16(acs->i_cmd[i], TQR_LSB_A) * TQR_LSB_A;
     }
-    acs->t_in_mode += HESSI_TICK_S;
 
     /* 7. outputs */
     send_outputs(acs, tick);

@@ -5,14 +5,10 @@
  * One struct holds the whole node state; a test may create as many nodes as it likes.
  * The node learns time only from the bus (SC_TIME frame and STEP tick number).
  *
- * Implemented in this version: sec 4.1 (magnetometer, spin-rate estimate), sec 6.1
- * (Acquisition B-dot), the Acq->Prec time transition of Table 6-1, Idle (zero dipole),
- * every Table 7-1 parameter as a validated ground command (single or whole table), the
- * ground_mode hold and sun_sensor_toggle commands, bad-input counters.
- * NOT implemented yet (issue "HESSI ACS complete"): CSS/FSS/SAS processing (sec 4.2-4.4; their
- * frames are decoded and range-checked but not used), the Precession/Spin/Normal control
- * laws (sec 6.2-6.4: those modes command zero dipole in this version) and the remaining
- * Table 6-1 transitions.
+ * The node does the I/O (decode, range checks, counters, telemetry) and the ground commands;
+ * sensor processing is hessi_mag (sec 4.1) and hessi_sun (sec 4.2-4.4), mode control and the
+ * five mode laws hessi_ctrl (sec 5-6, Table 6-1). Every Table 7-1 parameter is a validated
+ * ground command (single or whole table); ground_mode and sun_sensor_toggle are commands too.
  */
 #ifndef HESSI_ACS_H
 #define HESSI_ACS_H
@@ -22,6 +18,7 @@
 
 #include "fsw_can.h"
 #include "hessi_acq.h"
+#include "hessi_ctrl.h"
 #include "hessi_mag.h"
 #include "hessi_params.h"
 #include "hessi_sense.h"
@@ -128,16 +125,11 @@ typedef struct {
     hessi_fss_out_t fss;
     hessi_sas_state_t sas;
     hessi_sense_t sense; /* this cycle's processed sensor picture (sec 4 -> sec 5-6) */
-    hessi_acq_state_t acq;
     hessi_inputs_t in;
 
-    /* mode logic */
-    uint8_t mode;
-    uint8_t to_idle_flag;
-    uint8_t ground_mode;       /* Table 7-2: 0 = no hold */
+    /* mode control and laws (sec 5-6): mode, to_idle_flag, ground_mode, timers, commands */
+    hessi_ctrl_t ctrl;
     uint8_t sun_sensor_toggle; /* Table 7-2: 0 = FSS, 1 = SAS */
-    double t_in_mode;          /* s since entry into the current mode */
-    double acq2norm_timer;     /* s, Table 6-1 persistence timer (reported; test not active yet) */
 
     /* actuator commands */
     double m_cmd[3];  /* A.m2, commanded dipole this cycle */

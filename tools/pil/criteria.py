@@ -64,6 +64,8 @@ def truth_max_abs(ctx, c):
     t = _col(tr, "t_s")
     t0, t1 = _t0(ctx, c), c.get("t1_s", t[-1])
     m = _window(t, t0, t1)
+    if c.get("sunlit_only"):
+        m &= _col(tr, "sunlit") > 0.5
     if not np.any(m):
         raise ValueError(f"empty window [{t0}, {t1}]")
     vals = [np.nanmax(np.abs(_col(tr, col)[m])) for col in c["columns"]]
@@ -74,7 +76,9 @@ def truth_max_abs_error(ctx, c):
     """max |truth[column] - target| over [t0, t1]."""
     tr = ctx["truth"]
     t = _col(tr, "t_s")
-    m = _window(t, c.get("t0_s", 0.0), c.get("t1_s", t[-1]))
+    m = _window(t, _t0(ctx, c), c.get("t1_s", t[-1]))
+    if not np.any(m):
+        raise ValueError("empty window")
     return float(np.nanmax(np.abs(_col(tr, c["column"])[m] - c["target"]))) * c.get("scale", 1.0)
 
 
@@ -222,6 +226,18 @@ def truth_spin_phase_drift(ctx, c):
     return worst * 180.0 / math.pi * 3600.0
 
 
+def time_in_final_mode(ctx, c):
+    """Seconds spent in `mode` from its last entry to the end of the run (0 if the run does not end
+    in it)."""
+    seq_t = ctx.get("run", {}).get("mode_log") or []
+    if not seq_t or seq_t[-1]["mode"] != c["mode"]:
+        return 0.0
+    i = len(seq_t) - 1
+    while i > 0 and seq_t[i - 1]["mode"] == c["mode"]:
+        i -= 1
+    return float(ctx["run"]["sim_seconds"] - seq_t[i]["t_s"])
+
+
 def dead_nodes(ctx, c):
     return float(sum(1 for n in ctx["run"]["nodes"] if n["dead"]))
 
@@ -241,7 +257,7 @@ def sim_time(ctx, c):
 METRICS = {f.__name__: f for f in [
     truth_max_abs, truth_max_abs_error, truth_max_abs_after, telemetry_ack_status, truth_first_time_below, telemetry_transition_time,
     telemetry_value_before, telemetry_final, telemetry_mode_sequence, telemetry_mode_entry,
-    telemetry_value_at_mode_entry, truth_spin_phase_drift, telemetry_seq_gaps, dead_nodes, node_dead_at, sim_time]}
+    telemetry_value_at_mode_entry, truth_spin_phase_drift, time_in_final_mode, telemetry_seq_gaps, dead_nodes, node_dead_at, sim_time]}
 
 OPS = {
     "<=": lambda m, l: m <= l,

@@ -23,7 +23,10 @@ ROOT = icd.ROOT
 PIL = os.path.join(ROOT, "pil")
 TEST_RUNS = os.path.join(ROOT, "runs", "test")
 
-INPROC_SCENARIOS = ["hessi-acquisition", "hessi-acquisition-4dps", "hessi-commands"]
+INPROC_SCENARIOS = ["hessi-acquisition", "hessi-acquisition-4dps", "hessi-commands", "hessi-fss-failure"]
+# Not in the tier yet (issue "HESSI ACS complete" open), both reproduce known failures, docs/decisions.md:
+#   hessi-launch  spin-up does not hold the Sun (beta 8-11 deg), so Normal is not reached (D-040)
+#   hessi-reboot  the reboot dwell leaves beta above the Normal->Idle bound in 3 of 5 seeds (D-041)
 VM_DURATION_S = 60.0      # socketcan run in the VM (TCG is slow; the inproc twin is compared frame by frame)
 VM_SEED = 11
 

@@ -1,0 +1,1222 @@
+// Unit and transition tests: HESSI ACS mode control and mode control laws (seed Sec 5, 6.1-6.6,
+// Tables 5-1, 6-1, 7-1, 7-4; digest H E-PREC-C, E-PREC-F, E-SPINM, E-NORM-P, E-NORM-S, E-IDLE,
+// E-TRANS; U-12..U-16, T-01..T-10).
+// Expected values come from the spec text, from hand calculation, or from independent computations
+// in this file (least squares, closed-form transfer functions on the unit circle, kinematics); the
+// inputs are hessi_sense_t pictures built here. Deterministic RNG: SplitMix64 (below).
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <complex>
+#include <cstdint>
+#include <limits>
+#include <vector>
+
+extern "C" {
+#include "hessi_acs.h"  // only for the mode / ack number cross-check (P-01, D-010)
+#include "hessi_ctrl.h"
+}
+
+namespace {
+
+constexpr double kH = 0.125;  // [s], 8 Hz
+constexpr double kPi = 3.14159265358979323846;
+constexpr double kDeg = kPi / 180.0;
+constexpr double kOmegaS = 1.57;  // NORM_SPIN_COM default [rad/s]
+using cd = std::complex<double>;
+
+// SplitMix64: deterministic, platform independent.
+struct Rng {
+    uint64_t s;
+    explicit Rng(uint64_t seed) : s(seed) {}
+    uint64_t Next()
+    {
+        uint64_t z = (s += 0x9E3779B97F4A7C15ull);
+        z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
+        z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
+        return z ^ (z >> 31);
+    }
+    double U() { return static_cast<double>(Next() >> 11) * (1.0 / 9007199254740992.0); }  // [0,1)
+    double U(double lo, double hi) { return lo + (hi - lo) * U(); }
+    bool P(double prob) { return U() < prob; }
+};
+
+// Sun vector at pointing error beta [rad] in the x-z plane (azimuth az [rad]).
+void SunAt(double beta, double az, double s[3])
+{
+    s[0] = std::sin(beta) * std::cos(az);
+    s[1] = std::sin(beta) * std::sin(az);
+    s[2] = std::cos(beta);
+}
+
+// A processed sensor picture: fixed field, Sun at beta on FSS, SAS and CSS, spin estimate omega.
+hessi_sense_t Sense(double beta, double omega, uint8_t omega_valid = 1u, uint8_t spi_fss = 1u)
+{
+    hessi_sense_t s{};
+    s.t_c = 0.0;
+    s.b[0] = s.bf[0] = 20e-6;
+    s.b[1] = s.bf[1] = -15e-6;
+    s.b[2] = s.bf[2] = 25e-6;
+    s.omega_hat = omega;
+    s.omega_valid = omega_valid;
+    SunAt(beta, 0.3, s.s_fss);
+    SunAt(beta, 0.3, s.s_sas);
+    SunAt(beta, 0.3, s.s_css);
+    s.spi_fss = spi_fss;
+    s.spi_sas = spi_fss;
+    s.spi_css = 1u;
+    return s;
+}
+
+struct Ctl {
+    hessi_params_t p{};
+    hessi_ctrl_t c{};
+    double m[3] = {0, 0, 0};
+    double i[3] = {0, 0, 0};
+    Ctl()
+    {
+        hessi_params_init(&p);
+        hessi_ctrl_init(&c, &p);
+    }
+    uint8_t Step(const hessi_sense_t &s, uint8_t toggle = 0u)
+    {
+        hessi_ctrl_step(&c, &p, &s, toggle, kH, m, i);
+        return c.mode;
+    }
+    int Ground(uint8_t gm) { return hessi_ctrl_ground_mode(&c, &p, gm); }
+    // Reach `mode` by the Table 6-1 ground paths (via Idle); hold it if `hold`, else release.
+    void GoTo(uint8_t mode, bool hold = false)
+    {
+        if (c.mode != mode) {
+            if (c.mode != HESSI_CTRL_MODE_IDLE) {
+                ASSERT_EQ(Ground(HESSI_CTRL_MODE_IDLE), HESSI_CTRL_ACCEPTED);
+            }
+            if (mode != HESSI_CTRL_MODE_IDLE) {
+                ASSERT_EQ(Ground(mode), HESSI_CTRL_ACCEPTED);
+            }
+        }
+        ASSERT_EQ(c.mode, mode);
+        ASSERT_EQ(Ground(hold ? mode : 0u), HESSI_CTRL_ACCEPTED);
+    }
+};
+
+// Closed-form transfer functions at z (digest Sec 2): LP_a (unity DC gain) and BDF2.
+cd Hlp(double a, cd z) { return a * kH * z / ((1.0 + a * kH) * z - 1.0); }
+cd Dbdf2(cd z) { return (3.0 * z * z - 4.0 * z + 1.0) / (2.0 * kH * z * z); }
+
+// Independent de-weighting (seed Sec 6.2.2) and in-plane angle via atan2 (not acos).
+double WRef(double th) { return th <= kPi / 2 ? 2.0 * th / kPi : 2.0 - 2.0 * th / kPi; }
+double ThetaRef(double bx, double by, double sx, double sy)
+{
+    return std::fabs(std::atan2(bx * sy - by * sx, bx * sx + by * sy));
+}
+
+// Pure-spin picture at time t: S_perp = eps*e^{-j(W t - phs)}, B_perp = Bp*e^{-j(W t - phb)} (inertially
+// fixed Sun and field seen from a body spinning at +W about Z_B; digest Sec 0 kinematics).
+void PureSpin(hessi_sense_t &s, double t, double w, double eps, double phs, double bp, double phb, double bz)
+{
+    const double as = -w * t + phs;
+    const double ab = -w * t + phb;
+    s.s_fss[0] = eps * std::cos(as);
+    s.s_fss[1] = eps * std::sin(as);
+    s.s_fss[2] = std::sqrt(1.0 - eps * eps);
+    s.bf[0] = s.b[0] = bp * std::cos(ab);
+    s.bf[1] = s.b[1] = bp * std::sin(ab);
+    s.bf[2] = s.b[2] = bz;
+}
+
+}  // namespace
+
+// P-01 / D-010: the controller's mode numbers and NOT_ALLOWED code are the node's.
+TEST(HessiCtrl, ModeNumbersMatchNode_HESSI_5_R1_P01)
+{
+    EXPECT_EQ(HESSI_CTRL_MODE_ACQ, static_cast<unsigned>(HESSI_MODE_ACQUISITION));
+    EXPECT_EQ(HESSI_CTRL_MODE_PREC, static_cast<unsigned>(HESSI_MODE_PRECESSION));
+    EXPECT_EQ(HESSI_CTRL_MODE_SPIN, static_cast<unsigned>(HESSI_MODE_SPIN));
+    EXPECT_EQ(HESSI_CTRL_MODE_NORMAL, static_cast<unsigned>(HESSI_MODE_NORMAL));
+    EXPECT_EQ(HESSI_CTRL_MODE_IDLE, static_cast<unsigned>(HESSI_MODE_IDLE));
+    EXPECT_EQ(HESSI_CTRL_NOT_ALLOWED, static_cast<int>(HESSI_ACK_NOT_ALLOWED));
+    EXPECT_EQ(HESSI_CTRL_ACCEPTED, static_cast<int>(HESSI_ACK_ACCEPTED));
+}
+
+// T-09 / HESSI-5.1-R1, HESSI-7.2-R2: power-on -> mode 1 (MODE_COMMAND default), parameters at the
+// Table 7-1 defaults, point_check = spin_check = 1, no hold, flag 0. The asterisked initial states
+// are taken from the table.
+TEST(HessiCtrl, T09_PowerOnDefaults_HESSI_5_1_R1_HESSI_7_2_R2)
+{
+    Ctl k;
+    for (int id = 1; id < HESSI_PARAM_COUNT; ++id) {
+        EXPECT_EQ(k.p.v[id], HESSI_PARAM_DEFS[id].def) << HESSI_PARAM_DEFS[id].name;
+    }
+    EXPECT_EQ(k.c.mode, 1u);
+    EXPECT_EQ(k.c.point_check, 1u);
+    EXPECT_EQ(k.c.spin_check, 1u);
+    EXPECT_EQ(k.c.to_idle_flag, 0u);
+    EXPECT_EQ(k.c.ground_mode, 0u);
+    EXPECT_EQ(k.c.t_in_mode, 0.0);
+    EXPECT_EQ(k.c.acq2norm_timer, 0.0);
+    EXPECT_EQ(k.c.n_transitions, 0u);
+    EXPECT_EQ(k.c.n_ground_rejected, 0u);
+    // first cycle: Acquisition law runs (HESSI-5.1-R1)
+    hessi_sense_t s = Sense(90 * kDeg, 0.0, 0u, 0u);
+    EXPECT_EQ(k.Step(s), HESSI_CTRL_MODE_ACQ);
+    // asterisked initial states from the table
+    hessi_params_t p;
+    hessi_params_init(&p);
+    ASSERT_EQ(hessi_params_set(&p, HESSI_P_POINT_CHECK, 0.0), HESSI_PARAM_OK);
+    ASSERT_EQ(hessi_params_set(&p, HESSI_P_SPIN_CHECK, 0.0), HESSI_PARAM_OK);
+    ASSERT_EQ(hessi_params_set(&p, HESSI_P_MODE_COMMAND, 5.0), HESSI_PARAM_OK);
+    hessi_ctrl_t c;
+    hessi_ctrl_init(&c, &p);
+    EXPECT_EQ(c.point_check, 0u);
+    EXPECT_EQ(c.spin_check, 0u);
+    EXPECT_EQ(c.mode, HESSI_CTRL_MODE_IDLE);
+}
+
+// T-01 / HESSI-6.6-R1, OCR-24: Acq -> Prec when the time since the first Acquisition cycle (cycle 0,
+// t = 0) reaches TIME_ACQ2PREC = 9000 s: on cycle 72000 (t = 72000 * 0.125 s = 9000 s), not on cycle
+// 71999; no Acq -> Normal condition (beta 10 deg, or no FSS).
+TEST(HessiCtrl, T01_AcqToPrecAtCycle72000_HESSI_6_6_R1)
+{
+    for (uint8_t spi : {1u, 0u}) {
+        Ctl k;
+        const hessi_sense_t s = Sense(10 * kDeg, 0.035, 1u, spi);
+        for (long n = 0; n <= 71999; ++n) {
+            ASSERT_DOUBLE_EQ(k.c.t_in_mode, n * kH);
+            ASSERT_EQ(k.Step(s), HESSI_CTRL_MODE_ACQ) << "cycle " << n;
+        }
+        EXPECT_DOUBLE_EQ(k.c.t_in_mode, 9000.0);
+        EXPECT_EQ(k.Step(s), HESSI_CTRL_MODE_PREC);  // cycle 72000, t = 9000 s
+        EXPECT_EQ(k.c.to_idle_flag, 0u);
+        EXPECT_EQ(k.c.n_transitions, 1u);
+        EXPECT_EQ(k.c.t_in_mode, kH);  // the transition cycle was Precession's first (t = 0)
+    }
+}
+
+// T-02 / HESSI-6.6-R2, OCR-37: the whole Acq -> Normal condition must hold continuously for
+// TIME_ACQ2NORM = 600 s = 4800 cycles: 4799 true, 1 false, 4800 true -> transition at the end of the
+// second run only. SPI_FSS = 0, omega_valid = 0, or Omega_hat <= RATE_ACQ2NORM for one cycle reset it.
+TEST(HessiCtrl, T02_AcqToNormalPersistence_HESSI_6_6_R2)
+{
+    const hessi_sense_t on = Sense(0.1 * kDeg, 1.5708);
+    const hessi_sense_t off = Sense(6.0 * kDeg, 1.5708);  // beta >= 5 deg
+    {
+        Ctl k;
+        for (int n = 0; n < 4799; ++n) {
+            ASSERT_EQ(k.Step(on), HESSI_CTRL_MODE_ACQ);
+        }
+        EXPECT_DOUBLE_EQ(k.c.acq2norm_timer, 4799 * kH);
+        ASSERT_EQ(k.Step(off), HESSI_CTRL_MODE_ACQ);
+        EXPECT_EQ(k.c.acq2norm_timer, 0.0);
+        for (int n = 0; n < 4799; ++n) {
+            ASSERT_EQ(k.Step(on), HESSI_CTRL_MODE_ACQ) << n;
+        }
+        EXPECT_EQ(k.Step(on), HESSI_CTRL_MODE_NORMAL);  // 4800th consecutive true cycle
+        EXPECT_EQ(k.c.to_idle_flag, 0u);
+    }
+    // each part of the condition resets the timer (OCR-37: beta, SPI, validity, rate bound)
+    std::vector<hessi_sense_t> breakers;
+    breakers.push_back(Sense(0.1 * kDeg, 1.5708, 1u, 0u));  // SPI_FSS = 0
+    breakers.push_back(Sense(0.1 * kDeg, 1.5708, 0u, 1u));  // omega not valid
+    breakers.push_back(Sense(0.1 * kDeg, 0.0126, 1u, 1u));  // Omega = RATE_ACQ2NORM (not >)
+    breakers.push_back(Sense(0.0873, 1.5708, 1u, 1u));      // beta = POINT_ACQ2NORM (not <)
+    for (const hessi_sense_t &b : breakers) {
+        Ctl k;
+        for (int n = 0; n < 4000; ++n) {
+            ASSERT_EQ(k.Step(on), HESSI_CTRL_MODE_ACQ);
+        }
+        ASSERT_EQ(k.Step(b), HESSI_CTRL_MODE_ACQ);
+        EXPECT_EQ(k.c.acq2norm_timer, 0.0);
+        for (int n = 0; n < 4799; ++n) {
+            ASSERT_EQ(k.Step(on), HESSI_CTRL_MODE_ACQ);
+        }
+        EXPECT_EQ(k.Step(on), HESSI_CTRL_MODE_NORMAL);
+    }
+    // HESSI-6.6-R10: the bound is an uplinkable variable (TIME_ACQ2NORM = 300 s -> 2400 cycles)
+    Ctl k;
+    ASSERT_EQ(hessi_params_set(&k.p, HESSI_P_TIME_ACQ2NORM, 300.0), HESSI_PARAM_OK);
+    for (int n = 0; n < 2399; ++n) {
+        ASSERT_EQ(k.Step(on), HESSI_CTRL_MODE_ACQ);
+    }
+    EXPECT_EQ(k.Step(on), HESSI_CTRL_MODE_NORMAL);
+    // the active fine sensor is the SAS when sun_sensor_toggle = 1 (HESSI-4.4-R6)
+    Ctl q;
+    hessi_sense_t sas = on;
+    sas.spi_fss = 0u;
+    for (int n = 0; n < 4799; ++n) {
+        ASSERT_EQ(q.Step(sas, 1u), HESSI_CTRL_MODE_ACQ);
+    }
+    EXPECT_EQ(q.Step(sas, 1u), HESSI_CTRL_MODE_NORMAL);
+}
+
+// T-03 / HESSI-6.6-R2, R5, R9, OCR-16 (implemented literally): with the defaults, Omega_hat = 0.035
+// (= Omega_A) and beta = 0.3 deg for 600 s pass the Acq -> Normal test (0.035 > 0.0126), and the
+// next cycle Normal -> Idle with flag 4 (|1.57 - 0.035| >= 0.15). With beta = 3 deg the pointing test
+// (flag 3) comes first. A discriminating RATE_ACQ2NORM (1.2566 rad/s, 12 rpm) is outside the Table
+// 7-1 range 0-0.1 and is rejected on uplink; the in-range maximum 0.1 keeps Omega_A in Acquisition.
+TEST(HessiCtrl, T03_Ocr16Consequence_HESSI_6_6_R2_R5_R9)
+{
+    struct Case {
+        double beta;
+        uint8_t flag;
+    };
+    for (const Case &cs : {Case{0.3 * kDeg, 4u}, Case{3.0 * kDeg, 3u}}) {
+        Ctl k;
+        const hessi_sense_t s = Sense(cs.beta, 0.035);
+        for (int n = 0; n < 4799; ++n) {
+            ASSERT_EQ(k.Step(s), HESSI_CTRL_MODE_ACQ);
+        }
+        EXPECT_EQ(k.Step(s), HESSI_CTRL_MODE_NORMAL);  // t = 600 s
+        EXPECT_EQ(k.Step(s), HESSI_CTRL_MODE_IDLE);    // next cycle
+        EXPECT_EQ(k.c.to_idle_flag, cs.flag);
+        EXPECT_EQ(k.c.n_autonomous, 2u);
+        EXPECT_EQ(k.i[0], 0.0);
+        EXPECT_EQ(k.i[1], 0.0);
+        EXPECT_EQ(k.i[2], 0.0);
+    }
+    Ctl k;
+    EXPECT_EQ(hessi_params_set(&k.p, HESSI_P_RATE_ACQ2NORM, 1.2566), HESSI_PARAM_OUT_OF_RANGE);
+    ASSERT_EQ(hessi_params_set(&k.p, HESSI_P_RATE_ACQ2NORM, 0.1), HESSI_PARAM_OK);
+    const hessi_sense_t s = Sense(0.3 * kDeg, 0.035);
+    for (int n = 0; n < 9600; ++n) {
+        ASSERT_EQ(k.Step(s), HESSI_CTRL_MODE_ACQ);
+    }
+}
+
+// T-04 / HESSI-6.6-R3, R4, P-15, OCR-15: Prec -> Normal at beta 0.19 deg, Omega 1.5708; Prec -> Idle
+// flag 2 at beta 4.9 deg, Omega 0.035; beta 4.9 deg, Omega 1.55 -> no transition. beta from S_CSS only
+// for the 5-deg test while the coarse law runs; rate conditions false while omega_valid = 0.
+TEST(HessiCtrl, T04_PrecessionExits_HESSI_6_6_R3_R4)
+{
+    struct Case {
+        hessi_sense_t s;
+        uint8_t toggle;
+        uint8_t mode;
+        uint8_t flag;
+        const char *what;
+    };
+    std::vector<Case> cases;
+    cases.push_back({Sense(0.19 * kDeg, 1.5708), 0u, HESSI_CTRL_MODE_NORMAL, 0u, "Prec->Normal"});
+    cases.push_back({Sense(4.9 * kDeg, 0.035), 0u, HESSI_CTRL_MODE_IDLE, 2u, "Prec->Idle flag 2"});
+    cases.push_back({Sense(4.9 * kDeg, 1.55), 0u, HESSI_CTRL_MODE_PREC, 0u, "in band, beta >= 0.2"});
+    cases.push_back({Sense(5.1 * kDeg, 0.035), 0u, HESSI_CTRL_MODE_PREC, 0u, "beta >= 5 deg"});
+    cases.push_back({Sense(4.9 * kDeg, 0.035, 0u), 0u, HESSI_CTRL_MODE_PREC, 0u, "omega not valid"});
+    {
+        hessi_sense_t s = Sense(4.9 * kDeg, 0.035, 1u, 0u);  // coarse law, beta from S_CSS
+        cases.push_back({s, 0u, HESSI_CTRL_MODE_IDLE, 2u, "coarse: CSS 4.9 deg"});
+        SunAt(6.0 * kDeg, 0.0, s.s_css);
+        cases.push_back({s, 0u, HESSI_CTRL_MODE_PREC, 0u, "coarse: CSS 6 deg"});
+        s.spi_css = 0u;
+        cases.push_back({s, 0u, HESSI_CTRL_MODE_PREC, 0u, "eclipse"});
+    }
+    {
+        hessi_sense_t s = Sense(0.19 * kDeg, 1.5708, 1u, 0u);  // CSS at 0.19 deg cannot enter Normal
+        cases.push_back({s, 0u, HESSI_CTRL_MODE_PREC, 0u, "CSS not used for the 0.2-deg test"});
+        s = Sense(3.0 * kDeg, 1.5708);
+        SunAt(0.19 * kDeg, 1.0, s.s_sas);
+        cases.push_back({s, 1u, HESSI_CTRL_MODE_NORMAL, 0u, "SAS selected"});
+        cases.push_back({s, 0u, HESSI_CTRL_MODE_PREC, 0u, "FSS selected"});
+    }
+    for (const Case &cs : cases) {
+        Ctl k;
+        k.GoTo(HESSI_CTRL_MODE_PREC);
+        uint8_t mode = 0u;
+        for (int n = 0; n < 40; ++n) {
+            mode = k.Step(cs.s, cs.toggle);
+            if (mode != HESSI_CTRL_MODE_PREC) {
+                EXPECT_EQ(n, 0) << cs.what << ": transition on the first cycle";
+                break;
+            }
+        }
+        EXPECT_EQ(mode, cs.mode) << cs.what;
+        EXPECT_EQ(k.c.to_idle_flag, cs.flag) << cs.what;
+    }
+}
+
+// T-05 / HESSI-6.6-R5, HESSI-7.3-R1, OCR-23: Normal -> Idle: gamma_f = 0.0089 rad -> flag 3;
+// dOmega = 0.151 rad/s -> flag 4; both -> flag 3 (pointing first); during SPI = 0 a stale pointing
+// value does not trip; a one-cycle 1-deg sample is filtered (gamma_f, a_f_low) and does not trip.
+TEST(HessiCtrl, T05_NormalToIdle_HESSI_6_6_R5_HESSI_7_3_R1)
+{
+    struct Case {
+        double gamma;
+        double omega;
+        uint8_t flag;
+    };
+    for (const Case &cs : {Case{0.0089, 1.5708, 3u}, Case{0.1 * kDeg, kOmegaS - 0.151, 4u},
+                           Case{0.1 * kDeg, kOmegaS + 0.151, 4u}, Case{0.0089, kOmegaS - 0.151, 3u}}) {
+        Ctl k;
+        k.GoTo(HESSI_CTRL_MODE_NORMAL);
+        EXPECT_EQ(k.Step(Sense(cs.gamma, cs.omega)), HESSI_CTRL_MODE_IDLE);
+        EXPECT_EQ(k.c.to_idle_flag, cs.flag);
+    }
+    // inside the bounds: no transition (0.0087 rad, dOmega 0.149)
+    {
+        Ctl k;
+        k.GoTo(HESSI_CTRL_MODE_NORMAL);
+        for (int n = 0; n < 800; ++n) {
+            ASSERT_EQ(k.Step(Sense(0.0087, kOmegaS - 0.149)), HESSI_CTRL_MODE_NORMAL);
+        }
+    }
+    // stale pointing during SPI = 0; rate not valid
+    {
+        Ctl k;
+        k.GoTo(HESSI_CTRL_MODE_NORMAL);
+        for (int n = 0; n < 100; ++n) {
+            ASSERT_EQ(k.Step(Sense(0.1 * kDeg, 1.5708)), HESSI_CTRL_MODE_NORMAL);
+        }
+        hessi_sense_t ecl = Sense(1.0 * kDeg, 1.5708, 1u, 0u);
+        ecl.spi_css = 0u;
+        for (int n = 0; n < 200; ++n) {
+            ASSERT_EQ(k.Step(ecl), HESSI_CTRL_MODE_NORMAL);
+            EXPECT_EQ(k.m[2], 0.0);  // HESSI-6.4.1-R5
+        }
+        hessi_sense_t inv = Sense(0.1 * kDeg, 0.5, 0u, 1u);  // far off, but not valid
+        for (int n = 0; n < 100; ++n) {
+            ASSERT_EQ(k.Step(inv), HESSI_CTRL_MODE_NORMAL);
+        }
+    }
+    // single-sample spike, filtered: gamma_f = (gamma_f_old + a*h*gamma)/(1 + a*h), a = A_F_LOW = 1
+    {
+        Ctl k;
+        k.GoTo(HESSI_CTRL_MODE_NORMAL);
+        for (int n = 0; n < 100; ++n) {
+            ASSERT_EQ(k.Step(Sense(0.1 * kDeg, 1.5708)), HESSI_CTRL_MODE_NORMAL);
+        }
+        const double g_old = k.c.gamma_f;
+        EXPECT_NEAR(g_old, 0.1 * kDeg, 1e-12);
+        EXPECT_EQ(k.Step(Sense(1.0 * kDeg, 1.5708)), HESSI_CTRL_MODE_NORMAL);
+        EXPECT_NEAR(k.c.gamma_f, (g_old + 1.0 * kH * 1.0 * kDeg) / (1.0 + kH), 1e-12);
+        EXPECT_LT(k.c.gamma_f, 0.0088);
+        EXPECT_EQ(k.Step(Sense(0.1 * kDeg, 1.5708)), HESSI_CTRL_MODE_NORMAL);
+    }
+}
+
+// T-06 / HESSI-6.6-R6, R7: Spin -> Normal (dOmega 0.04, beta 0.1 deg); Spin -> Idle flag 5 (dOmega
+// 0.04, beta 0.3 deg); dOmega 0.06 -> stay. Decision: both exits need a beta measurement (SPI = 1), so
+// the end of spin-up in eclipse stays in Spin until the Sun is seen.
+TEST(HessiCtrl, T06_SpinExits_HESSI_6_6_R6_R7)
+{
+    struct Case {
+        hessi_sense_t s;
+        uint8_t mode;
+        uint8_t flag;
+        const char *what;
+    };
+    std::vector<Case> cases;
+    cases.push_back({Sense(0.1 * kDeg, kOmegaS - 0.04), HESSI_CTRL_MODE_NORMAL, 0u, "Spin->Normal"});
+    cases.push_back({Sense(0.1 * kDeg, kOmegaS + 0.04), HESSI_CTRL_MODE_NORMAL, 0u, "Spin->Normal fast"});
+    cases.push_back({Sense(0.3 * kDeg, kOmegaS - 0.04), HESSI_CTRL_MODE_IDLE, 5u, "Spin->Idle flag 5"});
+    cases.push_back({Sense(0.1 * kDeg, kOmegaS - 0.06), HESSI_CTRL_MODE_SPIN, 0u, "dOmega 0.06"});
+    cases.push_back({Sense(0.3 * kDeg, kOmegaS - 0.06), HESSI_CTRL_MODE_SPIN, 0u, "dOmega 0.06 beta 0.3"});
+    cases.push_back({Sense(0.3 * kDeg, kOmegaS - 0.04, 1u, 0u), HESSI_CTRL_MODE_SPIN, 0u, "eclipse"});
+    cases.push_back({Sense(0.1 * kDeg, kOmegaS - 0.04, 0u, 1u), HESSI_CTRL_MODE_SPIN, 0u, "omega invalid"});
+    for (const Case &cs : cases) {
+        Ctl k;
+        k.GoTo(HESSI_CTRL_MODE_SPIN);
+        uint8_t mode = k.Step(cs.s);
+        for (int n = 0; n < 40 && mode == HESSI_CTRL_MODE_SPIN; ++n) {
+            mode = k.Step(cs.s);
+        }
+        EXPECT_EQ(mode, cs.mode) << cs.what;
+        EXPECT_EQ(k.c.to_idle_flag, cs.flag) << cs.what;
+    }
+}
+
+// T-07 / HESSI-5.5-R1, HESSI-6.6-R8, HESSI-6.5-R1: Idle exits only by ground: with every autonomous
+// condition of Table 6-1 true for > 9000 s, Idle holds with zero current; ground Spin -> Spin,
+// ground Normal -> Normal; any exit from Idle clears to_idle_flag.
+TEST(HessiCtrl, T07_IdleExitOnlyByGround_HESSI_5_5_R1_HESSI_6_6_R8)
+{
+    Ctl k;
+    k.GoTo(HESSI_CTRL_MODE_IDLE);
+    const hessi_sense_t a = Sense(0.1 * kDeg, 1.5708);  // Acq->Normal, Prec->Normal, Spin->Normal true
+    const hessi_sense_t b = Sense(4.9 * kDeg, 0.035);   // Prec->Idle, Normal->Idle true
+    for (long n = 0; n < 80000; ++n) {
+        ASSERT_EQ(k.Step((n & 1) ? a : b), HESSI_CTRL_MODE_IDLE);
+        ASSERT_EQ(k.i[0], 0.0);
+        ASSERT_EQ(k.i[1], 0.0);
+        ASSERT_EQ(k.i[2], 0.0);
+    }
+    EXPECT_EQ(k.Ground(HESSI_CTRL_MODE_SPIN), HESSI_CTRL_ACCEPTED);
+    EXPECT_EQ(k.c.mode, HESSI_CTRL_MODE_SPIN);
+    EXPECT_EQ(k.Ground(HESSI_CTRL_MODE_IDLE), HESSI_CTRL_ACCEPTED);
+    EXPECT_EQ(k.Ground(HESSI_CTRL_MODE_NORMAL), HESSI_CTRL_ACCEPTED);
+    EXPECT_EQ(k.c.mode, HESSI_CTRL_MODE_NORMAL);
+    // autonomous Idle (flag 3), then ground exit clears the flag
+    EXPECT_EQ(k.Ground(0u), HESSI_CTRL_ACCEPTED);
+    EXPECT_EQ(k.Step(Sense(1.0 * kDeg, 1.5708)), HESSI_CTRL_MODE_IDLE);
+    EXPECT_EQ(k.c.to_idle_flag, 3u);
+    for (int n = 0; n < 100; ++n) {
+        ASSERT_EQ(k.Step(a), HESSI_CTRL_MODE_IDLE);
+    }
+    EXPECT_EQ(k.c.to_idle_flag, 3u);
+    EXPECT_EQ(k.Ground(HESSI_CTRL_MODE_IDLE), HESSI_CTRL_ACCEPTED);  // hold in Idle keeps the reason
+    EXPECT_EQ(k.c.to_idle_flag, 3u);
+    EXPECT_EQ(k.Ground(HESSI_CTRL_MODE_PREC), HESSI_CTRL_ACCEPTED);
+    EXPECT_EQ(k.c.mode, HESSI_CTRL_MODE_PREC);
+    EXPECT_EQ(k.c.to_idle_flag, 0u);
+}
+
+// T-08 / P-20, HESSI-6.6-R8, HESSI-7.2-R2, HESSI-7.3-R1: ground paths. Accepted iff the target is
+// Idle, or the current mode is Idle, or the target is the current mode (a hold). A rejected command
+// changes nothing and is counted. ground_mode = 4 holds Normal against beta > 0.5 deg; 0 releases.
+TEST(HessiCtrl, T08_GroundPaths_P20_HESSI_6_6_R8_HESSI_7_2_R2)
+{
+    for (uint8_t from = 1u; from <= 5u; ++from) {
+        for (uint8_t to = 1u; to <= 5u; ++to) {
+            Ctl k;
+            k.GoTo(from);
+            for (int n = 0; n < 3; ++n) {
+                k.Step(Sense(10 * kDeg, 1.5708, 1u, 0u));  // no exit condition in any mode
+            }
+            ASSERT_EQ(k.c.mode, from);
+            const hessi_ctrl_t before = k.c;
+            const bool allowed = (to == from) || (to == 5u) || (from == 5u);
+            const int rc = k.Ground(to);
+            if (allowed) {
+                EXPECT_EQ(rc, HESSI_CTRL_ACCEPTED) << int(from) << "->" << int(to);
+                EXPECT_EQ(k.c.mode, to);
+                EXPECT_EQ(k.c.ground_mode, to);
+                EXPECT_EQ(k.c.to_idle_flag, 0u);
+                if (to == from) {
+                    EXPECT_EQ(k.c.n_transitions, before.n_transitions);  // hold: no re-entry
+                    EXPECT_EQ(k.c.t_in_mode, before.t_in_mode);
+                } else {
+                    EXPECT_EQ(k.c.n_transitions, before.n_transitions + 1u);
+                    EXPECT_EQ(k.c.t_in_mode, 0.0);
+                }
+            } else {
+                EXPECT_EQ(rc, HESSI_CTRL_NOT_ALLOWED) << int(from) << "->" << int(to);
+                EXPECT_EQ(k.c.mode, from);
+                EXPECT_EQ(k.c.ground_mode, 0u);
+                EXPECT_EQ(k.c.n_transitions, before.n_transitions);
+                EXPECT_EQ(k.c.t_in_mode, before.t_in_mode);
+                EXPECT_EQ(k.c.n_ground_rejected, before.n_ground_rejected + 1u);
+            }
+        }
+    }
+    // the T-08 list
+    Ctl k;
+    k.GoTo(HESSI_CTRL_MODE_NORMAL);
+    EXPECT_EQ(k.Ground(HESSI_CTRL_MODE_SPIN), HESSI_CTRL_NOT_ALLOWED);
+    EXPECT_EQ(k.c.mode, HESSI_CTRL_MODE_NORMAL);
+    EXPECT_EQ(k.c.n_ground_rejected, 1u);
+    EXPECT_EQ(k.Ground(6u), HESSI_CTRL_NOT_ALLOWED);  // outside Table 7-2 range
+    EXPECT_EQ(k.c.n_ground_rejected, 2u);
+    EXPECT_EQ(k.Ground(HESSI_CTRL_MODE_NORMAL), HESSI_CTRL_ACCEPTED);  // hold 4
+    const hessi_sense_t bad = Sense(1.0 * kDeg, kOmegaS - 0.3);      // beta > 0.5 deg and rate out
+    for (int n = 0; n < 200; ++n) {
+        ASSERT_EQ(k.Step(bad), HESSI_CTRL_MODE_NORMAL);
+    }
+    EXPECT_EQ(k.Ground(0u), HESSI_CTRL_ACCEPTED);  // release
+    EXPECT_EQ(k.c.ground_mode, 0u);
+    EXPECT_EQ(k.Step(bad), HESSI_CTRL_MODE_IDLE);
+    EXPECT_EQ(k.c.to_idle_flag, 3u);
+    // a hold in Acquisition also suspends Acq -> Prec; released, the time test resumes at once
+    Ctl q;
+    EXPECT_EQ(q.Ground(HESSI_CTRL_MODE_ACQ), HESSI_CTRL_ACCEPTED);
+    const hessi_sense_t s = Sense(10 * kDeg, 0.035);
+    for (long n = 0; n < 72100; ++n) {
+        ASSERT_EQ(q.Step(s), HESSI_CTRL_MODE_ACQ);
+    }
+    EXPECT_EQ(q.Ground(0u), HESSI_CTRL_ACCEPTED);
+    EXPECT_EQ(q.Step(s), HESSI_CTRL_MODE_PREC);
+}
+
+// HESSI-7.2-R2, HESSI-7.3-R1: MODE_COMMAND initialises the mode once (any 1-5 mode, with the entry
+// resets) and does not hold it; ignored while a ground hold is active or outside 1-5.
+TEST(HessiCtrl, ModeCommandInitialisesOnce_HESSI_7_2_R2)
+{
+    Ctl k;
+    hessi_ctrl_mode_command(&k.c, &k.p, HESSI_CTRL_MODE_NORMAL);
+    EXPECT_EQ(k.c.mode, HESSI_CTRL_MODE_NORMAL);
+    EXPECT_EQ(k.c.ground_mode, 0u);
+    EXPECT_EQ(k.Step(Sense(1.0 * kDeg, 1.5708)), HESSI_CTRL_MODE_IDLE);  // not held
+    EXPECT_EQ(k.c.to_idle_flag, 3u);
+    hessi_ctrl_mode_command(&k.c, &k.p, HESSI_CTRL_MODE_PREC);  // exit from Idle clears the flag
+    EXPECT_EQ(k.c.mode, HESSI_CTRL_MODE_PREC);
+    EXPECT_EQ(k.c.to_idle_flag, 0u);
+    hessi_ctrl_mode_command(&k.c, &k.p, HESSI_CTRL_MODE_IDLE);
+    EXPECT_EQ(k.c.mode, HESSI_CTRL_MODE_IDLE);
+    EXPECT_EQ(k.c.to_idle_flag, 0u);
+    const uint32_t ign = k.c.n_mode_cmd_ignored;
+    hessi_ctrl_mode_command(&k.c, &k.p, 0u);
+    hessi_ctrl_mode_command(&k.c, &k.p, 6u);
+    EXPECT_EQ(k.c.n_mode_cmd_ignored, ign + 2u);
+    EXPECT_EQ(k.c.mode, HESSI_CTRL_MODE_IDLE);
+    ASSERT_EQ(k.Ground(HESSI_CTRL_MODE_IDLE), HESSI_CTRL_ACCEPTED);  // hold
+    hessi_ctrl_mode_command(&k.c, &k.p, HESSI_CTRL_MODE_ACQ);
+    EXPECT_EQ(k.c.mode, HESSI_CTRL_MODE_IDLE);
+    EXPECT_EQ(k.c.n_mode_cmd_ignored, ign + 3u);
+}
+
+// HESSI-6.6-R8 (Table 6-1 "None" cells), HESSI-7.3-R1: property test of the autonomous logic over
+// random inputs from every start mode: only Table 6-1 transitions occur, Idle is never left without
+// ground, to_idle_flag is 2 (from Prec), 3/4 (from Normal), 5 (from Spin), never 1.
+TEST(HessiCtrl, AutonomousTransitionsOnlyTable61_HESSI_6_6_R8_HESSI_7_3_R1)
+{
+    Rng r(0xC0FFEEull);
+    int seen[6][6] = {};
+    for (int trial = 0; trial < 240; ++trial) {
+        Ctl k;
+        const int regime = trial % 3;  // 0 generic, 1 near the Normal bounds, 2 mostly no fine sensor
+        const uint8_t start = static_cast<uint8_t>(1 + (trial / 3) % 4);
+        k.GoTo(start);
+        ASSERT_EQ(hessi_params_set(&k.p, HESSI_P_TIME_ACQ2PREC, 60.0), HESSI_PARAM_OK);
+        ASSERT_EQ(hessi_params_set(&k.p, HESSI_P_TIME_ACQ2NORM, 0.5), HESSI_PARAM_OK);
+        for (int n = 0; n < 2000; ++n) {
+            const double beta = (regime == 1) ? r.U(0.0, 0.004) : r.U(0.0, 0.02);
+            const double om = (regime == 1) ? kOmegaS + r.U(-0.06, 0.06)
+                                            : (r.P(0.5) ? kOmegaS + r.U(-0.2, 0.2) : r.U(0.0, 2.0));
+            const double p_fss = (regime == 2) ? 0.02 : 0.8;
+            hessi_sense_t s = Sense(beta, om, r.P(0.9) ? 1u : 0u, r.P(p_fss) ? 1u : 0u);
+            SunAt((regime == 2) ? r.U(0.0, 0.2) : beta, 0.3, s.s_css);
+            s.spi_css = r.P(0.9) ? 1u : 0u;
+            const uint8_t toggle = r.P(0.1) ? 1u : 0u;
+            s.spi_sas = r.P(p_fss) ? 1u : 0u;
+            const uint8_t from = k.c.mode;
+            const uint8_t to = k.Step(s, toggle);
+            ASSERT_NE(k.c.to_idle_flag, 1u);
+            if (from == to) {
+                continue;
+            }
+            ++seen[from][to];
+            ASSERT_NE(from, HESSI_CTRL_MODE_IDLE);
+            const bool ok = (from == 1 && (to == 2 || to == 4)) || (from == 2 && (to == 4 || to == 5)) ||
+                            (from == 4 && to == 5) || (from == 3 && (to == 4 || to == 5));
+            ASSERT_TRUE(ok) << int(from) << "->" << int(to);
+            if (to == HESSI_CTRL_MODE_IDLE) {
+                const uint8_t f = k.c.to_idle_flag;
+                if (from == 2) {
+                    ASSERT_EQ(f, 2u);
+                } else if (from == 4) {
+                    ASSERT_TRUE(f == 3u || f == 4u);
+                } else {
+                    ASSERT_EQ(f, 5u);
+                }
+            }
+        }
+    }
+    // every legal transition was exercised
+    EXPECT_GT(seen[1][2], 0);
+    EXPECT_GT(seen[1][4], 0);
+    EXPECT_GT(seen[2][4], 0);
+    EXPECT_GT(seen[2][5], 0);
+    EXPECT_GT(seen[3][4], 0);
+    EXPECT_GT(seen[3][5], 0);
+    EXPECT_GT(seen[4][5], 0);
+}
+
+// U-12 / HESSI-6.2.1-R1: coarse precession sign. For random B and S with B-dot_z = 0, the torque
+// T = Mz*(-B_y, B_x, 0) satisfies T.S_perp >= 0 (precesses H toward the Sun for Omega > 0), and the
+// sign term saturates at |Mz| = min(k_P_CSS, M_high).
+TEST(HessiCtrl, U12_CoarsePrecessionSign_HESSI_6_2_1_R1)
+{
+    hessi_params_t p;
+    hessi_params_init(&p);
+    Rng r(12);
+    int positive = 0;
+    for (int n = 0; n < 20000; ++n) {
+        const double b[3] = {r.U(-5e-5, 5e-5), r.U(-5e-5, 5e-5), r.U(-5e-5, 5e-5)};
+        const double th = std::acos(r.U(-1.0, 1.0));
+        const double ph = r.U(0.0, 2 * kPi);
+        const double s[3] = {std::sin(th) * std::cos(ph), std::sin(th) * std::sin(ph), std::cos(th)};
+        const double mz = hessi_ctrl_coarse_mz(&p, 0.0, b, s);
+        const double t[3] = {-mz * b[1], mz * b[0], 0.0};  // M x B with M = (0, 0, Mz)
+        const double tdots = t[0] * s[0] + t[1] * s[1];
+        ASSERT_GE(tdots, 0.0);
+        positive += (tdots > 0.0) ? 1 : 0;
+        const double q = b[0] * s[1] - b[1] * s[0];
+        ASSERT_EQ(std::fabs(mz), (q > 0.0 || q < 0.0) ? 60.0 : 0.0);
+    }
+    EXPECT_GT(positive, 19900);
+    // k_P_CSS below the limit, and the damping term: Mz = -k_A*Bdot_z + k_P*sign(.)
+    ASSERT_EQ(hessi_params_set(&p, HESSI_P_COARSE_PREC_GAIN, 25.0), HESSI_PARAM_OK);
+    const double b[3] = {20e-6, 0.0, 30e-6};
+    const double s[3] = {0.0, 0.6, 0.8};  // q = Bx*Sy > 0
+    EXPECT_DOUBLE_EQ(hessi_ctrl_coarse_mz(&p, 0.0, b, s), 25.0);
+    EXPECT_DOUBLE_EQ(hessi_ctrl_coarse_mz(&p, 1.0e-10, b, s), 25.0 - 10.0);
+    EXPECT_DOUBLE_EQ(hessi_ctrl_coarse_mz(&p, -1.0e-9, b, s), 60.0);  // 125 -> limit
+    // through the cycle: Precession, SPI_FSS = 0, SPI_CSS = 1 -> coarse law, Mx = My = 0 (Table 5-1);
+    // a field with dBz/dt = 1e-10 T/s: BDF2 exact on a ramp, LP DC gain 1 -> Mz -> 25 - 10 = 15
+    Ctl k;
+    k.p = p;
+    k.GoTo(HESSI_CTRL_MODE_PREC, true);
+    hessi_sense_t sn = Sense(60 * kDeg, 0.035, 1u, 0u);
+    for (int i = 0; i < 3; ++i) {
+        sn.s_css[i] = s[i];
+    }
+    for (int n = 0; n < 800; ++n) {
+        sn.bf[0] = b[0];
+        sn.bf[1] = b[1];
+        sn.bf[2] = b[2] + 1.0e-10 * n * kH;
+        k.Step(sn);
+        ASSERT_EQ(k.c.fine_source, HESSI_CTRL_SRC_CSS);
+        ASSERT_EQ(k.m[0], 0.0);
+        ASSERT_EQ(k.m[1], 0.0);
+    }
+    EXPECT_NEAR(k.c.coarse.bdot_zf, 1.0e-10, 1e-15);
+    EXPECT_NEAR(k.m[2], 15.0, 1e-4);
+    EXPECT_NEAR(k.i[2], 15.0 * 0.25 / 60.0, 1e-6);
+}
+
+// U-13 / HESSI-6.2.2-R4: de-weighting w(theta): w(0) = 0, w(pi/2) = 1, w(pi) = 0, w(pi/4) = 0.5,
+// w(3pi/4) = 0.5; out-of-range and non-finite arguments are safe.
+TEST(HessiCtrl, U13_DeweightValues_HESSI_6_2_2_R4)
+{
+    EXPECT_DOUBLE_EQ(hessi_ctrl_deweight(0.0), 0.0);
+    EXPECT_DOUBLE_EQ(hessi_ctrl_deweight(kPi / 2), 1.0);
+    EXPECT_NEAR(hessi_ctrl_deweight(kPi), 0.0, 1e-15);
+    EXPECT_DOUBLE_EQ(hessi_ctrl_deweight(kPi / 4), 0.5);
+    EXPECT_DOUBLE_EQ(hessi_ctrl_deweight(3 * kPi / 4), 0.5);
+    EXPECT_DOUBLE_EQ(hessi_ctrl_deweight(kPi / 3), 2.0 / 3.0);
+    EXPECT_EQ(hessi_ctrl_deweight(-0.1), 0.0);
+    EXPECT_NEAR(hessi_ctrl_deweight(4.0), 0.0, 1e-15);
+    EXPECT_EQ(hessi_ctrl_deweight(std::numeric_limits<double>::quiet_NaN()), 0.0);
+}
+
+// U-13 / HESSI-6.2.2-R4, HESSI-6.4.1-R4, P-17: Mz equals w(theta) times the least-squares solution of
+// Mz*(-B_yf, B_xf) = tau, computed here independently (normal equation, atan2 angle); it minimises
+// the torque residual; the limit and the guards hold.
+TEST(HessiCtrl, U13_FineMzLeastSquares_HESSI_6_2_2_R4)
+{
+    Rng r(13);
+    for (int n = 0; n < 5000; ++n) {
+        const double b[3] = {r.U(-5e-5, 5e-5), r.U(-5e-5, 5e-5), r.U(-5e-5, 5e-5)};
+        const double sf[2] = {r.U(-0.01, 0.01), r.U(-0.01, 0.01)};
+        const double tau[2] = {r.U(-1e-3, 1e-3), r.U(-1e-3, 1e-3)};
+        const double b2 = b[0] * b[0] + b[1] * b[1];
+        if (b2 < 1e-12) {
+            continue;
+        }
+        // least squares: A = (-By, Bx)^T, Mz = A.tau / A.A
+        const double ls = (-b[1] * tau[0] + b[0] * tau[1]) / b2;
+        const double th = ThetaRef(b[0], b[1], sf[0], sf[1]);
+        double theta = -1, w = -1, mu = 0;
+        const double mz = hessi_ctrl_fine_mz(b, sf, tau, 1e9, &theta, &w, &mu);
+        ASSERT_NEAR(theta, th, 1e-7);
+        ASSERT_NEAR(w, WRef(th), 1e-7);
+        ASSERT_NEAR(mz, WRef(th) * ls, 1e-6 * std::fabs(ls) + 1e-12);
+        ASSERT_DOUBLE_EQ(mu, mz);
+        // optimality of the undeweighted solution
+        auto res = [&](double m) { return std::hypot(-m * b[1] - tau[0], m * b[0] - tau[1]); };
+        ASSERT_LE(res(ls), res(ls * 1.001) + 1e-18);
+        ASSERT_LE(res(ls), res(ls * 0.999) + 1e-18);
+        // limits
+        for (double lim : {60.0, 30.0}) {
+            const double ml = hessi_ctrl_fine_mz(b, sf, tau, lim, nullptr, nullptr, nullptr);
+            ASSERT_LE(std::fabs(ml), lim);
+            ASSERT_DOUBLE_EQ(ml, std::max(-lim, std::min(lim, mz)));
+        }
+    }
+    // guards (P-17): |B_perp|^2 < 1e-14 -> 0; S_perp = 0 -> theta = pi/2, w = 1
+    const double tau[2] = {1e-4, -2e-4};
+    const double b_small[3] = {5e-8, 5e-8, 3e-5};
+    const double s0[2] = {0.0, 0.0};
+    EXPECT_EQ(hessi_ctrl_fine_mz(b_small, s0, tau, 60.0, nullptr, nullptr, nullptr), 0.0);
+    const double b[3] = {3e-5, 0.0, 1e-5};
+    double theta = 0, w = 0;
+    const double mz = hessi_ctrl_fine_mz(b, s0, tau, 60.0, &theta, &w, nullptr);
+    EXPECT_DOUBLE_EQ(theta, kPi / 2);
+    EXPECT_DOUBLE_EQ(w, 1.0);
+    EXPECT_DOUBLE_EQ(mz, (3e-5 * -2e-4) / 9e-10);
+    const double nan = std::numeric_limits<double>::quiet_NaN();
+    const double tn[2] = {nan, 0.0};
+    EXPECT_EQ(hessi_ctrl_fine_mz(b, s0, tn, 60.0, nullptr, nullptr, nullptr), 0.0);
+}
+
+// U-13 / HESSI-6.2.2-R1, R2: pure spin with a constant Sun offset (S_perp rotating at -Omega) gives
+// omega_f -> 0: the residual is only the BDF2 error, equal to the closed form
+// |H_low (Omega - j D) H_high| * eps on the unit circle, < 1e-6 rad/s for eps = 10 arcsec at 15 rpm.
+// A constant body transverse rate (S_perp = (w_x, w_y)/Omega, from dS/dt = S x omega) is recovered.
+TEST(HessiCtrl, U13_TransverseRateEstimate_HESSI_6_2_2_R1_R2)
+{
+    const double w = 1.5708;
+    for (double eps : {4.85e-5, 1.5e-3}) {
+        Ctl k;
+        k.GoTo(HESSI_CTRL_MODE_PREC, true);
+        hessi_sense_t s = Sense(0.0, w);
+        double max_after = 0.0;
+        for (int n = 0; n < 960; ++n) {
+            PureSpin(s, n * kH, w, eps, 0.4, 30e-6, 1.1, 20e-6);
+            k.Step(s);
+            ASSERT_EQ(k.c.fine_source, HESSI_CTRL_SRC_FSS);
+            if (n >= 480) {
+                max_after = std::max(max_after, std::hypot(k.c.w_f[0], k.c.w_f[1]));
+            }
+        }
+        const cd z0 = std::exp(cd(0.0, -w * kH));
+        const double resid = std::abs(Hlp(1.0, z0) * (w - cd(0.0, 1.0) * Dbdf2(z0)) * Hlp(10.0, z0)) * eps;
+        EXPECT_NEAR(max_after, resid, 1e-3 * resid + 1e-13) << eps;
+        EXPECT_LT(resid, 0.02 * w * eps);  // BDF2 error only (<= 2 % of the offset's apparent rate)
+        if (eps < 1e-4) {
+            EXPECT_LT(max_after, 1e-6);
+        }
+    }
+    // constant transverse rate (w_x, w_y) with S_perp = (w_x, w_y)/Omega constant
+    Ctl k;
+    k.GoTo(HESSI_CTRL_MODE_PREC, true);
+    const double wx = 1e-3, wy = -5e-4;
+    hessi_sense_t s = Sense(0.0, w);
+    s.s_fss[0] = wx / w;
+    s.s_fss[1] = wy / w;
+    s.s_fss[2] = std::sqrt(1.0 - s.s_fss[0] * s.s_fss[0] - s.s_fss[1] * s.s_fss[1]);
+    for (int n = 0; n < 480; ++n) {
+        k.Step(s);
+    }
+    EXPECT_NEAR(k.c.w_f[0], wx, 1e-9);
+    EXPECT_NEAR(k.c.w_f[1], wy, 1e-9);
+    // tau = k_P*Omega*S_f - k_N*omega_f (HESSI-6.2.2-R3)
+    EXPECT_NEAR(k.c.tau[0], 1.5 * w * (wx / w) - 4.5 * wx, 1e-9);
+    EXPECT_NEAR(k.c.tau[1], 1.5 * w * (wy / w) - 4.5 * wy, 1e-9);
+}
+
+// U-13 / P-12, OCR-04, HESSI-6.2.2-R4, HESSI-6.3-R1, HESSI-6.4.1-R4, HESSI-6.4.2-R1: saturation in
+// each mode over random inputs: Prec |Mz| <= 60 and Mx = My = 0; Spin |Mz| <= 60, |(Mx, My)| <= 60;
+// Normal |Mz| <= 30, |(Mx, My)| <= 10. The limits are reached.
+TEST(HessiCtrl, U13_SaturationLimitsPerMode_P12_OCR04)
+{
+    struct Lim {
+        uint8_t mode;
+        double mz, mxy;
+    };
+    for (const Lim &l : {Lim{HESSI_CTRL_MODE_PREC, 60.0, 0.0}, Lim{HESSI_CTRL_MODE_SPIN, 60.0, 60.0},
+                         Lim{HESSI_CTRL_MODE_NORMAL, 30.0, 10.0}}) {
+        Ctl k;
+        k.GoTo(l.mode, true);
+        Rng r(100 + l.mode);
+        double max_z = 0, max_xy = 0;
+        for (int n = 0; n < 4000; ++n) {
+            hessi_sense_t s = Sense(r.U(0.0, 0.05), r.U(0.0, 2.0));
+            SunAt(r.U(0.0, 0.05), r.U(0.0, 2 * kPi), s.s_fss);
+            s.bf[0] = r.U(-4e-5, 4e-5);
+            s.bf[1] = r.U(-4e-5, 4e-5);
+            s.bf[2] = r.U(-4e-5, 4e-5);
+            k.Step(s);
+            const double mxy = std::hypot(k.m[0], k.m[1]);
+            ASSERT_LE(std::fabs(k.m[2]), l.mz * (1 + 1e-12));
+            ASSERT_LE(mxy, l.mxy * (1 + 1e-12) + 1e-300);
+            max_z = std::max(max_z, std::fabs(k.m[2]));
+            max_xy = std::max(max_xy, mxy);
+            for (int i = 0; i < 3; ++i) {
+                ASSERT_NEAR(k.i[i], k.m[i] * 0.25 / 60.0, 1e-15);  // I = SF_TQR*M, inside 0.25 A
+            }
+        }
+        EXPECT_NEAR(max_z, l.mz, 1e-9);
+        EXPECT_NEAR(max_xy, l.mxy, 1e-9);
+    }
+}
+
+// U-14 / HESSI-6.4.1-R3: pointing hysteresis (gamma_high 1.745e-3, gamma_low 8.725e-4, start
+// point_check = 1), fed gamma_f directly, exactly the listed sequence.
+TEST(HessiCtrl, U14_PointingHysteresisSequence_HESSI_6_4_1_R3)
+{
+    hessi_params_t p;
+    hessi_params_init(&p);
+    struct StepCase {
+        double g;
+        uint8_t on;
+    };
+    uint8_t pc = 1u;
+    for (const StepCase &sc : {StepCase{5e-4, 0u}, StepCase{1.2e-3, 0u}, StepCase{1.8e-3, 1u},
+                               StepCase{1.0e-3, 1u}, StepCase{8.0e-4, 0u}, StepCase{1.5e-3, 0u}}) {
+        EXPECT_EQ(hessi_ctrl_point_hysteresis(&p, sc.g, &pc), sc.on) << sc.g;
+        EXPECT_EQ(pc, sc.on);
+    }
+    pc = 1u;
+    EXPECT_EQ(hessi_ctrl_point_hysteresis(&p, 1.0e-3, &pc), 1u);  // initial pc = 1 -> on
+    pc = 0u;
+    EXPECT_EQ(hessi_ctrl_point_hysteresis(&p, 1.745e-3, &pc), 1u);  // >= high
+    pc = 1u;
+    EXPECT_EQ(hessi_ctrl_point_hysteresis(&p, 8.725e-4, &pc), 1u);  // >= low with pc = 1
+    // in the cycle: Normal at 0.07 deg (between the bounds) -> on with POINT_CHECK = 1 at entry, off with 0
+    for (double pcheck : {1.0, 0.0}) {
+        Ctl k;
+        ASSERT_EQ(hessi_params_set(&k.p, HESSI_P_POINT_CHECK, pcheck), HESSI_PARAM_OK);
+        k.GoTo(HESSI_CTRL_MODE_NORMAL);
+        for (int n = 0; n < 20; ++n) {
+            ASSERT_EQ(k.Step(Sense(0.07 * kDeg, 1.5708)), HESSI_CTRL_MODE_NORMAL);
+            ASSERT_EQ(k.c.point_on, pcheck > 0.5 ? 1u : 0u);
+            ASSERT_EQ(k.c.point_check, pcheck > 0.5 ? 1u : 0u);
+            if (pcheck < 0.5) {
+                ASSERT_EQ(k.m[2], 0.0);
+            }
+        }
+        if (pcheck > 0.5) {
+            EXPECT_GT(std::fabs(k.m[2]), 0.0);
+        }
+    }
+}
+
+// U-15 / HESSI-6.4.2-R1, HESSI-6.3-R1, P-12, P-18: spin hysteresis (0.1 / 0.05 rad/s) on |dOmega|;
+// minimum-norm law T_z = k_S*dOmega (M perpendicular to B_perp); joint limit M_low_S = 10 preserves the
+// direction; SPIN_CTRL_ECLIPSE_ONLY = 1 runs spin control only while no Sun sensor sees the Sun.
+TEST(HessiCtrl, U15_SpinHysteresisAndLaw_HESSI_6_4_2_R1_HESSI_6_3_R1)
+{
+    hessi_params_t p;
+    hessi_params_init(&p);
+    struct StepCase {
+        double d;
+        uint8_t on;
+    };
+    uint8_t sc = 1u;
+    for (const StepCase &c : {StepCase{0.03, 0u}, StepCase{0.07, 0u}, StepCase{0.11, 1u},
+                              StepCase{-0.06, 1u}, StepCase{0.04, 0u}, StepCase{-0.08, 0u},
+                              StepCase{-0.1, 1u}}) {
+        EXPECT_EQ(hessi_ctrl_spin_hysteresis(&p, c.d, &sc), c.on) << c.d;
+        EXPECT_EQ(sc, c.on);
+    }
+    sc = 1u;
+    EXPECT_EQ(hessi_ctrl_spin_hysteresis(&p, 0.06, &sc), 1u);  // initial sc = 1 -> on
+    // law: unsaturated minimum norm, and the joint limit
+    const double b[3] = {2e-5, -3e-5, 4e-5};
+    const double b2 = b[0] * b[0] + b[1] * b[1];
+    double m[2];
+    hessi_ctrl_spin_mxy(1.0, 1e-4, b, 1e9, m);
+    EXPECT_NEAR(m[0] * b[1] - m[1] * b[0], 1e-4, 1e-16);  // T_z = Mx By - My Bx = k_S dOmega
+    EXPECT_NEAR(m[0] * b[0] + m[1] * b[1], 0.0, 1e-16);    // no component along B_perp
+    EXPECT_NEAR(std::hypot(m[0], m[1]), 1e-4 / std::sqrt(b2), 1e-9);
+    hessi_ctrl_spin_mxy(1.0, 0.12, b, 10.0, m);
+    EXPECT_NEAR(std::hypot(m[0], m[1]), 10.0, 1e-12);
+    EXPECT_NEAR(m[0] / m[1], -b[1] / b[0], 1e-12);  // direction of (By, -Bx)
+    EXPECT_GT(m[0] * b[1] - m[1] * b[0], 0.0);      // spins up for dOmega > 0
+    const double bs[3] = {5e-8, 5e-8, 1e-5};
+    hessi_ctrl_spin_mxy(1.0, 0.12, bs, 10.0, m);  // P-17 guard
+    EXPECT_EQ(m[0], 0.0);
+    EXPECT_EQ(m[1], 0.0);
+    // in the cycle, Normal: sequence of dOmega with joint |M_xy| = 10 when on
+    {
+        Ctl k;
+        k.GoTo(HESSI_CTRL_MODE_NORMAL, true);
+        for (const StepCase &c : {StepCase{0.12, 1u}, StepCase{0.07, 1u}, StepCase{0.04, 0u},
+                                  StepCase{0.07, 0u}, StepCase{-0.11, 1u}}) {
+            k.Step(Sense(0.02 * kDeg, kOmegaS - c.d));
+            EXPECT_EQ(k.c.spin_check, c.on) << c.d;
+            EXPECT_EQ(k.c.spin_on, c.on);
+            const double mxy = std::hypot(k.m[0], k.m[1]);
+            EXPECT_NEAR(mxy, c.on ? 10.0 : 0.0, 1e-9);
+            if (c.on != 0u) {
+                const double tz = k.m[0] * (-15e-6) - k.m[1] * 20e-6;
+                EXPECT_GT(tz * c.d, 0.0);
+            }
+        }
+    }
+    // Spin mode: |M_xy| <= M_high = 60 jointly, always on (no hysteresis)
+    {
+        Ctl k;
+        k.GoTo(HESSI_CTRL_MODE_SPIN, true);
+        k.Step(Sense(0.02 * kDeg, 0.035));
+        EXPECT_NEAR(std::hypot(k.m[0], k.m[1]), 60.0, 1e-9);
+        k.Step(Sense(0.02 * kDeg, kOmegaS - 1e-5));
+        const double bb = 20e-6 * 20e-6 + 15e-6 * 15e-6;
+        EXPECT_NEAR(k.m[0], 1e-5 * -15e-6 / bb, 1e-9);
+        EXPECT_NEAR(k.m[1], -1e-5 * 20e-6 / bb, 1e-9);
+    }
+    // P-18: eclipse-only spin control
+    {
+        Ctl k;
+        ASSERT_EQ(hessi_params_set(&k.p, HESSI_P_SPIN_CTRL_ECLIPSE_ONLY, 1.0), HESSI_PARAM_OK);
+        k.GoTo(HESSI_CTRL_MODE_NORMAL, true);
+        hessi_sense_t sun = Sense(0.02 * kDeg, kOmegaS - 0.12);
+        k.Step(sun);
+        EXPECT_EQ(k.c.spin_on, 0u);
+        EXPECT_EQ(k.m[0], 0.0);
+        EXPECT_EQ(k.m[1], 0.0);
+        hessi_sense_t css_only = sun;  // any Sun sensor in view counts
+        css_only.spi_fss = 0u;
+        css_only.spi_sas = 0u;
+        k.Step(css_only);
+        EXPECT_EQ(k.c.spin_on, 0u);
+        hessi_sense_t ecl = css_only;
+        ecl.spi_css = 0u;
+        k.Step(ecl);
+        EXPECT_EQ(k.c.spin_on, 1u);
+        EXPECT_NEAR(std::hypot(k.m[0], k.m[1]), 10.0, 1e-9);
+        EXPECT_EQ(k.m[2], 0.0);  // no pointing in eclipse
+    }
+}
+
+// U-16 / HESSI-6.5-R1, HESSI-5.5-R1, HESSI-5-R3, Table 7-3: property test over random inputs (with
+// some non-finite and implausible values): Idle outputs exactly 0 every cycle; every mode keeps every
+// rod within +-TQR_I_MAX = 0.25 A and finite; Precession never uses the transverse rods (Table 5-1).
+// Also with SF_TQR = 0.01 and TQR_SAT_* = 100 so that the per-rod clip is active.
+TEST(HessiCtrl, U16_IdleZeroAndCurrentBound_HESSI_6_5_R1_HESSI_5_R3)
+{
+    const double nan = std::numeric_limits<double>::quiet_NaN();
+    const double inf = std::numeric_limits<double>::infinity();
+    for (int cfg = 0; cfg < 2; ++cfg) {
+        for (uint8_t mode = 1u; mode <= 5u; ++mode) {
+            Ctl k;
+            if (cfg == 1) {
+                ASSERT_EQ(hessi_params_set(&k.p, HESSI_P_SF_TQR, 0.01), HESSI_PARAM_OK);
+                ASSERT_EQ(hessi_params_set(&k.p, HESSI_P_TQR_SAT_HIGH, 100.0), HESSI_PARAM_OK);
+                ASSERT_EQ(hessi_params_set(&k.p, HESSI_P_TQR_SAT_POINT_LOW, 100.0), HESSI_PARAM_OK);
+                ASSERT_EQ(hessi_params_set(&k.p, HESSI_P_TQR_SAT_SPIN_LOW, 100.0), HESSI_PARAM_OK);
+            }
+            k.GoTo(mode, true);
+            Rng r(1000u * static_cast<unsigned>(cfg) + mode);
+            double imax_seen = 0.0;
+            for (int n = 0; n < 5000; ++n) {
+                hessi_sense_t s{};
+                for (int i = 0; i < 3; ++i) {
+                    s.bf[i] = s.b[i] = r.P(0.05) ? r.U(-1e-7, 1e-7) : r.U(-6e-5, 6e-5);
+                }
+                s.omega_hat = r.U(0.0, 2.0);
+                s.omega_valid = r.P(0.8) ? 1u : 0u;
+                SunAt(r.U(0.0, 35 * kDeg), r.U(0, 2 * kPi), s.s_fss);
+                SunAt(r.U(0.0, 1 * kDeg), r.U(0, 2 * kPi), s.s_sas);
+                SunAt(std::acos(r.U(-1, 1)), r.U(0, 2 * kPi), s.s_css);
+                s.spi_fss = r.P(0.7) ? 1u : 0u;
+                s.spi_sas = r.P(0.5) ? 1u : 0u;
+                s.spi_css = r.P(0.8) ? 1u : 0u;
+                if (r.P(0.03)) {  // bad input: non-finite or implausible somewhere
+                    double *targets[] = {&s.bf[0], &s.bf[2], &s.omega_hat, &s.s_fss[0], &s.s_sas[1], &s.s_css[2]};
+                    const double vals[] = {nan, inf, -inf, 1e300};
+                    *targets[r.Next() % 6] = vals[r.Next() % 4];
+                }
+                const uint8_t toggle = r.P(0.2) ? 1u : 0u;
+                const double h = r.P(0.01) ? nan : kH;
+                hessi_ctrl_step(&k.c, &k.p, &s, toggle, h, k.m, k.i);
+                ASSERT_EQ(k.c.mode, mode);  // held
+                for (int i = 0; i < 3; ++i) {
+                    ASSERT_TRUE(std::isfinite(k.m[i]));
+                    ASSERT_TRUE(std::isfinite(k.i[i]));
+                    ASSERT_LE(std::fabs(k.i[i]), 0.25);
+                    ASSERT_EQ(k.i[i], k.c.i_cmd[i]);
+                    imax_seen = std::max(imax_seen, std::fabs(k.i[i]));
+                    if (mode == HESSI_CTRL_MODE_IDLE) {
+                        ASSERT_EQ(k.i[i], 0.0);
+                        ASSERT_EQ(k.m[i], 0.0);
+                    }
+                }
+                if (mode == HESSI_CTRL_MODE_PREC) {
+                    ASSERT_EQ(k.m[0], 0.0);
+                    ASSERT_EQ(k.m[1], 0.0);
+                }
+                ASSERT_TRUE(std::isfinite(k.c.w_f[0]) && std::isfinite(k.c.w_f[1]));
+                ASSERT_TRUE(std::isfinite(k.c.tau[0]) && std::isfinite(k.c.tau[1]));
+                ASSERT_TRUE(std::isfinite(k.c.gamma_f) && std::isfinite(k.c.beta_pt));
+            }
+            EXPECT_GT(k.c.n_bad_input, 0u);
+            if (cfg == 1 && mode != HESSI_CTRL_MODE_IDLE) {
+                EXPECT_NEAR(imax_seen, 0.25, 1e-12) << int(mode);  // clip reached
+            } else if (mode == HESSI_CTRL_MODE_NORMAL) {
+                EXPECT_NEAR(imax_seen, 30.0 * 0.25 / 60.0, 1e-12);  // Mz at M_low_P
+            } else if (mode == HESSI_CTRL_MODE_PREC || mode == HESSI_CTRL_MODE_SPIN) {
+                EXPECT_NEAR(imax_seen, 0.25, 1e-12);  // Mz at M_high
+            } else if (mode == HESSI_CTRL_MODE_ACQ) {
+                EXPECT_GT(imax_seen, 0.2);  // vector limit 60 in a random direction
+            }
+            if (cfg == 1 && mode != HESSI_CTRL_MODE_IDLE) {
+                EXPECT_GT(k.c.n_clip, 0u);
+            }
+        }
+    }
+}
+
+// Bad input is normal input (DESIGN.md Sec 7), P-17: non-finite field, spin estimate, Sun vector or
+// cycle period give finite (zero) outputs, are counted, and do not stop the logic.
+TEST(HessiCtrl, NonFiniteInputsCounted_P17)
+{
+    const double nan = std::numeric_limits<double>::quiet_NaN();
+    Ctl k;
+    k.GoTo(HESSI_CTRL_MODE_NORMAL, true);
+    hessi_sense_t s = Sense(0.2 * kDeg, kOmegaS - 0.2);
+    k.Step(s);
+    ASSERT_GT(std::fabs(k.m[2]), 0.0);
+    uint32_t bad = k.c.n_bad_input;
+    s.bf[1] = nan;
+    k.Step(s);
+    EXPECT_EQ(k.c.n_bad_input, bad + 1u);
+    for (int i = 0; i < 3; ++i) {
+        EXPECT_EQ(k.m[i], 0.0);
+        EXPECT_EQ(k.i[i], 0.0);
+    }
+    s = Sense(0.2 * kDeg, nan);
+    bad = k.c.n_bad_input;
+    k.Step(s);
+    EXPECT_EQ(k.c.n_bad_input, bad + 1u);
+    EXPECT_EQ(k.c.spin_on, 0u);
+    s = Sense(0.2 * kDeg, 1.5708);
+    s.s_fss[0] = nan;
+    bad = k.c.n_bad_input;
+    k.Step(s);
+    EXPECT_EQ(k.c.n_bad_input, bad + 1u);
+    EXPECT_EQ(k.c.fine_source, HESSI_CTRL_SRC_NONE);  // treated as SPI = 0
+    EXPECT_EQ(k.m[2], 0.0);
+    bad = k.c.n_bad_input;
+    const double t_before = k.c.t_in_mode;
+    for (double h : {nan, 0.0, -0.125}) {
+        hessi_ctrl_step(&k.c, &k.p, &s, 0u, h, k.m, k.i);
+    }
+    EXPECT_EQ(k.c.n_bad_input, bad + 3u);
+    EXPECT_EQ(k.c.t_in_mode, t_before);
+    hessi_ctrl_step(&k.c, &k.p, nullptr, 0u, kH, k.m, k.i);
+    hessi_ctrl_step(nullptr, &k.p, &s, 0u, kH, k.m, k.i);
+    EXPECT_EQ(k.i[2], 0.0);
+    EXPECT_EQ(hessi_ctrl_ground_mode(nullptr, &k.p, 5u), HESSI_CTRL_NOT_ALLOWED);
+    hessi_ctrl_mode_command(nullptr, &k.p, 5u);
+    hessi_ctrl_init(nullptr, &k.p);
+    // recovers on good input
+    k.Step(Sense(0.2 * kDeg, 1.5708));
+    EXPECT_EQ(k.c.fine_source, HESSI_CTRL_SRC_FSS);
+}
+
+// HESSI-6.2-R1, HESSI-4.4-R6, HESSI-6.4.1-R1, OCR-21: Precession selects fine (active fine sensor)
+// / coarse (CSS) / none; FSS_BIAS is removed in Normal only, and only from the FSS.
+TEST(HessiCtrl, LawSelectionAndFssBias_HESSI_6_2_R1_OCR21)
+{
+    Ctl k;
+    k.GoTo(HESSI_CTRL_MODE_PREC, true);
+    hessi_sense_t s = Sense(2.0 * kDeg, 0.5);
+    k.Step(s);
+    EXPECT_EQ(k.c.fine_source, HESSI_CTRL_SRC_FSS);
+    k.Step(s, 1u);
+    EXPECT_EQ(k.c.fine_source, HESSI_CTRL_SRC_SAS);
+    s.spi_sas = 0u;
+    k.Step(s, 1u);  // SAS selected but not in view: coarse law, although the FSS sees the Sun
+    EXPECT_EQ(k.c.fine_source, HESSI_CTRL_SRC_CSS);
+    s.spi_fss = 0u;
+    k.Step(s);
+    EXPECT_EQ(k.c.fine_source, HESSI_CTRL_SRC_CSS);
+    EXPECT_NEAR(std::fabs(k.m[2]), 60.0, 1e-9);
+    s.spi_css = 0u;
+    k.Step(s);
+    EXPECT_EQ(k.c.fine_source, HESSI_CTRL_SRC_NONE);
+    EXPECT_EQ(k.m[2], 0.0);
+    EXPECT_EQ(k.i[2], 0.0);
+    // FSS bias
+    const double bx = 0.002, by = -0.001;
+    for (uint8_t mode : {HESSI_CTRL_MODE_PREC, HESSI_CTRL_MODE_SPIN, HESSI_CTRL_MODE_NORMAL}) {
+        Ctl q;
+        ASSERT_EQ(hessi_params_set(&q.p, HESSI_P_FSS_BIAS_X, bx), HESSI_PARAM_OK);
+        ASSERT_EQ(hessi_params_set(&q.p, HESSI_P_FSS_BIAS_Y, by), HESSI_PARAM_OK);
+        q.GoTo(mode, true);
+        hessi_sense_t t = Sense(0.0, 1.5708);
+        t.s_fss[0] = bx;
+        t.s_fss[1] = by;
+        t.s_fss[2] = std::sqrt(1.0 - bx * bx - by * by);
+        t.s_sas[0] = bx;
+        t.s_sas[1] = by;
+        t.s_sas[2] = t.s_fss[2];
+        q.Step(t);
+        const double raw = std::acos(t.s_fss[2]);
+        EXPECT_NEAR(q.c.beta_pt, raw, 1e-12);  // transitions see the raw FSS beta except in Normal
+        if (mode == HESSI_CTRL_MODE_NORMAL) {
+            EXPECT_NEAR(q.c.gamma, 0.0, 1e-12);
+            EXPECT_NEAR(q.c.fine.s_in[0], 0.0, 1e-15);
+            q.Step(t, 1u);  // the SAS is not corrected by the FSS bias
+            EXPECT_NEAR(q.c.gamma, raw, 1e-12);
+        } else {
+            EXPECT_NEAR(q.c.gamma, raw, 1e-12);
+            EXPECT_DOUBLE_EQ(q.c.fine.s_in[0], bx);
+        }
+    }
+}
+
+// T-10 / HESSI-4.4-R6, HESSI-6.4.1-R6, P-16: sun_sensor_toggle = 1 makes the SAS vector and SPI drive
+// E-PREC-F / E-NORM-P (and with the FSS failed, SAS in view, pointing control continues); the switch
+// FSS -> SAS -> FSS re-initialises the fine chain once per switch, and the dipole after each switch
+// differs by < 1 A*m^2 from a controller that used the new sensor all along (no spike attributable to
+// the switch). Pure spin at 15 rpm, the SAS reading ~2.5e-5 rad off the FSS. In Precession the literal
+// P-16 start (taps = first sample, omega filters 0) would already miss by more than 2 A*m^2 on the
+// first cycle: computed independently in closed form at the switch.
+TEST(HessiCtrl, T10_SensorToggleNoSpike_HESSI_4_4_R6_HESSI_6_4_1_R6_P16)
+{
+    struct Cfg {
+        uint8_t mode;
+        double eps_f, eps_s, ph_f, ph_s, ph_b, m_lim;
+    };
+    const double w = 1.5708;
+    const int kw = 480;  // 60 s per window
+    for (const Cfg &g : {Cfg{HESSI_CTRL_MODE_PREC, 3.0e-4, 3.05e-4, 0.40, 0.41, 0.41 + kPi / 2, 60.0},
+                         Cfg{HESSI_CTRL_MODE_NORMAL, 1.5e-3, 1.52e-3, 0.40, 0.41, 1.1, 30.0}}) {
+        Ctl a, ref_sas, ref_fss;
+        for (Ctl *k : {&a, &ref_sas, &ref_fss}) {
+            k->GoTo(g.mode, true);
+        }
+        auto sense_at = [&](int n) {
+            hessi_sense_t s = Sense(0.0, w);
+            PureSpin(s, n * kH, w, g.eps_f, g.ph_f, 30e-6, g.ph_b, 20e-6);
+            const double as = -w * n * kH + g.ph_s;
+            s.s_sas[0] = g.eps_s * std::cos(as);
+            s.s_sas[1] = g.eps_s * std::sin(as);
+            s.s_sas[2] = std::sqrt(1.0 - g.eps_s * g.eps_s);
+            s.spi_sas = 1u;
+            return s;
+        };
+        double max_diff = 0.0, max_mz = 0.0;
+        for (int n = 0; n < 3 * kw; ++n) {
+            const hessi_sense_t s = sense_at(n);
+            const uint8_t tog = (n >= kw && n < 2 * kw) ? 1u : 0u;
+            const uint32_t resets0 = a.c.fine.n_resets;
+            a.Step(s, tog);
+            ref_sas.Step(s, 1u);
+            ref_fss.Step(s, 0u);
+            EXPECT_EQ(a.c.fine.n_resets, resets0 + ((n == 0 || n == kw || n == 2 * kw) ? 1u : 0u)) << n;
+            if (n == kw && g.mode == HESSI_CTRL_MODE_PREC) {
+                // literal P-16 first sample on the SAS: S_f = S, dS = 0, omega = Omega*S,
+                // omega_f = a h/(1 + a h)*omega, tau = k_P*Omega*S_f - k_N*omega_f
+                const double sx = s.s_sas[0], sy = s.s_sas[1];
+                const double gl = kH / (1.0 + kH);
+                const double tau_l[2] = {1.5 * w * sx - 4.5 * gl * w * sx, 1.5 * w * sy - 4.5 * gl * w * sy};
+                const double sf_l[2] = {sx, sy};
+                const double mz_lit = hessi_ctrl_fine_mz(s.bf, sf_l, tau_l, g.m_lim, nullptr, nullptr, nullptr);
+                EXPECT_GT(std::fabs(mz_lit - ref_sas.m[2]), 2.0);
+            }
+            if (n >= kw) {
+                const Ctl &r = (tog != 0u) ? ref_sas : ref_fss;
+                EXPECT_EQ(a.c.fine_source, tog ? HESSI_CTRL_SRC_SAS : HESSI_CTRL_SRC_FSS);
+                for (int i = 0; i < 3; ++i) {
+                    max_diff = std::max(max_diff, std::fabs(a.m[i] - r.m[i]));
+                }
+                max_mz = std::max(max_mz, std::fabs(a.m[2]));
+                ASSERT_LT(std::fabs(a.m[2]), g.m_lim);  // linear zone: the comparison is meaningful
+            }
+        }
+        EXPECT_LT(max_diff, 1.0) << int(g.mode);
+        EXPECT_GT(max_mz, 2.0) << int(g.mode);
+        // FSS failed (SPI 0), SAS selected and in view: the SAS drives the law
+        hessi_sense_t s = sense_at(3 * kw);
+        s.spi_fss = 0u;
+        a.Step(s, 1u);
+        EXPECT_EQ(a.c.fine_source, HESSI_CTRL_SRC_SAS);
+        EXPECT_GT(std::fabs(a.m[2]), 0.0);
+        // SAS selected, not in view: no fine law although the FSS sees the Sun
+        s.spi_sas = 0u;
+        s.spi_fss = 1u;
+        s.spi_css = 0u;
+        a.Step(s, 1u);
+        EXPECT_EQ(a.c.fine_source, HESSI_CTRL_SRC_NONE);
+        EXPECT_EQ(a.m[2], 0.0);
+    }
+}
+
+// P-16, HESSI-6.4.1-R5, S-08: after an eclipse (all SPI = 0 for 25 s) the fine chain re-initialises
+// on SPI 0->1 and the dipole matches, within 1 A*m^2, a controller that saw the Sun throughout.
+TEST(HessiCtrl, P16_EclipseExitNoSpike_HESSI_6_4_1_R5)
+{
+    const double w = 1.5708;
+    Ctl e, ref;
+    e.GoTo(HESSI_CTRL_MODE_NORMAL, true);
+    ref.GoTo(HESSI_CTRL_MODE_NORMAL, true);
+    double max_diff = 0.0;
+    for (int n = 0; n < 1200; ++n) {
+        hessi_sense_t s = Sense(0.0, w);
+        PureSpin(s, n * kH, w, 1.6e-3, 0.2, 35e-6, -0.7, 15e-6);
+        ref.Step(s);
+        const bool dark = (n >= 400 && n < 600);
+        if (dark) {
+            s.spi_fss = s.spi_sas = s.spi_css = 0u;
+        }
+        e.Step(s);
+        if (dark) {
+            ASSERT_EQ(e.m[2], 0.0);
+        } else if (n >= 600) {
+            max_diff = std::max(max_diff, std::fabs(e.m[2] - ref.m[2]));
+        }
+    }
+    EXPECT_LT(max_diff, 1.0);
+    EXPECT_EQ(e.c.fine.n_resets, 2u);  // mode entry + SPI 0->1
+}
