@@ -1220,3 +1220,42 @@ TEST(HessiCtrl, P16_EclipseExitNoSpike_HESSI_6_4_1_R5)
     EXPECT_LT(max_diff, 1.0);
     EXPECT_EQ(e.c.fine.n_resets, 2u);  // mode entry + SPI 0->1
 }
+
+// DEVIATION D-041 (HESSI-5.1-R2, HESSI-6.6-R2): in Acquisition a valid spin estimate above
+// ACQ_REBOOT_RATE (default 0.5 rad/s: a reboot at 15 rpm, not a release at <= 6 deg/s) holds the
+// dipole at zero; with ACQ_REBOOT_RATE = 0 (the spec) the B-dot law acts: at 15 rpm with a rotating
+// field its command is saturated at |M| = TQR_SAT_HIGH (E-ACQ with k_A = 1e11).
+TEST(HessiCtrl, RebootRateHoldsAcquisitionDipole_D041_HESSI_5_1_R2)
+{
+    for (double rate_param : {0.5, 0.0}) {
+        Ctl k;
+        k.p.v[HESSI_P_ACQ_REBOOT_RATE] = rate_param;
+        double mmax = 0.0;
+        for (int n = 0; n < 200; ++n) {
+            hessi_sense_t s = Sense(0.3 * kDeg, 1.5708);
+            const double a = -1.5708 * kH * n;  // inertially fixed field seen from a body at 15 rpm
+            s.bf[0] = s.b[0] = 25e-6 * std::cos(a);
+            s.bf[1] = s.b[1] = 25e-6 * std::sin(a);
+            ASSERT_EQ(k.Step(s), HESSI_CTRL_MODE_ACQ);
+            if (n > 10) mmax = std::max(mmax, std::sqrt(k.m[0] * k.m[0] + k.m[1] * k.m[1] + k.m[2] * k.m[2]));
+        }
+        if (rate_param > 0.0) {
+            EXPECT_EQ(mmax, 0.0) << "reboot detected: no dipole";
+            EXPECT_EQ(k.c.reboot_hold, 1u);
+        } else {
+            EXPECT_NEAR(mmax, 60.0, 1e-6) << "spec: the B-dot law acts, saturated";
+            EXPECT_EQ(k.c.reboot_hold, 0u);
+        }
+    }
+    // a release-like spin estimate (0.052 rad/s, 3 deg/s) is below the bound: the law acts
+    Ctl k;
+    hessi_sense_t s = Sense(30 * kDeg, 0.052);
+    for (int n = 0; n < 50; ++n) {
+        const double a = -0.3 * kH * n;
+        s.bf[0] = s.b[0] = 25e-6 * std::cos(a);
+        s.bf[1] = s.b[1] = 25e-6 * std::sin(a);
+        k.Step(s);
+    }
+    EXPECT_EQ(k.c.reboot_hold, 0u);
+    EXPECT_GT(std::fabs(k.m[0]) + std::fabs(k.m[1]) + std::fabs(k.m[2]), 1.0);
+}

@@ -716,6 +716,20 @@ static void ctrl_law(hessi_ctrl_t *c, const hessi_params_t *p, const hessi_sense
         if (in->b_ok != 0u) {
             hessi_acq_step(&c->acq, p, s->bf, h, m, NULL);
         }
+        /* DEVIATION D-041 (ACQ_REBOOT_RATE > 0): sec 5.1 says the MAG spin estimate tells a reboot
+         * (~15 rpm) from a release (~3 deg/s). While a valid Omega_hat is above ACQ_REBOOT_RATE the
+         * spacecraft is already spinning and pointed: no dipole, so the B-dot law neither spins it
+         * down toward ACQ_SPIN_COM nor walks the spin axis off the Sun (its transverse torque
+         * 60|B_z| drifted beta past the Normal->Idle bound, in eclipse for up to 30 min) while the
+         * Table 6-1 Acq->Normal test runs. The law keeps running so its filters stay current.
+         * 0 = the spec. HESSI-5.1-R2, HESSI-6.6-R2. */
+        if (p->v[HESSI_P_ACQ_REBOOT_RATE] > 0.0 && in->rate_ok != 0u &&
+            in->omega > p->v[HESSI_P_ACQ_REBOOT_RATE]) {
+            ctrl_zero3(m);
+            c->reboot_hold = 1u;
+        } else {
+            c->reboot_hold = 0u;
+        }
         break;
     case HESSI_CTRL_MODE_PREC:
         /* seed Sec 6.2: the B-dot_z filter runs every cycle; Mx = My = 0 (Table 5-1) */

@@ -111,6 +111,7 @@ typedef struct hessi_ctrl_s {
     uint8_t fine_source;     /* 0 none, 1 FSS, 2 SAS, 3 CSS coarse */
     uint8_t point_on;        /* 1 if the Normal pointing control is on this cycle */
     uint8_t spin_on;         /* 1 if the Spin/Normal spin control commanded (Mx, My) this cycle */
+    uint8_t reboot_hold;     /* 1 if Acquisition held the dipole at 0 this cycle (D-041) */
     uint32_t n_ground_rejected; /* telemetry: ground_mode commands rejected (P-20) */
     uint32_t n_transitions;     /* telemetry: mode changes (autonomous, ground, MODE_COMMAND) */
     uint32_t n_autonomous;      /* telemetry: autonomous (Table 6-1) mode changes */

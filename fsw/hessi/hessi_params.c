@@ -74,6 +74,7 @@ const hessi_param_def_t HESSI_PARAM_DEFS[HESSI_PARAM_COUNT] = {
     HESSI_PDEF(FSS_BETA0,                0.0,         -0.01,     0.01,     0u, "rad"),
     HESSI_PDEF(SPIN_CTRL_ECLIPSE_ONLY,   0.0,         0.0,       1.0,      1u, "-"),
     HESSI_PDEF(TQR_I_MAX,                0.25,        0.0,       0.25,     0u, "A"),
+    HESSI_PDEF(ACQ_REBOOT_RATE,          0.5,         0.0,       2.0,      0u, "rad/s"),
 };
 
 /* Single-value check against row `id` of Table 7-1: finite, then inclusive range, then integrality.

@@ -23,10 +23,12 @@ ROOT = icd.ROOT
 PIL = os.path.join(ROOT, "pil")
 TEST_RUNS = os.path.join(ROOT, "runs", "test")
 
-INPROC_SCENARIOS = ["hessi-acquisition", "hessi-acquisition-4dps", "hessi-commands", "hessi-fss-failure"]
-# Not in the tier yet (issue "HESSI ACS complete" open), both reproduce known failures, docs/decisions.md:
-#   hessi-launch  spin-up does not hold the Sun (beta 8-11 deg), so Normal is not reached (D-040)
-#   hessi-reboot  the reboot dwell leaves beta above the Normal->Idle bound in 3 of 5 seeds (D-041)
+INPROC_SCENARIOS = ["hessi-acquisition", "hessi-acquisition-4dps", "hessi-commands", "hessi-fss-failure",
+                    "hessi-reboot", "hessi-reboot-spec"]
+# extra seeds run in the scenarios tier (sunlit and eclipse reboot starts; the spec case starts in eclipse)
+SCENARIO_SEEDS = {"hessi-reboot": [1, 2, 3, 4, 5], "hessi-reboot-spec": [2]}
+# Not in the tier yet (issue "HESSI ACS complete" open): hessi-launch, which fails because the spin-up
+# does not hold the Sun (beta 8-11 deg) and so Normal is not reached (docs/decisions.md D-040).
 VM_DURATION_S = 60.0      # socketcan run in the VM (TCG is slow; the inproc twin is compared frame by frame)
 VM_SEED = 11
 
@@ -66,16 +68,18 @@ def tier_sanitizer(t):
     _ctest("build-san", "sanitizer", t)
     for sc in INPROC_SCENARIOS:
         out = os.path.join(TEST_RUNS, f"san-{sc}")
-        s = runmod.run(_ns(sc, out, no_plots=True, build_dir=os.path.join(ROOT, "build-san")))
+        seed = SCENARIO_SEEDS.get(sc, [1])[0]
+        s = runmod.run(_ns(sc, out, no_plots=True, seed=seed, build_dir=os.path.join(ROOT, "build-san")))
         t.check(f"sanitizer: {sc} in-process on the ASan+UBSan build", s["pass"],
                 f"{s['sim_seconds']:.0f} sim s in {s['wall_seconds']:.1f} s")
 
 
 def tier_scenarios(t):
     for sc in INPROC_SCENARIOS:
-        out = os.path.join(TEST_RUNS, sc)
-        s = runmod.run(_ns(sc, out))
-        t.check(f"scenario {sc} (inproc)", s["pass"])
+        for seed in SCENARIO_SEEDS.get(sc, [1]):
+            out = os.path.join(TEST_RUNS, sc if seed == 1 else f"{sc}-seed{seed}")
+            s = runmod.run(_ns(sc, out, seed=seed, no_plots=seed != 1))
+            t.check(f"scenario {sc} seed {seed} (inproc)", s["pass"])
     # the stock cantools command line decodes the run's bus.log (candump -l format)
     with open(os.path.join(TEST_RUNS, "hessi-acquisition", "bus.log")) as f:
         head = "".join(f.readline() for _ in range(200))
