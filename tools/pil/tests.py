@@ -173,8 +173,10 @@ def inside_vm(out):
         # 2. live commanding and monitoring during a running PIL (paced so that it lasts)
         live_out = os.path.join(out, "live")
         env = dict(os.environ)
-        p = subprocess.Popen([PIL, "run", "hessi-acquisition", "--bus", "socketcan:vcan0", "--speed", "2",
-                              "--duration", "60", "--out", live_out, "--no-plots", "--seed", "3"], env=env)
+        # paced so that it outlasts the command and monitor checks even on a loaded machine (Python
+        # start-up under TCG takes seconds): 150 sim s at 1.25x real time = 120 s wall
+        p = subprocess.Popen([PIL, "run", "hessi-acquisition", "--bus", "socketcan:vcan0", "--speed", "1.25",
+                              "--duration", "150", "--out", live_out, "--no-plots", "--seed", "3"], env=env)
         try:
             time.sleep(6.0)
             r1 = subprocess.run([PIL, "cmd", "ACQ_SPIN_COM", "0.05", "--bus", "socketcan:vcan0", "--timeout", "15"],
