@@ -2,6 +2,7 @@
 import csv
 import math
 import os
+from array import array
 
 import can
 import cantools
@@ -48,76 +49,106 @@ def read_log(path):
             yield msg
 
 
+def telemetry_columns(db, include_sensors=True):
+    """The telemetry.csv columns, known in advance from the DBC (so the CSV can be streamed)."""
+    names = command_names(db)
+    cols = ["t_s"]
+    for m in db.messages:
+        if m.name in LOCKSTEP or (not include_sensors and m.senders == ["SIM"]):
+            continue
+        if m.name == "TLM_PARAM":
+            cols += ["P." + names[i] for i in sorted(names) if i < 200]
+        elif m.name == "CMD_ACK":
+            cols += ["ACK.ID", "ACK.NAME", "ACK.SEQ", "ACK.STATUS", "ACK.VALUE"]
+        elif m.name == "PARAM_SET":
+            cols += ["CMD.ID", "CMD.NAME", "CMD.SEQ", "CMD.VALUE", "CMD.FLAGS"]
+        else:
+            cols += [f"{m.name}.{sg.name}" for sg in m.signals]
+    return cols
+
+
 def decode_log(path, out_csv, spacecraft="hessi", include_sensors=True):
     """bus.log -> telemetry.csv: one row per simulation time stamp (two when a frame repeats within
-    one stamp, e.g. two acknowledgements), one column per signal
-    (MESSAGE.SIGNAL, engineering units). The TLM_PARAM and CMD_ACK multiplexed values are
-    spread into P.<NAME> and ACK.<NAME> columns. Returns (rows, columns)."""
+    one stamp, e.g. two acknowledgements), one column per signal (MESSAGE.SIGNAL, engineering units).
+    The TLM_PARAM and CMD_ACK multiplexed values are spread into P.<NAME> and ACK.* columns.
+    Rows are streamed to the file, so memory does not grow with the log. Returns (rows, columns)."""
     db = load(spacecraft)
     names = command_names(db)
     by_id = {m.frame_id: m for m in db.messages}
-    columns = ["t_s"]
+    columns = telemetry_columns(db, include_sensors)
     colset = set(columns)
-    rows = []
-    cur = None
-    cur_t = None
-    for msg in read_log(path):
-        m = by_id.get(msg.arbitration_id)
-        if m is None or m.name in LOCKSTEP:
-            continue
-        if not include_sensors and m.senders == ["SIM"]:
-            continue
-        try:
-            vals = m.decode(bytes(msg.data), decode_choices=False, scaling=True)
-        except Exception:  # a malformed frame is visible in bus.log; telemetry skips it
-            continue
-        t = round(msg.timestamp, 6)
-        if t != cur_t:
-            if cur is not None:
-                rows.append(cur)
-            cur = {"t_s": t}
-            cur_t = t
-        if m.name == "TLM_PARAM":
-            items = {"P." + names.get(int(vals["TLM_PARAM_ID"]), str(int(vals["TLM_PARAM_ID"]))):
-                     vals["TLM_PARAM_VALUE"]}
-        elif m.name == "CMD_ACK":
-            nm = names.get(int(vals["ACK_PARAM_ID"]), str(int(vals["ACK_PARAM_ID"])))
-            items = {"ACK.ID": int(vals["ACK_PARAM_ID"]), "ACK.NAME": nm, "ACK.SEQ": int(vals["ACK_SEQ"]),
-                     "ACK.STATUS": int(vals["ACK_STATUS"]), "ACK.VALUE": vals["ACK_VALUE"]}
-        elif m.name == "PARAM_SET":
-            nm = names.get(int(vals["PARAM_ID"]), str(int(vals["PARAM_ID"])))
-            items = {"CMD.ID": int(vals["PARAM_ID"]), "CMD.NAME": nm, "CMD.SEQ": int(vals["CMD_SEQ"]),
-                     "CMD.VALUE": vals["PARAM_VALUE"], "CMD.FLAGS": int(vals["CMD_FLAGS"])}
-        else:
-            items = {f"{m.name}.{k}": v for k, v in vals.items()}
-        if any(k in cur for k in items):
-            rows.append(cur)  # a second frame of the same kind at this time stamp: new row, no loss
-            cur = {"t_s": t}
-        for k, v in items.items():
-            if k not in colset:
-                colset.add(k)
-                columns.append(k)
-            cur[k] = v
-    if cur is not None:
-        rows.append(cur)
+    nrows = 0
     with open(out_csv, "w", newline="") as f:
-        w = csv.DictWriter(f, fieldnames=columns, restval="")
+        w = csv.DictWriter(f, fieldnames=columns, restval="", extrasaction="ignore")
         w.writeheader()
-        for r in rows:
-            w.writerow({k: (f"{v:.9g}" if isinstance(v, float) else v) for k, v in r.items()})
-    return len(rows), columns
+
+        def emit(row):
+            w.writerow({k: (f"{v:.9g}" if isinstance(v, float) else v) for k, v in row.items()})
+
+        cur = None
+        cur_t = None
+        for msg in read_log(path):
+            m = by_id.get(msg.arbitration_id)
+            if m is None or m.name in LOCKSTEP:
+                continue
+            if not include_sensors and m.senders == ["SIM"]:
+                continue
+            try:
+                vals = m.decode(bytes(msg.data), decode_choices=False, scaling=True)
+            except Exception:  # a malformed frame is visible in bus.log; telemetry skips it
+                continue
+            t = round(msg.timestamp, 6)
+            if t != cur_t:
+                if cur is not None:
+                    emit(cur)
+                    nrows += 1
+                cur = {"t_s": t}
+                cur_t = t
+            if m.name == "TLM_PARAM":
+                items = {"P." + names.get(int(vals["TLM_PARAM_ID"]), str(int(vals["TLM_PARAM_ID"]))):
+                         vals["TLM_PARAM_VALUE"]}
+            elif m.name == "CMD_ACK":
+                nm = names.get(int(vals["ACK_PARAM_ID"]), str(int(vals["ACK_PARAM_ID"])))
+                items = {"ACK.ID": int(vals["ACK_PARAM_ID"]), "ACK.NAME": nm, "ACK.SEQ": int(vals["ACK_SEQ"]),
+                         "ACK.STATUS": int(vals["ACK_STATUS"]), "ACK.VALUE": vals["ACK_VALUE"]}
+            elif m.name == "PARAM_SET":
+                nm = names.get(int(vals["PARAM_ID"]), str(int(vals["PARAM_ID"])))
+                items = {"CMD.ID": int(vals["PARAM_ID"]), "CMD.NAME": nm, "CMD.SEQ": int(vals["CMD_SEQ"]),
+                         "CMD.VALUE": vals["PARAM_VALUE"], "CMD.FLAGS": int(vals["CMD_FLAGS"])}
+            else:
+                items = {f"{m.name}.{k}": v for k, v in vals.items()}
+            if any(k in cur for k in items):
+                emit(cur)  # a second frame of the same kind at this time stamp: new row, no loss
+                nrows += 1
+                cur = {"t_s": t}
+            cur.update((k, v) for k, v in items.items() if k in colset)
+        if cur is not None:
+            emit(cur)
+            nrows += 1
+    return nrows, columns
 
 
 def read_csv_columns(path):
-    """CSV -> dict of column name -> list of floats (NaN where empty or not numeric)."""
+    """CSV -> dict of column name -> numpy float array (NaN where empty or not numeric). Columns
+    that are empty throughout are left out (telemetry.csv has one per DBC signal, sent or not)."""
+    import numpy as np
     with open(path, newline="") as f:
         r = csv.reader(f)
         header = next(r)
-        cols = {h: [] for h in header}
+        cols = [array("d") for _ in header]
+        nan = math.nan
         for row in r:
-            for h, v in zip(header, row):
-                try:
-                    cols[h].append(float(v) if v != "" else math.nan)
-                except ValueError:
-                    cols[h].append(math.nan)
-    return cols
+            for c, v in zip(cols, row):
+                if v == "":
+                    c.append(nan)
+                else:
+                    try:
+                        c.append(float(v))
+                    except ValueError:
+                        c.append(nan)
+    out = {}
+    for h, c in zip(header, cols):
+        a = np.frombuffer(c, dtype=float) if len(c) else np.zeros(0)
+        if h == "t_s" or not np.all(np.isnan(a)):
+            out[h] = a
+    return out

@@ -57,7 +57,7 @@ def test_decode_keeps_repeated_frames_in_one_stamp(tmp_path):
     out = tmp_path / "t.csv"
     n, _ = icd.decode_log(str(log), str(out))
     c = icd.read_csv_columns(str(out))
-    assert n == 2 and c["ACK.ID"] == [22.0, 20.0] and c["ACK.STATUS"] == [2.0, 0.0]
+    assert n == 2 and list(c["ACK.ID"]) == [22.0, 20.0] and list(c["ACK.STATUS"]) == [2.0, 0.0]
 
 
 def _ctx(t, **cols):
