@@ -23,6 +23,15 @@ def _series(tl, col):
     return t[m], x[m]
 
 
+def _save(fig, pdir, name, suptitle, made):
+    fig.suptitle(suptitle)
+    fig.tight_layout()
+    p = os.path.join(pdir, name)
+    fig.savefig(p, dpi=110)
+    plt.close(fig)
+    made.append(p)
+
+
 def make_plots(out_dir, truth, telem, title):
     pdir = os.path.join(out_dir, "plots")
     os.makedirs(pdir, exist_ok=True)
@@ -42,12 +51,7 @@ def make_plots(out_dir, truth, telem, title):
     ax[1].set_xlabel("simulation time [h]")
     ax[1].grid(alpha=0.3, which="both")
     ax[1].legend(loc="upper right")
-    fig.suptitle(f"{title}: body rates (simulator truth)")
-    fig.tight_layout()
-    p = os.path.join(pdir, "rates.png")
-    fig.savefig(p, dpi=110)
-    plt.close(fig)
-    made.append(p)
+    _save(fig, pdir, "rates.png", f"{title}: body rates (simulator truth)", made)
 
     # 2. spin estimate vs truth
     ts, ws = _series(telem, "TLM_A.SPIN_RATE_EST")
@@ -59,12 +63,7 @@ def make_plots(out_dir, truth, telem, title):
     ax.set_xlabel("simulation time [h]")
     ax.grid(alpha=0.3)
     ax.legend(loc="best")
-    fig.suptitle(f"{title}: spin-rate estimate vs truth")
-    fig.tight_layout()
-    p = os.path.join(pdir, "spin.png")
-    fig.savefig(p, dpi=110)
-    plt.close(fig)
-    made.append(p)
+    _save(fig, pdir, "spin.png", f"{title}: spin-rate estimate vs truth", made)
 
     # 3. dipole commands
     fig, ax = plt.subplots(2, 1, figsize=(10, 7), sharex=True)
@@ -82,12 +81,7 @@ def make_plots(out_dir, truth, telem, title):
     ax[1].set_xlabel("simulation time [h]")
     ax[1].legend(loc="lower right", fontsize=8)
     ax[1].grid(alpha=0.3)
-    fig.suptitle(f"{title}: torque-rod dipole")
-    fig.tight_layout()
-    p = os.path.join(pdir, "dipole.png")
-    fig.savefig(p, dpi=110)
-    plt.close(fig)
-    made.append(p)
+    _save(fig, pdir, "dipole.png", f"{title}: torque-rod dipole", made)
 
     # 4. field: truth vs flight's filtered field
     fig, ax = plt.subplots(figsize=(10, 4.5))
@@ -100,12 +94,7 @@ def make_plots(out_dir, truth, telem, title):
     ax.set_xlabel("simulation time [h]")
     ax.grid(alpha=0.3)
     ax.legend(loc="upper right", fontsize=8, ncol=2)
-    fig.suptitle(f"{title}: magnetic field in body axes")
-    fig.tight_layout()
-    p = os.path.join(pdir, "field.png")
-    fig.savefig(p, dpi=110)
-    plt.close(fig)
-    made.append(p)
+    _save(fig, pdir, "field.png", f"{title}: magnetic field in body axes", made)
     # 5. Sun pointing (truth) and mode (telemetry)
     if _get(truth, "sun_angle_deg") is not None:
         fig, ax = plt.subplots(2, 1, figsize=(10, 7), sharex=True)
@@ -127,10 +116,5 @@ def make_plots(out_dir, truth, telem, title):
         ax[1].set_ylabel("mode (telemetry)")
         ax[1].set_xlabel("simulation time [h]")
         ax[1].grid(alpha=0.3)
-        fig.suptitle(f"{title}: Sun pointing and mode")
-        fig.tight_layout()
-        p = os.path.join(pdir, "pointing.png")
-        fig.savefig(p, dpi=110)
-        plt.close(fig)
-        made.append(p)
+        _save(fig, pdir, "pointing.png", f"{title}: Sun pointing and mode", made)
     return made
