@@ -937,6 +937,70 @@ TEST(HessiCtrl, U15_SpinHysteresisAndLaw_HESSI_6_4_2_R1_HESSI_6_3_R1)
     }
 }
 
+// D-042 (deviation from E-SPINM), HESSI-5.3-R1, HESSI-6.3-R1: the Spin-mode Sun-hold gate withholds
+// (Mx, My) when the spin law's transverse torque -k_S*dOmega*B_z*B_perp/b2 points away from S_perp and
+// beta >= 1 deg (POINT_SPIN2NORM/2 within 2*DRATE_SPIN2NORM of Omega_S); in eclipse while
+// Omega_hat < 0.3 rad/s or near the band. Mz (the fine law) is not affected.
+TEST(HessiCtrl, SpinSunHoldGate_D042)
+{
+    hessi_params_t p;
+    hessi_params_init(&p);
+    const double b[3] = {20e-6, -15e-6, 25e-6};
+    const double bn[3] = {20e-6, -15e-6, -25e-6};
+    const double bp = std::hypot(b[0], b[1]);
+    auto sun = [&](double beta, double sign, double side, double s[3]) {
+        // S_perp along sign*B_perp (side = 0) or perpendicular to it (side = 1)
+        const double ux = side > 0.5 ? -b[1] / bp : sign * b[0] / bp;
+        const double uy = side > 0.5 ? b[0] / bp : sign * b[1] / bp;
+        s[0] = std::sin(beta) * ux;
+        s[1] = std::sin(beta) * uy;
+        s[2] = std::cos(beta);
+    };
+    double s[3];
+    const double far = kOmegaS - 0.5;  // dOmega = 0.5 rad/s
+    sun(2.0 * kDeg, +1.0, 0.0, s);     // transverse torque along -B_perp: away from the Sun
+    EXPECT_EQ(hessi_ctrl_spin_gate(&p, far, 0.5, b, 1u, s, 2.0 * kDeg), 1u);
+    EXPECT_EQ(hessi_ctrl_spin_gate(&p, far, 0.5, b, 1u, s, 0.9 * kDeg), 0u);   // beta < 1 deg
+    EXPECT_EQ(hessi_ctrl_spin_gate(&p, far, 0.5, bn, 1u, s, 2.0 * kDeg), 0u);  // B_z < 0: toward
+    EXPECT_EQ(hessi_ctrl_spin_gate(&p, -far, 0.5, b, 1u, s, 2.0 * kDeg), 0u);  // spin-down: toward
+    sun(2.0 * kDeg, -1.0, 0.0, s);
+    EXPECT_EQ(hessi_ctrl_spin_gate(&p, far, 0.5, b, 1u, s, 2.0 * kDeg), 0u);  // toward the Sun
+    sun(2.0 * kDeg, +1.0, 1.0, s);
+    EXPECT_EQ(hessi_ctrl_spin_gate(&p, far, 0.5, b, 1u, s, 2.0 * kDeg), 0u);  // sideways
+    // near the band (|dOmega| < 2*DRATE_SPIN2NORM = 0.1): gate at POINT_SPIN2NORM/2 = 0.1 deg
+    sun(0.15 * kDeg, +1.0, 0.0, s);
+    EXPECT_EQ(hessi_ctrl_spin_gate(&p, 0.08, 1.49, b, 1u, s, 0.15 * kDeg), 1u);
+    EXPECT_EQ(hessi_ctrl_spin_gate(&p, 0.12, 1.45, b, 1u, s, 0.15 * kDeg), 0u);
+    EXPECT_EQ(hessi_ctrl_spin_gate(&p, 0.08, 1.49, b, 1u, s, 0.05 * kDeg), 0u);
+    // eclipse: withheld while slow or near the band
+    EXPECT_EQ(hessi_ctrl_spin_gate(&p, kOmegaS - 0.2, 0.2, b, 0u, s, 0.0), 1u);
+    EXPECT_EQ(hessi_ctrl_spin_gate(&p, kOmegaS - 0.5, 0.5, b, 0u, s, 0.0), 0u);
+    EXPECT_EQ(hessi_ctrl_spin_gate(&p, 0.08, 1.49, b, 0u, s, 0.0), 1u);
+    // in the cycle: Spin at Omega_A, beta = 2 deg, S_perp at azimuth 0.3 (B_perp . S_perp > 0)
+    {
+        Ctl k;
+        k.GoTo(HESSI_CTRL_MODE_SPIN, true);
+        hessi_sense_t sa = Sense(2.0 * kDeg, 0.035);
+        k.Step(sa);
+        EXPECT_EQ(k.c.spin_on, 0u);
+        EXPECT_EQ(k.m[0], 0.0);
+        EXPECT_EQ(k.m[1], 0.0);
+        EXPECT_GT(std::fabs(k.m[2]), 1.0);  // the fine law still runs
+        sa.bf[2] = sa.b[2] = -25e-6;         // now the transverse torque helps
+        k.Step(sa);
+        EXPECT_EQ(k.c.spin_on, 1u);
+        EXPECT_NEAR(std::hypot(k.m[0], k.m[1]), 60.0, 1e-9);
+        hessi_sense_t ecl = Sense(2.0 * kDeg, 0.035, 1u, 0u);  // eclipse at Omega_A
+        k.Step(ecl);
+        EXPECT_EQ(k.c.spin_on, 0u);
+        EXPECT_EQ(std::hypot(k.m[0], k.m[1]), 0.0);
+        ecl.omega_hat = 0.5;  // eclipse at 0.5 rad/s: the spec's law
+        k.Step(ecl);
+        EXPECT_EQ(k.c.spin_on, 1u);
+        EXPECT_NEAR(std::hypot(k.m[0], k.m[1]), 60.0, 1e-9);
+    }
+}
+
 // U-16 / HESSI-6.5-R1, HESSI-5.5-R1, HESSI-5-R3, Table 7-3: property test over random inputs (with
 // some non-finite and implausible values): Idle outputs exactly 0 every cycle; every mode keeps every
 // rod within +-TQR_I_MAX = 0.25 A and finite; Precession never uses the transverse rods (Table 5-1).

@@ -21,6 +21,7 @@
  *    cycle (B is always measured), so it is settled when the CSS law takes over.
  *  - P-17 guards, input plausibility (|B_f| <= 1e-3 T, |S| <= 1.001, |Omega_hat| <= 10 rad/s);
  *    P-18 SPIN_CTRL_ECLIPSE_ONLY: spin control only while no Sun sensor (FSS, SAS, CSS) sees the Sun.
+ *  - DEVIATION D-042: Spin-mode (Mx, My) withheld by a Sun-hold gate (hessi_ctrl_spin_gate).
  *  - E-TRANS: beta = acos(S_z) of the active fine sensor (FSS, or SAS when sun_sensor_toggle = 1);
  *    in Normal the filtered gamma_f of this cycle (OCR-23); S_CSS only for the Prec 5-deg test under
  *    the coarse law; a beta condition (either sense, e.g. "NOT beta < 0.2 deg") is false while its
@@ -237,6 +238,32 @@ void hessi_ctrl_spin_mxy(double k_s, double d_omega, const double bf[3], double 
     }
     mxy[0] = mx;
     mxy[1] = my;
+}
+
+/* D-042 Spin-mode Sun-hold gate (deviation from seed Sec 6.3 / E-SPINM), see hessi_ctrl.h.
+ * HESSI-5.3-R1 ("while maintaining Sun-pointing"), HESSI-6.3-R1. Units: d_omega, omega_hat [rad/s],
+ * B [T], S [-], beta [rad]. */
+uint8_t hessi_ctrl_spin_gate(const hessi_params_t *p, double d_omega, double omega_hat, const double bf[3],
+                             uint8_t sun_valid, const double s[3], double beta)
+{
+    double near_dom;
+    uint8_t in_near;
+    double gate;
+    double away;
+
+    if ((p == NULL) || (bf == NULL) || (s == NULL)) {
+        return 0u;
+    }
+    near_dom = 2.0 * p->v[HESSI_P_DRATE_SPIN2NORM];
+    in_near = (fabs(d_omega) < near_dom) ? 1u : 0u;
+    if (sun_valid == 0u) {
+        /* eclipse: nothing can hold the Sun; no spin torque while slow or near the band */
+        return ((in_near != 0u) || (omega_hat < HESSI_CTRL_SPIN_GATE_OMEGA_ECL)) ? 1u : 0u;
+    }
+    gate = (in_near != 0u) ? 0.5 * p->v[HESSI_P_POINT_SPIN2NORM] : HESSI_CTRL_SPIN_GATE_BETA;
+    /* > 0: the transverse torque -k_S*dOmega*B_zf*B_perp/b2 points away from S_perp */
+    away = d_omega * bf[2] * (bf[0] * s[0] + bf[1] * s[1]);
+    return ((away > 0.0) && (beta >= gate)) ? 1u : 0u;
 }
 
 /* Seed Sec 6.4.1 pointing hysteresis; HESSI-6.4.1-R3. gamma_f [rad]. */
@@ -754,7 +781,8 @@ static void ctrl_law(hessi_ctrl_t *c, const hessi_params_t *p, const hessi_sense
         }
         break;
     case HESSI_CTRL_MODE_SPIN:
-        /* seed Sec 6.3: (Mx, My) spin law, |(Mx, My)| <= M_high; Mz = fine law (0 if SPI = 0) */
+        /* seed Sec 6.3: (Mx, My) spin law, |(Mx, My)| <= M_high; Mz = fine law (0 if SPI = 0);
+         * (Mx, My) withheld by the D-042 Sun-hold gate */
         if (in->fine_spi != 0u) {
             ctrl_fine_run(c, p, in, h);
             c->fine_source = in->fine_id;
@@ -763,7 +791,8 @@ static void ctrl_law(hessi_ctrl_t *c, const hessi_params_t *p, const hessi_sense
                                           &c->fine.deweight, &c->fine.mz_unsat);
             }
         }
-        if ((in->rate_ok != 0u) && (in->b_ok != 0u)) {
+        if ((in->rate_ok != 0u) && (in->b_ok != 0u) &&
+            (hessi_ctrl_spin_gate(p, d_om, in->omega, s->bf, in->fine_spi, in->s_fine, c->beta_pt) == 0u)) {
             hessi_ctrl_spin_mxy(p->v[HESSI_P_SPIN_GAIN], d_om, s->bf, m_high, mxy);
             m[0] = mxy[0];
             m[1] = mxy[1];

@@ -61,6 +61,10 @@ extern "C" {
 #define HESSI_CTRL_S_MAX 1.001     /* -: |S component| above this is not a unit vector */
 #define HESSI_CTRL_OMEGA_MAX 10.0  /* rad/s: |Omega_hat| above this is not a spin estimate (est. <= 2) */
 
+/* Spin-mode Sun-hold gate (D-042, deviation from E-SPINM; see hessi_ctrl_spin_gate). */
+#define HESSI_CTRL_SPIN_GATE_BETA 0.0175    /* rad (1.0 deg): beta above which (Mx, My) may not push away */
+#define HESSI_CTRL_SPIN_GATE_OMEGA_ECL 0.3  /* rad/s: below this Omega_hat no spin torque in eclipse */
+
 /* Fine precession / nutation chain of seed Sec 6.2.2 / 6.4.1 (E-PREC-F, E-NORM-P): filter states
  * and this cycle's intermediate values (telemetry). Re-initialised (P-16) on mode entry, on SPI 0->1
  * and on an FSS<->SAS switch, at the steady state of a pure spin at Omega_hat through the first
@@ -174,6 +178,18 @@ double hessi_ctrl_coarse_mz(const hessi_params_t *p, double bdot_zf, const doubl
  * (Mx, My) scaled jointly to |(Mx, My)| <= m_lim (P-12). b2 < B2_MIN -> (0, 0) (P-17).
  * d_omega = Omega_S - Omega_hat [rad/s], k_S [N*m*s], m_lim [A*m^2]. HESSI-6.3-R1, HESSI-6.4.2-R1. */
 void hessi_ctrl_spin_mxy(double k_s, double d_omega, const double bf[3], double m_lim, double mxy[2]);
+
+/* Spin-mode Sun-hold gate (D-042, a deviation from E-SPINM): returns 1 if the (Mx, My) spin dipole is
+ * withheld this cycle. Any dipole gives T.B = 0, so the spin torque T_z comes with the transverse torque
+ * -T_z*B_zf*B_perp/b2 (the digest's "side effect"), which the Z rod (torque along z x B_perp) cannot
+ * oppose. Withheld when (a) the Sun is measured (sun_valid), beta >= the gate and that torque has a
+ * component away from the Sun, d_omega*B_zf*(B_perp . S_perp) > 0; the gate is
+ * HESSI_CTRL_SPIN_GATE_BETA, or POINT_SPIN2NORM/2 within 2*DRATE_SPIN2NORM of Omega_S (the band is
+ * entered with beta < POINT_SPIN2NORM); (b) the Sun is not measured and Omega_hat <
+ * HESSI_CTRL_SPIN_GATE_OMEGA_ECL or |d_omega| < 2*DRATE_SPIN2NORM. d_omega = Omega_S - Omega_hat
+ * [rad/s], omega_hat [rad/s], B [T], S [-], beta [rad]. HESSI-5.3-R1, HESSI-6.3-R1. */
+uint8_t hessi_ctrl_spin_gate(const hessi_params_t *p, double d_omega, double omega_hat, const double bf[3],
+                             uint8_t sun_valid, const double s[3], double beta);
 
 /* Pointing hysteresis of seed Sec 6.4.1: on if gamma_f >= POINT_HIGH or (gamma_f >= POINT_LOW and
  * *point_check = 1); sets *point_check = on. gamma_f [rad]. Returns on (0/1). HESSI-6.4.1-R3. */

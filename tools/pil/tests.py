@@ -24,11 +24,10 @@ PIL = os.path.join(ROOT, "pil")
 TEST_RUNS = os.path.join(ROOT, "runs", "test")
 
 INPROC_SCENARIOS = ["hessi-acquisition", "hessi-acquisition-4dps", "hessi-commands", "hessi-fss-failure",
-                    "hessi-reboot", "hessi-reboot-spec"]
+                    "hessi-reboot", "hessi-reboot-spec", "hessi-launch"]
 # extra seeds run in the scenarios tier (sunlit and eclipse reboot starts; the spec case starts in eclipse)
 SCENARIO_SEEDS = {"hessi-reboot": [1, 2, 3, 4, 5], "hessi-reboot-spec": [2]}
-# Not in the tier yet (issue "HESSI ACS complete" open): hessi-launch, which fails because the spin-up
-# does not hold the Sun (beta 8-11 deg) and so Normal is not reached (docs/decisions.md D-040).
+# hessi-launch (separation to science, ~44 h simulated) passes with the D-042 Spin-mode gate.
 VM_DURATION_S = 60.0      # socketcan run in the VM (TCG is slow; the inproc twin is compared frame by frame)
 VM_SEED = 11
 
