@@ -14,6 +14,13 @@ target_include_directories(fsw_hessi PUBLIC ${FSW_DIR}/hessi ${FSW_DIR}/hal/incl
 target_link_libraries(fsw_hessi PUBLIC fsw_icd m)
 target_compile_options(fsw_hessi PRIVATE ${FSW_C_WARNINGS})
 
+# GRO OBC (GRO seed Sec 5.1-5.2, App. C, App. D): no OS, no heap, no stdio.
+file(GLOB GRO_OBC_SOURCES CONFIGURE_DEPENDS ${FSW_DIR}/gro/obc/*.c)
+add_library(fsw_gro_obc STATIC ${GRO_OBC_SOURCES})
+target_include_directories(fsw_gro_obc PUBLIC ${FSW_DIR}/gro/obc ${FSW_DIR}/hal/include)
+target_link_libraries(fsw_gro_obc PUBLIC fsw_icd m)
+target_compile_options(fsw_gro_obc PRIVATE ${FSW_C_WARNINGS})
+
 # HAL: the only flight code that touches the OS (SocketCAN, process main loop).
 file(GLOB HAL_SOURCES CONFIGURE_DEPENDS ${FSW_DIR}/hal/*.c)
 list(FILTER HAL_SOURCES EXCLUDE REGEX ".*/main_[a-z_]*\\.c$")
@@ -27,9 +34,14 @@ add_executable(hessi_fsw ${FSW_DIR}/hal/main_hessi.c)
 target_link_libraries(hessi_fsw PRIVATE fsw_hessi fsw_hal)
 target_compile_options(hessi_fsw PRIVATE ${FSW_C_WARNINGS})
 
+# The GRO OBC flight node as its own process (socketcan transport).
+add_executable(gro_obc_fsw ${FSW_DIR}/hal/main_gro_obc.c)
+target_link_libraries(gro_obc_fsw PRIVATE fsw_gro_obc fsw_hal)
+target_compile_options(gro_obc_fsw PRIVATE ${FSW_C_WARNINGS})
+
 # Flight-code rule check: no fsw/ object may reference the malloc family, and only hal/ may
 # reference stdio or clocks. Runs on every build of the libraries; the build fails on a hit.
-foreach(lib fsw_icd fsw_hessi)
+foreach(lib fsw_icd fsw_hessi fsw_gro_obc)
   add_custom_command(TARGET ${lib} POST_BUILD
     COMMAND sh ${PROJECT_SOURCE_DIR}/cmake/check_fsw_symbols.sh $<TARGET_FILE:${lib}> strict
     VERBATIM)

@@ -9,9 +9,9 @@ add_executable(pil_hessi main_hessi.cpp)
 target_link_libraries(pil_hessi PRIVATE pil_harness fsw_hessi sim nlohmann_json::nlohmann_json)
 target_compile_options(pil_hessi PRIVATE ${SIM_CXX_WARNINGS})
 
-# GRO runner: the GRO simulator on the gro.dbc bus (no GRO flight node exists yet: issues 5-6).
+# GRO runner: the GRO simulator on the gro.dbc bus with the OBC flight node (issue 5; the ACE comes later).
 add_executable(pil_gro main_gro.cpp)
-target_link_libraries(pil_gro PRIVATE pil_harness sim nlohmann_json::nlohmann_json)
+target_link_libraries(pil_gro PRIVATE pil_harness fsw_gro_obc sim nlohmann_json::nlohmann_json)
 target_compile_options(pil_gro PRIVATE ${SIM_CXX_WARNINGS})
 # Optional --dds (truth out, PAUSE/RESUME/STOP/FAULT in) with dds/truth_bridge.hpp when the top level built dds/.
 if(PIL_DDS)

@@ -20,6 +20,13 @@
 #include <string>
 #include <vector>
 
+#include <unistd.h>
+
+extern "C" {
+#include "gro_icd.h"
+#include "gro_obc.h"
+}
+
 #include "env/ephem_appc.hpp"
 #include "env/orbit_j2.hpp"
 #include "gro/gro_sim.hpp"
@@ -49,18 +56,19 @@ void usage(std::FILE* f) {
   std::fprintf(f,
                "usage: pil_gro --scenario FILE.json [--bus inproc|socketcan:IF] [--seed N] [--speed X]\n"
                "               [--out DIR] [--duration S] [--dead-ticks N] [--tick-timeout-ms MS]\n"
-               "               [--dds] [--dds-domain N]\n"
+               "               [--dds] [--dds-domain N] [--fsw PATH] [--no-spawn]\n"
                "\n"
                "Runs one GRO scenario in lockstep at 128-ms ticks on the gro.dbc bus: the simulator (profile,\n"
                "truth integration, every sensor and actuator in counts) against the flight nodes the scenario\n"
-               "names (none exists yet: the OBC and ACE are issues 5-6, so runs are open loop), and writes\n"
+               "names (\"nodes\": [\"OBC\"]; none = open loop; the ACE is a later issue), and writes\n"
                "bus.log (candump -l, simulation time), truth.csv and run.json into DIR.\n"
                "  --bus inproc           nodes linked into this process (default)\n"
-               "  --bus socketcan:IF     frames on SocketCAN interface IF\n"
+               "  --bus socketcan:IF     frames on SocketCAN interface IF; the OBC node is started as its own\n"
+               "                         process (build/fsw/gro_obc_fsw, or --fsw PATH) unless --no-spawn\n"
                "  --seed N               seed of every random stream (noise, unit errors; default 1)\n"
                "  --speed X              pace to X times real time (0 = as fast as possible)\n"
                "  --duration S           override the scenario's duration_s\n"
-               "  --kill-fsw-at S        accepted for ./pil; no effect without flight nodes\n"
+               "  --kill-fsw-at S        kill the OBC node at simulation time S (dead-node test)\n"
                "  --dds                  publish truth and accept PAUSE/RESUME/STOP/FAULT over Cyclone DDS\n"
                "                         (loopback; needs a PIL_DDS build); --dds-domain N picks the domain\n"
                "\n"
@@ -77,18 +85,22 @@ void usage(std::FILE* f) {
                "            wheel_speed_rpm: [4] or wheel_momentum_Nms: [4], wheels: rwa|held}\n"
                "  prescribed: [{type: hold, duration_s} | {type: slew, duration_s, axis: [x,y,z] (body) or\n"
                "              to_q: [w,x,y,z], rate_deg_s (peak for smooth) or angle_deg, profile:\n"
-               "              constant|smooth}]  (attitude.mode prescribed)\n"
+               "              constant|smooth} | {type: maneuver, to_q: [w,x,y,z] (long_way) or axis + angle_deg,\n"
+               "              law: trapezoid|sin2|constant, duration_s (0 = shortest), max_rate_deg_s (0.1),\n"
+               "              max_accel_deg_s2 (0.001146)}]  (attitude.mode prescribed; maneuvers: seed 2.2.6)\n"
                "  sim: {inertia_kgm2: [Ixx,Iyy,Izz,Ixy,Ixz,Iyz] (Table P-1), cm_m: [3], igrf_degree: 8,\n"
                "        field_bias_nT: [3], torques: {gravity_gradient, aero, srp, residual_dipole, magnetic,\n"
                "        thrusters}, residual_dipole_Am2: [3], density_scale, density_kg_m3,\n"
                "        corotating_atmosphere, eclipse: cylindrical|conical, aberration, profile_step_s (120),\n"
                "        unit_errors, noise, iru_low_range: [3 bools], sa_steps: [2], hga_steps: [2],\n"
+               "        internal_motion (false: arrays and HGA as moving parts, I_T(t), CM(t), L_SA + L_HGA),\n"
                "        amb: {rel_tol, abs_tol, k_initial, k_max}}\n"
                "  faults: [{t_s, device: IRU1-6|FSS1-2|CSS1-4|TAM1-2|FHST1-2|TACH1-4|RW1-4|MTA1-3|ACT1-8|OAT1-4,\n"
                "           mode: none|stuck|dead|biased|noisy|intermittent|high_friction (RW), bias, sigma,\n"
                "           probability, axis (TAM)}]\n"
-               "  ground: [] (reserved: GRO ground commands are defined with the OBC, issue 5)\n"
-               "  nodes: [] (reserved: no GRO flight node exists yet)\n"
+               "  ground: [{t_s, frames: [{id, data: [bytes]}], what}] - ./pil encodes {t_s, cmd: MNEMONIC, value}\n"
+               "          (fsw/gro/obc/gro_cmd_dict.tsv) and {t_s, uplink_ephemeris: true} into these frames\n"
+               "  nodes: [] or [\"OBC\"]\n"
                "  dds: {truth_rate_hz: 10, domain: 0}\n");
 }
 
@@ -164,9 +176,13 @@ int main(int argc, char** argv) {
   hil::RunnerArgs args;
   int dds_domain = -1;
   bool use_dds = false;
+  std::string fsw_path;
+  bool spawn = true;
   const int st = hil::parse_runner_args(argc, argv, "pil_gro", usage, args,
                                         [&](const std::string& o, const std::function<std::string()>& value) {
                                           if (o == "--dds") use_dds = true;
+                                          else if (o == "--fsw") fsw_path = value();
+                                          else if (o == "--no-spawn") spawn = false;
                                           else if (o == "--dds-domain") dds_domain = std::stoi(value());
                                           else return false;
                                           return true;
@@ -187,6 +203,7 @@ int main(int argc, char** argv) {
 #endif
   json sc;
   if (const int rs = hil::read_scenario("pil_gro", scenario_path, out_dir, sc); rs >= 0) return rs;
+  bool with_obc = false;
 
   sim::GroSimConfig cfg;
   hil::RunConfig rc;
@@ -198,10 +215,40 @@ int main(int argc, char** argv) {
                 "orbit", "attitude", "prescribed", "sim", "faults", "ground", "nodes", "dds", "notes"});
     if (sc.value("spacecraft", std::string("gro")) != "gro")
       throw std::runtime_error("scenario: spacecraft must be \"gro\" for pil_gro");
-    if (sc.contains("ground") && !(sc["ground"].is_array() && sc["ground"].empty()))
-      throw std::runtime_error("scenario: ground must be [] (GRO ground commands are defined with the OBC, issue 5)");
-    if (sc.contains("nodes") && !(sc["nodes"].is_array() && sc["nodes"].empty()))
-      throw std::runtime_error("scenario: nodes must be [] (no GRO flight node exists yet: issues 5-6)");
+    if (sc.contains("nodes")) {
+      if (!sc["nodes"].is_array()) throw std::runtime_error("scenario: nodes must be a list, e.g. [\"OBC\"]");
+      for (const auto& n : sc["nodes"]) {
+        if (!n.is_string() || n.get<std::string>() != "OBC")
+          throw std::runtime_error("scenario: nodes may only name \"OBC\" (the ACE is a later issue)");
+        with_obc = true;
+      }
+    }
+    if (sc.contains("ground")) {
+      if (!sc["ground"].is_array()) throw std::runtime_error("scenario: ground must be a list");
+      std::size_t ng = 0;
+      for (const auto& g : sc["ground"]) {
+        const std::string where = "ground[" + std::to_string(ng++) + "]";
+        if (!g.is_object() || !g.contains("frames"))
+          throw std::runtime_error("scenario: " + where + " has no frames (run through ./pil, which encodes the "
+                                   "App. D mnemonics of fsw/gro/obc/gro_cmd_dict.tsv)");
+        const uint64_t t_us = uint64_t(std::llround(num(g, "t_s", 0.0, where) * 1e6));
+        for (const auto& fr : g["frames"]) {
+          fsw_can_frame_t f{};
+          f.id = fr.at("id").get<uint32_t>();
+          const auto d = fr.at("data").get<std::vector<int>>();
+          if (d.size() > 8 || f.id > 0x7FFu) throw std::runtime_error("scenario: " + where + ": bad frame");
+          f.dlc = uint8_t(d.size());
+          for (std::size_t i = 0; i < d.size(); ++i) f.data[i] = uint8_t(d[i] & 0xFF);
+          hil::ScheduledFrame sf;
+          sf.t_us = t_us;
+          sf.frame = f;
+          rc.ground.push_back(sf);
+        }
+      }
+      // time order, keeping the script's order inside a tick (R*8 halves, stage-then-commit)
+      std::stable_sort(rc.ground.begin(), rc.ground.end(),
+                       [](const hil::ScheduledFrame& a, const hil::ScheduledFrame& b) { return a.t_us < b.t_us; });
+    }
     cfg.seed = seed;
     cfg.epoch_jd_tt = parse_epoch(sc);
 
@@ -234,7 +281,7 @@ int main(int argc, char** argv) {
     check_keys(s, "sim",
                {"inertia_kgm2", "cm_m", "igrf_degree", "field_bias_nT", "torques", "residual_dipole_Am2",
                 "density_scale", "density_kg_m3", "corotating_atmosphere", "eclipse", "aberration", "profile_step_s",
-                "unit_errors", "noise", "iru_low_range", "sa_steps", "hga_steps", "amb"});
+                "unit_errors", "noise", "iru_low_range", "sa_steps", "hga_steps", "amb", "internal_motion"});
     if (s.contains("inertia_kgm2")) {
       const auto d = vec(s["inertia_kgm2"], "sim.inertia_kgm2 [Ixx, Iyy, Izz, Ixy, Ixz, Iyz]", 6);
       cfg.inertia_b << d[0], d[3], d[4], d[3], d[1], d[5], d[4], d[5], d[2];
@@ -272,6 +319,7 @@ int main(int argc, char** argv) {
     cfg.profile_step_s = num(s, "profile_step_s", 120.0, "sim");
     cfg.unit_errors = flag(s, "unit_errors", true, "sim");
     cfg.sensor_noise = flag(s, "noise", true, "sim");
+    cfg.internal_motion = flag(s, "internal_motion", false, "sim");
     if (s.contains("iru_low_range")) {
       const json& r = s["iru_low_range"];
       if (!r.is_array() || r.size() != 3) throw std::runtime_error("scenario: sim.iru_low_range must be [3 bools]");
@@ -356,7 +404,11 @@ int main(int argc, char** argv) {
       int n = 0;
       for (const auto& p : sc["prescribed"]) {
         const std::string where = "prescribed[" + std::to_string(n++) + "]";
-        check_keys(p, where, {"type", "duration_s", "axis", "to_q", "rate_deg_s", "angle_deg", "profile"});
+        check_keys(p, where, {"type", "duration_s", "axis", "to_q", "rate_deg_s", "angle_deg", "profile", "law",
+                              "max_rate_deg_s", "max_accel_deg_s2", "long_way"});
+        for (const char* k : {"law", "max_rate_deg_s", "max_accel_deg_s2", "long_way"})
+          if (p.contains(k) && p.value("type", std::string("")) != "maneuver")
+            throw std::runtime_error("scenario: " + where + "." + k + " is for type maneuver");
         sim::AttitudeSegment seg;
         const std::string type = p.value("type", std::string(""));
         seg.duration_s = num(p, "duration_s", 0.0, where);
@@ -386,8 +438,36 @@ int main(int argc, char** argv) {
             seg.rate_rad_s = p.contains("rate_deg_s") ? num(p, "rate_deg_s", 0.0, where) * kDeg
                                                       : k * num(p, "angle_deg", 0.0, where) * kDeg / seg.duration_s;
           }
+        } else if (type == "maneuver") {
+          // seed 2.2.6 eigen-axis maneuver (sim/gro/gro_maneuver.hpp)
+          seg.kind = sim::AttitudeSegment::Kind::kManeuver;
+          for (const char* k : {"rate_deg_s", "profile"})
+            if (p.contains(k)) throw std::runtime_error("scenario: " + where + ": a maneuver takes law and max_rate_deg_s");
+          const std::string law = p.value("law", std::string("trapezoid"));
+          sim::GroSlewLaw gl = sim::GroSlewLaw::kTrapezoid;
+          if (law == "sin2") gl = sim::GroSlewLaw::kSineSquared;
+          else if (law == "constant") gl = sim::GroSlewLaw::kConstantRate;
+          else if (law != "trapezoid") throw std::runtime_error("scenario: " + where + ".law must be trapezoid, sin2 or constant");
+          sim::GroSlewLimits lim;
+          lim.max_rate_rad_s = num(p, "max_rate_deg_s", lim.max_rate_rad_s / kDeg, where) * kDeg;
+          lim.max_accel_rad_s2 = num(p, "max_accel_deg_s2", lim.max_accel_rad_s2 / kDeg, where) * kDeg;
+          if (!(lim.max_rate_rad_s > 0.0) || !(lim.max_accel_rad_s2 > 0.0))
+            throw std::runtime_error("scenario: " + where + ": max_rate_deg_s and max_accel_deg_s2 must be positive");
+          if (!(seg.duration_s >= 0.0)) throw std::runtime_error("scenario: " + where + ".duration_s must be >= 0");
+          if (p.contains("to_q")) {
+            if (p.contains("axis") || p.contains("angle_deg"))
+              throw std::runtime_error("scenario: " + where + ": to_q excludes axis and angle_deg");
+            seg.maneuver = sim::GroManeuverSegment::slew_to(quat(p["to_q"], where + ".to_q"), gl, seg.duration_s, lim,
+                                                            flag(p, "long_way", false, where));
+          } else {
+            if (p.contains("long_way")) throw std::runtime_error("scenario: " + where + ".long_way needs to_q");
+            const auto ax = vec(p.value("axis", json()), where + ".axis", 3);
+            seg.maneuver = sim::GroManeuverSegment::slew_about(Eigen::Vector3d(ax[0], ax[1], ax[2]),
+                                                               num(p, "angle_deg", 0.0, where) * kDeg, gl,
+                                                               seg.duration_s, lim);
+          }
         } else {
-          throw std::runtime_error("scenario: " + where + ".type must be hold or slew");
+          throw std::runtime_error("scenario: " + where + ".type must be hold, slew or maneuver");
         }
         cfg.prescribed.push_back(seg);
       }
@@ -461,17 +541,47 @@ int main(int argc, char** argv) {
         throw std::runtime_error("scenario: " + where + ": " + e.what());
       }
     }
-    if (kill_at >= 0) std::fprintf(stderr, "pil_gro: --kill-fsw-at ignored: no flight node in this run\n");
+    if (kill_at >= 0) {
+      if (with_obc) rc.kills.emplace_back(uint64_t(std::llround(kill_at * 1e6)), "OBC");
+      else std::fprintf(stderr, "pil_gro: --kill-fsw-at ignored: no flight node in this run\n");
+    }
     std::sort(rc.kills.begin(), rc.kills.end());
 
-    // ---------------------------------------------------------------- transport (no flight nodes yet)
-    const std::vector<hil::NodeSpec> nodes;
+    // ---------------------------------------------------------------- nodes and transport
+    static gro_obc_t obc;  // the linked OBC flight node (inproc); one state struct
+    gro_obc_init(&obc);
+    std::vector<hil::NodeSpec> nodes;
+    if (with_obc) {
+      hil::NodeSpec n;
+      n.name = "OBC";
+      n.done_id = GRO_ICD_DONE_OBC_FRAME_ID;
+      n.hello_id = GRO_ICD_HELLO_OBC_FRAME_ID;
+      nodes.push_back(n);
+    }
     std::unique_ptr<hil::Transport> transport;
+    hil::InprocTransport* inproc = nullptr;
     std::string transport_name;
     if (bus == "inproc") {
-      transport = std::make_unique<hil::InprocTransport>(nodes, rc.step_id);
+      for (auto& n : nodes) {
+        n.ops = &GRO_OBC_OPS;
+        n.node = &obc;
+      }
+      auto t = std::make_unique<hil::InprocTransport>(nodes, rc.step_id);
+      inproc = t.get();
+      transport = std::move(t);
       transport_name = "inproc";
     } else if (bus.rfind("socketcan:", 0) == 0 && bus.size() > 10) {
+      if (spawn) {
+        if (fsw_path.empty()) {
+          char self[4096];
+          const ssize_t n = ::readlink("/proc/self/exe", self, sizeof(self) - 1);
+          self[n > 0 ? n : 0] = '\0';
+          std::string dir(self);
+          for (int up = 0; up < 2; ++up) dir = dir.substr(0, dir.find_last_of('/'));
+          fsw_path = dir + "/fsw/gro_obc_fsw";
+        }
+        for (auto& n : nodes) n.spawn_argv = {fsw_path, "--bus", bus};
+      }
       transport = std::make_unique<hil::SocketcanTransport>(bus.substr(10), nodes, out_dir);
       transport_name = bus;
     } else {
@@ -591,10 +701,11 @@ int main(int argc, char** argv) {
     const sim::KeplerElements& el = cfg.orbit.elements;
     std::fprintf(stderr,
                  "pil: %s on %s, seed %llu, %.0f s, tick %.0f ms, %s attitude: epoch JD %.5f TT, orbit a %.1f km e %.4f "
-                 "i %.2f deg, IGRF degree %d, no flight node (open loop)\n",
+                 "i %.2f deg, IGRF degree %d, %s\n",
                  rc.scenario.c_str(), transport_name.c_str(), (unsigned long long)seed, double(rc.duration_us) / 1e6,
                  double(rc.tick_us) / 1e3, cfg.mode == sim::GroAttitudeMode::kPrescribed ? "prescribed" : "dynamics",
-                 cfg.epoch_jd_tt, el.a_m / 1e3, el.e, el.i_rad / kDeg, cfg.igrf_degree);
+                 cfg.epoch_jd_tt, el.a_m / 1e3, el.e, el.i_rad / kDeg, cfg.igrf_degree,
+                 with_obc ? "OBC flight node" : "no flight node (open loop)");
     const hil::RunResult r = hil::run_lockstep(rc, model, *transport, nodes);
     if (auto* sct = dynamic_cast<hil::SocketcanTransport*>(transport.get())) sct->reap(5000);
 
@@ -631,6 +742,7 @@ int main(int argc, char** argv) {
       << ", \"thrusters\": " << (cfg.torques.thrusters ? "true" : "false") << "}, \"wheels\": \""
       << (cfg.wheels_held ? "held" : "rwa") << "\", \"aberration\": " << (cfg.aberration ? "true" : "false")
       << ", \"unit_errors\": " << (cfg.unit_errors ? "true" : "false")
+      << ", \"internal_motion\": " << (cfg.internal_motion ? "true" : "false")
       << ", \"noise\": " << (cfg.sensor_noise ? "true" : "false") << ", \"profile_step_s\": " << cfg.profile_step_s
       << ", \"iru_low_range\": [" << (cfg.iru.initial_low_range[0] ? "true" : "false") << ", "
       << (cfg.iru.initial_low_range[1] ? "true" : "false") << ", " << (cfg.iru.initial_low_range[2] ? "true" : "false")
@@ -643,6 +755,14 @@ int main(int argc, char** argv) {
       << ", \"restarts\": " << ac.restarts << ", \"rebases\": " << ac.rebases << ", \"evaluations\": " << ac.evaluations
       << ", \"startup_evaluations\": " << ac.startup_evaluations << ", \"evaluations_per_sim_s\": "
       << (r.sim_seconds > 0 ? double(ac.evaluations) / r.sim_seconds : 0.0) << "}";
+    if (inproc && with_obc) {
+      x << ",\n  \"fsw_cycle\": {\"source\": \"inproc\", \"steps\": " << inproc->steps()
+        << ", \"mean_us\": " << inproc->cycle_mean_us() << ", \"worst_us\": " << inproc->cycle_worst_us() << "}";
+      x << ",\n  \"obc\": {\"acadmd\": " << int(obc.acadmd) << ", \"cmd_accepted\": " << obc.cmd.accepted
+        << ", \"cmd_rejected\": " << obc.cmd.rejected_total << ", \"unknown_id\": " << obc.err.unknown_id
+        << ", \"bad_dlc\": " << obc.err.bad_dlc << ", \"tx_dropped\": " << obc.tx_dropped
+        << ", \"eph_load_rejected\": " << obc.err.eph_load_rejected << "}";
+    }
 #ifdef PIL_GRO_DDS
     if (pub) {
       x << ",\n  \"dds\": {\"controls\": " << dds_state->controls << ", \"stopped\": " << (dds_state->stop ? "true" : "false")

@@ -376,8 +376,20 @@ TEST(GroSurface, ResidualDipoleTorque) {
 TEST(GroSurface, ExponentialAtmosphere) {
   EXPECT_DOUBLE_EQ(sim::exponential_density_kg_m3(350e3), 9.518e-12);
   EXPECT_DOUBLE_EQ(sim::exponential_density_kg_m3(450e3), 1.585e-12);
-  EXPECT_NEAR(sim::exponential_density_kg_m3(375e3), 5.95436e-12, 1e-17);  // 9.518e-12 exp(-25 / 53.298)
-  EXPECT_NEAR(sim::exponential_density_kg_m3(430e3), 2.23084e-12, 1e-17);  // 3.725e-12 exp(-30 / 58.515)
+  // Between nodes the density is log-linear through the node values (D-058): the midpoint is the geometric
+  // mean of the two nodes, 430 km is 3/5 of the way from 400 to 450 km.
+  EXPECT_NEAR(sim::exponential_density_kg_m3(375e3), std::sqrt(9.518e-12 * 3.725e-12), 1e-24);
+  EXPECT_NEAR(sim::exponential_density_kg_m3(430e3), 3.725e-12 * std::pow(1.585e-12 / 3.725e-12, 0.6), 1e-24);
+  // ... which stays within 2e-4 of Vallado's own band formula 3.725e-12 exp(-30 / 58.515) = 2.23084e-12
+  EXPECT_NEAR(sim::exponential_density_kg_m3(430e3) / 2.23084e-12, 1.0, 2e-4);
+  // above the last node (1000 km) Vallado's scale height: 3.019e-15 exp(-100 / 268)
+  EXPECT_NEAR(sim::exponential_density_kg_m3(1100e3), 3.019e-15 * std::exp(-100.0 / 268.0), 1e-27);
+  // continuous at every node: 2 mm across a node changes the density by ~4e-8 (the slope); the old band
+  // formula jumped by up to 5e-5 there
+  for (double h0 : {300e3, 350e3, 400e3, 450e3}) {
+    const double lo = sim::exponential_density_kg_m3(h0 - 1e-3), hi = sim::exponential_density_kg_m3(h0 + 1e-3);
+    EXPECT_NEAR(lo / hi, 1.0, 1e-6) << h0;
+  }
   EXPECT_DOUBLE_EQ(sim::exponential_density_kg_m3(0.0), 1.225);
   EXPECT_DOUBLE_EQ(sim::exponential_density_kg_m3(-10.0), 1.225);
   EXPECT_TRUE(std::isnan(sim::exponential_density_kg_m3(std::nan(""))));

@@ -369,7 +369,15 @@ double exponential_density_kg_m3(double altitude_m) {
     --i;
   }
   const ExpBand& b = kExpTable[i];
-  return b.rho0 * std::exp(-(h_km - b.h0_km) / b.scale_km);
+  if (i + 1 == kExpTable.size()) {
+    return b.rho0 * std::exp(-(h_km - b.h0_km) / b.scale_km);  // above the last node: its scale height
+  }
+  // Between nodes: log-linear through the two node densities, so the density is continuous at every
+  // node. The table's own scale heights leave jumps of up to a few 1e-5 there (rounded rho0), and an orbit
+  // sitting on a node (350 km) flips bands on round-off, which made the AMB step control flap (D-058).
+  const ExpBand& u = kExpTable[i + 1];
+  const double f = (h_km - b.h0_km) / (u.h0_km - b.h0_km);
+  return b.rho0 * std::pow(u.rho0 / b.rho0, f);
 }
 
 double atmosphere_density_kg_m3(const AtmosphereConfig& config, double altitude_m) {

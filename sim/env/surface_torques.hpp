@@ -167,7 +167,8 @@ double gro_shadow_function(const Eigen::Vector3d& r_eci_m, const Eigen::Vector3d
 
 // ------------------------------------------------------------------------------------------------ atmosphere
 
-/// Vallado Table 8-4 piecewise-exponential density (kg/m^3) at geometric altitude altitude_m. NaN -> NaN.
+/// Vallado Table 8-4 density (kg/m^3) at geometric altitude altitude_m: the node values, log-linear between
+/// nodes (continuous, D-058), the last scale height above 1000 km. NaN -> NaN.
 double exponential_density_kg_m3(double altitude_m);
 
 struct AtmosphereConfig {

@@ -112,6 +112,12 @@ GroSimConfig prepared(const GroSimConfig& in) {
   }
   c.amb.frame_s = double(c.tick_us) / 1e6;
   c.amb.max_step_s = 0.0;
+  if (c.internal_motion) {
+    // the configured whole-spacecraft properties are those of the reference configuration (arrays indexed, HGA at
+    // az = el = 0): Table P-1 by default, so a run whose drives never move sees exactly the rigid-body inertia
+    c.internal.inertia_ref_b = c.inertia_b;
+    c.internal.cm_ref_sc_m = c.cm_sc_m;
+  }
   return c;
 }
 
@@ -132,6 +138,12 @@ AppCEphemerisConfig eph_config(const GroSimConfig& c) {
 }
 
 Rng stream_of(const GroSimConfig& c, const char* name) { return Rng::stream(c.seed, name); }
+
+TdrsConfig tdrs_config(const GroSimConfig& c) {
+  TdrsConfig t;
+  t.epoch_jd_tt = c.epoch_jd_tt;
+  return t;
+}
 
 bool parse_device(const std::string& s, std::string& kind, int& n) {
   std::size_t i = 0;
@@ -159,13 +171,41 @@ Eigen::Matrix3d gro_table_p1_inertia() {
 
 // ------------------------------------------------------------------------------------------ prescribed attitude
 
+namespace {
+/// Limits that never bind: the legacy holds and slews fix their own rate and duration.
+GroSlewLimits unbounded_limits() {
+  GroSlewLimits l;
+  l.max_rate_rad_s = 1e6;
+  l.max_accel_rad_s2 = 1e6;
+  return l;
+}
+}  // namespace
+
 PrescribedAttitude::PrescribedAttitude(const Eigen::Quaterniond& q0, const std::vector<AttitudeSegment>& segments)
     : q0_(q0.normalized()) {
-  double t = 0.0;
+  if (!q0.coeffs().allFinite() || !(q0.norm() > 0.0))
+    throw std::invalid_argument("PrescribedAttitude: initial quaternion must be finite and non-zero");
+  // Every segment becomes one GroManeuverPlan segment (the legacy holds and slews resolved here, exactly as before;
+  // kManeuver passed through). The plan is rebuilt after each segment so that a later to-target slew starts from
+  // the attitude the earlier ones reach.
+  std::vector<GroManeuverSegment> ms;
   Eigen::Quaterniond q = q0_;
-  Eigen::Vector3d th = Eigen::Vector3d::Zero();
   for (AttitudeSegment s : segments) {
     double ang = 0.0;
+    if (s.kind == AttitudeSegment::Kind::kManeuver) {
+      ms.push_back(s.maneuver);
+      const GroManeuverPlan p(0.0, q0_, ms);  // throws std::invalid_argument for a bad maneuver
+      const GroManeuverPlan::Resolved& r = p.segment(ms.size() - 1);
+      s.duration_s = r.t_end_s - r.t_start_s;
+      s.axis_b = r.axis_b;
+      ang = r.profile.angle_rad;
+      s.rate_rad_s = r.profile.peak_rate_rad_s;
+      s.smooth = r.profile.law != GroSlewLaw::kConstantRate;
+      seg_.push_back(s);
+      angle_.push_back(ang);
+      q = p.final_attitude();
+      continue;
+    }
     if (s.kind == AttitudeSegment::Kind::kSlew) {
       const double k = s.smooth ? 2.0 : 1.0;  // duration * rate = k * angle
       if (s.has_target) {
@@ -191,66 +231,30 @@ PrescribedAttitude::PrescribedAttitude(const Eigen::Quaterniond& q0, const std::
     }
     if (!(s.duration_s > 0.0) || !std::isfinite(s.duration_s))
       throw std::invalid_argument("PrescribedAttitude: segment durations must be positive and finite");
-    seg_.push_back(s);
-    t_start_.push_back(t);
-    bounds_.push_back(t);
-    q_start_.push_back(q);
-    theta_start_.push_back(th);
-    angle_.push_back(ang);
-    if (s.kind == AttitudeSegment::Kind::kSlew) {
+    if (s.kind == AttitudeSegment::Kind::kHold) {
+      ms.push_back(GroManeuverSegment::hold(s.duration_s));
+    } else {
+      ms.push_back(GroManeuverSegment::slew_about(
+          s.axis_b, ang, s.smooth ? GroSlewLaw::kSineSquared : GroSlewLaw::kConstantRate, s.duration_s,
+          unbounded_limits()));
       q = (q * Eigen::Quaterniond(Eigen::AngleAxisd(ang, s.axis_b))).normalized();
-      th += s.axis_b * ang;
     }
-    t += s.duration_s;
+    seg_.push_back(s);
+    angle_.push_back(ang);
   }
+  plan_ = GroManeuverPlan(0.0, q0_, ms);
+  bounds_ = plan_.breakpoints();
   if (bounds_.empty()) bounds_.push_back(0.0);
-  bounds_.push_back(t);
-  t_end_ = t;
-  q_end_ = q;
-  theta_end_ = th;
-}
-
-void PrescribedAttitude::phi(std::size_t i, double tau, double& angle, double& rate) const {
-  const AttitudeSegment& s = seg_[i];
-  if (s.kind == AttitudeSegment::Kind::kHold) {
-    angle = rate = 0.0;
-    return;
-  }
-  const double T = s.duration_s, r = s.rate_rad_s;
-  if (!s.smooth) {
-    angle = r * tau;
-    rate = r;
-    return;
-  }
-  const double sn = std::sin(kPi * tau / T);
-  rate = r * sn * sn;
-  angle = r * (0.5 * tau - T / (4.0 * kPi) * std::sin(2.0 * kPi * tau / T));
+  t_end_ = plan_.end_time();
 }
 
 PrescribedAttitude::State PrescribedAttitude::at(double t_s) const {
+  const GroManeuverState m = plan_.at(t_s);
   State st;
-  if (seg_.empty() || t_s < 0.0) {
-    st.q_ib = q0_;
-    return st;
-  }
-  if (t_s >= t_end_) {
-    st.q_ib = q_end_;
-    st.theta_b = theta_end_;
-    return st;
-  }
-  std::size_t i = static_cast<std::size_t>(std::upper_bound(t_start_.begin(), t_start_.end(), t_s) - t_start_.begin());
-  i = i == 0 ? 0 : i - 1;
-  double ang = 0.0, rate = 0.0;
-  phi(i, t_s - t_start_[i], ang, rate);
-  const AttitudeSegment& s = seg_[i];
-  if (s.kind == AttitudeSegment::Kind::kHold) {
-    st.q_ib = q_start_[i];
-    st.theta_b = theta_start_[i];
-    return st;
-  }
-  st.q_ib = (q_start_[i] * Eigen::Quaterniond(Eigen::AngleAxisd(ang, s.axis_b))).normalized();
-  st.omega_b = s.axis_b * rate;
-  st.theta_b = theta_start_[i] + s.axis_b * ang;
+  st.q_ib = m.q_ib;
+  st.omega_b = m.omega_b;
+  st.omega_dot_b = m.omega_dot_b;
+  st.theta_b = m.theta_b;
   return st;
 }
 
@@ -284,7 +288,8 @@ GroSim::GroSim(const GroSimConfig& cfg)
       rwa_(cfg_.rwa),
       mta_(cfg_.mta),
       thr_(cfg_.thrusters, 0.0),
-      act_fault_rng_(stream_of(cfg_, "gro.actuator_faults")) {
+      act_fault_rng_(stream_of(cfg_, "gro.actuator_faults")),
+      tdrs_(tdrs_config(cfg_)) {
   if (!cfg_.inertia_b.allFinite()) throw std::invalid_argument("GroSim: inertia must be finite");
   for (int u = 0; u < 2; ++u) {
     fhst_[static_cast<std::size_t>(u)] = std::make_unique<fhst::StarTracker>(cfg_.fhst[static_cast<std::size_t>(u)], catalog_);
@@ -316,6 +321,18 @@ GroSim::GroSim(const GroSimConfig& cfg)
     sunmoon_ = std::make_unique<Lagrange5Interpolator>(ts, vs);
   }
 
+  // internal motion: I_T(t), CM(t) and L_SA + L_HGA (+ scanners) from the drive angles (gro_internal.hpp)
+  if (cfg_.internal_motion) {
+    internal_ = std::make_unique<GroInternalMotion>(cfg_.internal);
+    internal_->hold(joints_now());
+    dyn_.set_inertia_function([this](double t) { return mass_props(t).inertia_b; });
+    dyn_.set_internal_momentum_function([this](double t) {
+      const GroMassProperties& m = mass_props(t);
+      return Eigen::Vector3d(m.L_sa_b() + m.L_hga_b + internal_->scan_momentum(t));
+    });
+    thr_.set_cg_b(mass_props(0.0).cm_sc_m - cfg_.cm_sc_m);
+  }
+
   // initial state
   const double Iw = dyn_.wheels().inertia_kgm2;
   const Eigen::Matrix<double, 3, 4>& W = dyn_.wheel_matrix();
@@ -324,7 +341,7 @@ GroSim::GroSim(const GroSimConfig& cfg)
     GroAttitudeState x0;
     x0.q_ib = cfg_.q_ib0;
     x0.L_wheel = cfg_.wheel_momentum0_Nms;
-    x0.L_total_b = cfg_.inertia_b * cfg_.omega_b0 + W * cfg_.wheel_momentum0_Nms;
+    x0.L_total_b = dyn_.inertia(0.0) * cfg_.omega_b0 + dyn_.internal_momentum(0.0, cfg_.wheel_momentum0_Nms);
     y_.resize(kGroStateSize + 7);
     y_.head(kGroStateSize) = gro_pack(x0);
     y_.segment<7>(kGroStateSize).setZero();
@@ -428,6 +445,42 @@ GroSim::Kinematics GroSim::kin_of(double t, const Eigen::VectorXd& y) const {
 
 GroSim::Kinematics GroSim::kin() const { return kin_of(t_s_, y_); }
 
+GroJointState GroSim::joints_now() const {
+  GroJointState q;
+  q.sa1_rad = sa_[0].pos * kGroSaStepRad;
+  q.sa2_rad = sa_[1].pos * kGroSaStepRad;
+  q.hga_boom_rad = cfg_.internal.reference_joints.hga_boom_rad;
+  q.hga_az_rad = hga_steps_[0] * kGroHgaStepRad;
+  q.hga_el_rad = hga_steps_[1] * kGroHgaStepRad;
+  return q;
+}
+
+const GroMassProperties& GroSim::mass_props(double t) const {
+  if (!(t == mp_t_)) {
+    mp_ = internal_->at(t);
+    mp_t_ = t;
+  }
+  return mp_;
+}
+
+GroArticulation GroSim::articulation_at(double t) const {
+  if (internal_) return GroInternalMotion::articulation(internal_->joints(t));
+  GroArticulation art;
+  art.sa1_rad = sa_[0].pos * kGroSaStepRad;
+  art.sa2_rad = sa_[1].pos * kGroSaStepRad;
+  return art;
+}
+
+Eigen::Vector3d GroSim::cm_at(double t) const { return internal_ ? mass_props(t).cm_sc_m : cfg_.cm_sc_m; }
+
+Eigen::Matrix3d GroSim::inertia_b() const { return dyn_.inertia(t_s_); }
+Eigen::Vector3d GroSim::cm_sc() const { return cm_at(t_s_); }
+Eigen::Vector3d GroSim::internal_momentum_b() const {
+  return dyn_.internal_momentum(t_s_, Eigen::Vector4d::Zero());
+}
+GroJointState GroSim::joint_state() const { return internal_ ? internal_->joints(t_s_) : joints_now(); }
+Eigen::Vector3d GroSim::tdrs_gci(TdrsId id) const { return tdrs_.position_gci(id, t_s_); }
+
 Eigen::Quaterniond GroSim::attitude() const { return kin().q_ib; }
 Eigen::Vector3d GroSim::body_rate() const { return kin().omega_b; }
 Eigen::Vector4d GroSim::wheel_momenta() const { return kin().L_mw; }
@@ -440,7 +493,7 @@ Eigen::Vector4d GroSim::wheel_speeds_relative() const {
 Eigen::Vector3d GroSim::momentum_inertial() const {
   const Kinematics k = kin();
   if (cfg_.mode == GroAttitudeMode::kDynamics) return GroDynamics::momentum_inertial(gro_unpack(y_.head(kGroStateSize)));
-  return k.q_ib * Eigen::Vector3d(cfg_.inertia_b * k.omega_b + dyn_.wheel_matrix() * k.L_mw);
+  return k.q_ib * Eigen::Vector3d(dyn_.inertia(t_s_) * k.omega_b + dyn_.internal_momentum(t_s_, k.L_mw));
 }
 
 Eigen::Vector4d GroSim::wheel_torques() const { return wheel_torque_vec(wheel_speeds_relative()); }
@@ -497,19 +550,18 @@ Eigen::Vector3d GroSim::external_torque(double t, const GroAttitudeState& x) con
   }
   if (sw.gravity_gradient) T += gravity_gradient_torque(dyn_.inertia(t), x.q_ib, r, kMuGravityGradient);
   if (sw.aero || sw.srp) {
-    GroArticulation art;
-    art.sa1_rad = sa_[0].pos * kGroSaStepRad;
-    art.sa2_rad = sa_[1].pos * kGroSaStepRad;
+    const GroArticulation art = articulation_at(t);
+    const Eigen::Vector3d cm = cm_at(t);
     if (sw.aero) {
       const double rho = atmosphere_density_kg_m3(cfg_.atmosphere, r.norm() - kEarthRadius);
       Eigen::Vector3d v_rel = v;
       if (cfg_.corotating_atmosphere) v_rel -= Eigen::Vector3d(0, 0, kEarthRotationRadPerS).cross(r);
-      T += aero_force_torque(surfaces_, art, cfg_.cm_sc_m, rho, q_bi * v_rel).torque_b_Nm;
+      T += aero_force_torque(surfaces_, art, cm, rho, q_bi * v_rel).torque_b_Nm;
     }
     if (sw.srp && sunlit_held_ > 0.0) {
       Eigen::Vector3d moon;
       const Eigen::Vector3d d = sun_moon(t, moon) - r;
-      T += srp_force_torque(surfaces_, art, cfg_.cm_sc_m, q_bi * d, d.norm(), sunlit_held_).torque_b_Nm;
+      T += srp_force_torque(surfaces_, art, cm, q_bi * d, d.norm(), sunlit_held_).torque_b_Nm;
     }
   }
   if (sw.thrusters) T += thr_torque_held_;
@@ -545,18 +597,17 @@ GroSim::Torques GroSim::torques_now() const {
   if (sw.magnetic) tq.mag = mta_dipole_held_.cross(B_b);
   if (sw.residual_dipole) tq.res = residual_dipole_torque_body(cfg_.residual_dipole_b_Am2, B_b);
   if (sw.gravity_gradient) tq.gg = gravity_gradient_torque(dyn_.inertia(t_s_), k.q_ib, env_.r, kMuGravityGradient);
-  GroArticulation art;
-  art.sa1_rad = sa_[0].pos * kGroSaStepRad;
-  art.sa2_rad = sa_[1].pos * kGroSaStepRad;
+  const GroArticulation art = articulation_at(t_s_);
+  const Eigen::Vector3d cm = cm_at(t_s_);
   if (sw.aero) {
     const double rho = atmosphere_density_kg_m3(cfg_.atmosphere, env_.r.norm() - kEarthRadius);
     Eigen::Vector3d v_rel = env_.v;
     if (cfg_.corotating_atmosphere) v_rel -= Eigen::Vector3d(0, 0, kEarthRotationRadPerS).cross(env_.r);
-    tq.aero = aero_force_torque(surfaces_, art, cfg_.cm_sc_m, rho, q_bi * v_rel).torque_b_Nm;
+    tq.aero = aero_force_torque(surfaces_, art, cm, rho, q_bi * v_rel).torque_b_Nm;
   }
   if (sw.srp && sunlit_held_ > 0.0) {
     const Eigen::Vector3d d = env_.sun_pos - env_.r;
-    tq.srp = srp_force_torque(surfaces_, art, cfg_.cm_sc_m, q_bi * d, d.norm(), sunlit_held_).torque_b_Nm;
+    tq.srp = srp_force_torque(surfaces_, art, cm, q_bi * d, d.norm(), sunlit_held_).torque_b_Nm;
   }
   if (sw.thrusters) tq.thr = thr_torque_held_;
   tq.wheels = -(dyn_.wheel_matrix() * wheel_torques());
@@ -1002,7 +1053,7 @@ bool GroSim::update_held_inputs(double t0, double t1) {
   if (!cfg_.torques.thrusters) thr_torque_held_.setZero();
   sunlit_held_ = env_.sunlit;
 
-  Eigen::VectorXd key(3 + 3 + 4 + 4 + 4 + 4 + 1 + 2 + 1);
+  Eigen::VectorXd key(3 + 3 + 4 + 4 + 4 + 4 + 1 + 2 + 1 + (internal_ ? 5 : 0));
   Eigen::Index j = 0;
   key.segment<3>(j) = mta_dipole_held_;
   j += 3;
@@ -1025,6 +1076,10 @@ bool GroSim::update_held_inputs(double t0, double t1) {
     for (double b : profile_.boundaries())
       if (std::abs(b - t0) < 1e-9 && t0 > 0.0) at_boundary = 1.0;
   key[j++] = at_boundary;
+  if (internal_) {  // the joint rates of this tick (L_INT, so w_B, jumps when they change)
+    const GroJointRates& jr = internal_->rates();
+    for (double v : {jr.sa1, jr.sa2, jr.hga_boom, jr.hga_az, jr.hga_el}) key[j++] = v;
+  }
   const bool changed = held_key_.size() != key.size() || held_key_ != key || at_boundary != 0.0;
   held_key_ = key;
   return changed;
@@ -1107,6 +1162,16 @@ void GroSim::propagate(uint64_t t0_us, uint64_t t1_us) {
     const AddElapsed timer{&cost_.devices_s};
     apply_faults(t0_us);
     latch_commands(t0, t1);
+    if (internal_) {
+      // the drives' motion over this tick is known at its start (the commands are latched): step them first and
+      // move the parts linearly from the angles at t0 to those at t1 (gro_internal.hpp), so that I_T, CM and
+      // L_INT are continuous in angle and the rates change only at ticks
+      const GroJointState q0 = joints_now();
+      step_drives(t1 - t0);
+      internal_->set_motion(t0, q0, gro_joint_rates_between(q0, joints_now(), t1 - t0));
+      mp_t_ = std::numeric_limits<double>::quiet_NaN();
+      thr_.set_cg_b(mass_props(t0).cm_sc_m - cfg_.cm_sc_m);
+    }
   }
   {
     const AddElapsed timer{&cost_.integrate_s};
@@ -1116,7 +1181,7 @@ void GroSim::propagate(uint64_t t0_us, uint64_t t1_us) {
   {
     const AddElapsed timer{&cost_.devices_s};
     thr_.advance_to(t1);
-    step_drives(t1 - t0);
+    if (!internal_) step_drives(t1 - t0);
   }
   const AddElapsed timer{&cost_.env_s};
   env_ = env_at(t1, true);
@@ -1379,6 +1444,12 @@ std::vector<std::string> GroSim::truth_columns() const {
           "mta_m1", "mta_m2", "mta_m3",                        // torquer coil dipoles, A m2 (torquer axes)
           "fhst1_hr", "fhst2_hr",                              // BSC number of the tracked star, 0 = none
           "sa1_rad", "sa2_rad",                                // solar-array angles
+          "hga_az_rad", "hga_el_rad",                          // HGA gimbal angles (resolver steps * 2^-13 rad)
+          "cm_x", "cm_y", "cm_z",                              // centre of mass, S/C coordinates, m
+          "lint_x", "lint_y", "lint_z",                        // L_SA + L_HGA (+ scanners), body, N m s
+          "ixx", "iyy", "izz", "ixy", "ixz", "iyz",            // I_T about the CM, body, kg m2
+          "tdrse_x", "tdrse_y", "tdrse_z",                     // TDRS-East position, GCI (J2000), m
+          "tdrsw_x", "tdrsw_y", "tdrsw_z",                     // TDRS-West position, GCI (J2000), m
           "amb_steps", "amb_halvings", "amb_doublings", "amb_restarts", "amb_rebases", "amb_evaluations",
           "amb_halvings_refused", "amb_k"};
 }
@@ -1400,7 +1471,7 @@ void GroSim::truth_row(std::vector<double>& row) const {
   };
   const AmbCounters c = integrator_counters();
   row.clear();
-  row.reserve(80);
+  row.reserve(104);
   auto v3 = [&](const Eigen::Vector3d& v) { row.insert(row.end(), {v.x(), v.y(), v.z()}); };
   auto v4 = [&](const Eigen::Vector4d& v) { row.insert(row.end(), {v[0], v[1], v[2], v[3]}); };
   row.insert(row.end(), {k.q_ib.w(), k.q_ib.x(), k.q_ib.y(), k.q_ib.z()});
@@ -1428,6 +1499,16 @@ void GroSim::truth_row(std::vector<double>& row) const {
   row.push_back(hr(1));
   row.push_back(sa_[0].pos * kGroSaStepRad);
   row.push_back(sa_[1].pos * kGroSaStepRad);
+  row.push_back(hga_steps_[0] * kGroHgaStepRad);
+  row.push_back(hga_steps_[1] * kGroHgaStepRad);
+  v3(cm_sc());
+  v3(internal_momentum_b());
+  {
+    const Eigen::Matrix3d I = inertia_b();
+    row.insert(row.end(), {I(0, 0), I(1, 1), I(2, 2), I(0, 1), I(0, 2), I(1, 2)});
+  }
+  v3(tdrs_gci(TdrsId::kEast));
+  v3(tdrs_gci(TdrsId::kWest));
   row.insert(row.end(), {double(c.steps), double(c.halvings), double(c.doublings), double(c.restarts),
                          double(c.rebases), double(c.evaluations), double(c.halvings_refused),
                          amb_ ? double(amb_->k()) : 0.0});

@@ -54,9 +54,12 @@
 // Shadow: sim::Eclipse (cylindrical by default, which is the seed's test 2-31 / 4.2.4.2.1 for parallel rays);
 // sensors see shadow = sunlit fraction < 0.5. Apparent Sun and star directions (Eq 2-12) when `aberration`.
 //
-// Not modelled (say so): orbit changes by thrust, propellant use and mass-property changes; internal momentum of the
-// HGA, arrays, scan platforms and tape recorders (GroDynamics' L_other hook is unused); HGA and array motion inertia;
-// Earth albedo on the CSS; the HGA gimbal angles in the surface model (the boom stays at its reference angle).
+// Internal motion (GroSimConfig::internal_motion): arrays and HGA as moving parts (gro_internal.hpp) feed I_T(t),
+// CM(t) and L_SA + L_HGA into the dynamics (see the config comment). TDRS-E / TDRS-W positions (sim/env/tdrs.hpp) are
+// in the truth output.
+// Not modelled (say so): orbit changes by thrust, propellant use and mass-property changes; the HGA's TDRS tracking
+// law (2.2.7: the HGA moves only as commanded); Earth albedo on the CSS; the HGA gimbal angles in the surface model
+// (the boom stays at its reference angle; the dish surfaces do not turn with az/el).
 //
 // Frames and units: SI, rad (GRO-4.1.1-R11). q_ib body -> inertial (Hamilton; the seed's inertial -> body q1..q4 are
 // the same numbers in coeffs() order, D-049); v_b = conj(q_ib) * v_i. Body = BCS. Time: microseconds of simulation
@@ -67,6 +70,7 @@
 #include <Eigen/Geometry>
 #include <array>
 #include <cstdint>
+#include <limits>
 #include <memory>
 #include <string>
 #include <vector>
@@ -90,7 +94,10 @@
 #include "env/igrf.hpp"
 #include "env/orbit_j2.hpp"
 #include "env/surface_torques.hpp"
+#include "env/tdrs.hpp"
 #include "gro/gro_dynamics.hpp"
+#include "gro/gro_internal.hpp"
+#include "gro/gro_maneuver.hpp"
 
 namespace sim {
 
@@ -116,8 +123,15 @@ Eigen::Matrix3d gro_table_p1_inertia();
 ///          the attitude is held.
 ///          With `has_target`, axis and angle come from the shortest rotation q_start -> target (body axis), and
 ///          `rate_rad_s` or `duration_s` (whichever is positive; rate wins) fixes the other.
+///   kManeuver  one GroManeuverSegment (sim/gro/gro_maneuver.hpp, seed 2.2.6): a hold, an eigen-axis slew to a target
+///          attitude (2-39/2-40, Case 1 or the long way) or about a body axis, with the constant-rate (seed),
+///          trapezoid or sin^2 law and the rate / acceleration limits; a zero duration is the shortest the limits
+///          allow. After construction the segment's duration_s, axis_b (unit), rate_rad_s (peak) and smooth (law is not
+///          constant) hold the resolved values.
+/// The whole profile is one GroManeuverPlan from t = 0: the holds and slews above are resolved as described and
+/// entered as plan segments (their own rate and duration, limits that never bind), so every kind mixes freely.
 struct AttitudeSegment {
-  enum class Kind { kHold, kSlew };
+  enum class Kind { kHold, kSlew, kManeuver };
   Kind kind = Kind::kHold;
   double duration_s = 0.0;  ///< > 0
   Eigen::Vector3d axis_b = Eigen::Vector3d::UnitZ();
@@ -125,6 +139,7 @@ struct AttitudeSegment {
   bool smooth = false;
   bool has_target = false;
   Eigen::Quaterniond target_q_ib = Eigen::Quaterniond::Identity();
+  GroManeuverSegment maneuver;  ///< kManeuver only
 };
 
 /// The prescribed attitude: q_ib(t), w_B(t) and the body-frame angle integral_0^t w_B dt (exact: the sum of
@@ -134,6 +149,7 @@ class PrescribedAttitude {
   struct State {
     Eigen::Quaterniond q_ib = Eigen::Quaterniond::Identity();
     Eigen::Vector3d omega_b = Eigen::Vector3d::Zero();
+    Eigen::Vector3d omega_dot_b = Eigen::Vector3d::Zero();  ///< rad/s^2 (0 for constant-rate slews and holds)
     Eigen::Vector3d theta_b = Eigen::Vector3d::Zero();
   };
   PrescribedAttitude() = default;
@@ -141,26 +157,23 @@ class PrescribedAttitude {
   PrescribedAttitude(const Eigen::Quaterniond& q0, const std::vector<AttitudeSegment>& segments);
   /// State at t (before 0: the initial attitude at rest; after the last segment: its end attitude at rest).
   State at(double t_s) const;
-  /// Times at which the rate may jump (s), ascending: every segment start and the end of the last segment.
+  /// Times at which the rate or its derivative may jump (s), ascending: every segment start, the end of the last
+  /// segment and the trapezoid ramp ends (GroManeuverPlan::breakpoints()).
   const std::vector<double>& boundaries() const { return bounds_; }
   double end_time() const { return t_end_; }
   /// Total slew angle of segment i (rad; 0 for a hold).
   double angle(std::size_t i) const { return angle_.at(i); }
   std::size_t size() const { return seg_.size(); }
   const AttitudeSegment& segment(std::size_t i) const { return seg_.at(i); }
+  const GroManeuverPlan& plan() const { return plan_; }
 
  private:
-  void phi(std::size_t i, double tau, double& angle, double& rate) const;
   std::vector<AttitudeSegment> seg_;
-  std::vector<double> t_start_;
   std::vector<double> angle_;
-  std::vector<Eigen::Quaterniond> q_start_;
-  std::vector<Eigen::Vector3d> theta_start_;
   std::vector<double> bounds_;
   Eigen::Quaterniond q0_ = Eigen::Quaterniond::Identity();
   double t_end_ = 0.0;
-  Eigen::Quaterniond q_end_ = Eigen::Quaterniond::Identity();
-  Eigen::Vector3d theta_end_ = Eigen::Vector3d::Zero();
+  GroManeuverPlan plan_;
 };
 
 enum class GroAttitudeMode { kDynamics, kPrescribed };
@@ -223,6 +236,16 @@ struct GroSimConfig {
   std::string star_catalog_path; ///< "" = the shipped BSC5 catalogue
   std::array<int, 2> sa_steps0{{0, 0}};
   std::array<int, 2> hga_steps0{{0, 0}};  ///< az, el
+  /// Internal motion (seed 2.2.4, 4.2.1.6 L_INT; sim/gro/gro_internal.hpp): the solar arrays and the HGA (boom, az/el
+  /// gimbal head and dish) as moving rigid parts, driven by the SA and HGA drives. The dynamics then use I_T(t)
+  /// about the moving CM, L_INT = W L_mw + L_SA + L_HGA (+ enabled scanners), the gravity-gradient torque with I_T(t),
+  /// the surface torques about CM(t) with the arrays at their angles, and the thruster lever arms from CM(t).
+  /// Over a tick the angles move linearly from their values at its start to those at its end (the drives are
+  /// stepped at the start of propagate, after the commands are latched), so the joint rates, hence L_INT and w_B,
+  /// change only at ticks. `internal`'s reference inertia and CM are replaced by inertia_b and cm_sc_m (the whole
+  /// spacecraft at the reference configuration: arrays indexed, az = el = 0). false: rigid body with inertia_b.
+  bool internal_motion = false;
+  GroInternalConfig internal = gro_default_internal_config();
   // ---- integration and time
   AmbConfig amb;                 ///< frame_s is set to the tick
   uint64_t tick_us = kGroTickUs;
@@ -286,6 +309,18 @@ class GroSim : public SimModel {
   /// Geomagnetic field in body at the current time (T).
   Eigen::Vector3d field_body() const;
   bool in_shadow() const;
+  /// I_T at the current time as the dynamics use it (internal motion: about the current CM), kg m^2.
+  Eigen::Matrix3d inertia_b() const;
+  /// Centre of mass, S/C coordinates, m (cm_sc_m without internal motion).
+  Eigen::Vector3d cm_sc() const;
+  /// L_SA + L_HGA + scanner momenta at the current time (body, N m s); 0 without internal motion.
+  Eigen::Vector3d internal_momentum_b() const;
+  /// Joint angles now (SA1, SA2, HGA boom, az, el).
+  GroJointState joint_state() const;
+  /// The internal-motion model (nullptr when internal_motion is off).
+  const GroInternalMotion* internal_motion() const { return internal_.get(); }
+  /// TDRS position (sim/env/tdrs.hpp), GCI J2000, m, at the current time.
+  Eigen::Vector3d tdrs_gci(TdrsId id) const;
   /// SCLK seconds (with fraction) at t = 0.
   double sclk_epoch_s() const { return sclk0_int_ + sclk0_frac_; }
 
@@ -342,6 +377,11 @@ class GroSim : public SimModel {
   Eigen::Vector3d sun_moon(double t, Eigen::Vector3d& moon) const;
   Env env_at(double t, bool with_moon) const;
   Eigen::Vector3d field_gci(const Eigen::Vector3d& r, double t) const;
+  // internal motion
+  GroJointState joints_now() const;                    // from the drive positions
+  const GroMassProperties& mass_props(double t) const; // cached per t
+  GroArticulation articulation_at(double t) const;
+  Eigen::Vector3d cm_at(double t) const;
   // state
   Kinematics kin() const;
   Kinematics kin_of(double t, const Eigen::VectorXd& y) const;
@@ -386,6 +426,10 @@ class GroSim : public SimModel {
   GroMta mta_;
   GroThrusters thr_;
   Rng act_fault_rng_;
+  TdrsEphemeris tdrs_;
+  std::unique_ptr<GroInternalMotion> internal_;
+  mutable double mp_t_ = std::numeric_limits<double>::quiet_NaN();
+  mutable GroMassProperties mp_;
   // state
   Eigen::VectorXd y_;  // dynamics: 11 + 3 + 4; prescribed: 4 + 4
   double t_s_ = 0.0;

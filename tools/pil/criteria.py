@@ -575,6 +575,27 @@ def _star_units():
     return _STARS
 
 
+def _gro_star_in_tracker(ctx, u, hr, jj, aberration=True):
+    """Unit vectors (N x 3) of the catalogue stars `hr` (BSC numbers) in the App. A.8 frame of FHST `u` at
+    the truth rows jj: aberrated (Eq 2-12, first order) with the Earth's velocity (Eq 2-13: speed
+    c * 20.49552", direction R x W, R = Earth -> Sun, W = J2000 ecliptic pole) plus the truth spacecraft
+    velocity unless `aberration` is false, then rotated with the truth attitude."""
+    tr = ctx["truth"]
+    stars = _star_units()
+    u0 = np.array([stars[int(k)] for k in hr])
+    if aberration:
+        W = np.array([0.0, -math.sin(OBLIQUITY_J2000), math.cos(OBLIQUITY_J2000)])
+        R = _truth_vec(tr, ["esun_x", "esun_y", "esun_z"], jj)
+        ve = np.cross(R, W)
+        ve = EARTH_SPEED * ve / np.linalg.norm(ve, axis=1)[:, None]
+        V = ve + _truth_vec(tr, ["v_x", "v_y", "v_z"], jj)
+        u0 = u0 + V / SPEED_OF_LIGHT
+        u0 = u0 / np.linalg.norm(u0, axis=1)[:, None]
+    q = _truth_vec(tr, ["qw", "qx", "qy", "qz"], jj)
+    q = q / np.linalg.norm(q, axis=1)[:, None]
+    return _quat_rotate_inv(q, u0) @ GRO_FHST_MOUNT[u - 1].T
+
+
 def gro_fhst_error(ctx, c):
     """FHST `unit` (1, 2): |decoded H, V - the catalogue star's direction in the App. A.8 tracker frame|
     (arcsec) over the samples in track. The star is the one truth says is tracked (fhstN_hr); its catalogue
@@ -595,19 +616,7 @@ def gro_fhst_error(ctx, c):
     if np.count_nonzero(track) < c.get("min_samples", 100):
         raise ValueError(f"FHST{u} tracked in only {np.count_nonzero(track)} samples")
     jj = j[track]
-    stars = _star_units()
-    u0 = np.array([stars[int(k)] for k in hr[track]])
-    if c.get("aberration", True):
-        W = np.array([0.0, -math.sin(OBLIQUITY_J2000), math.cos(OBLIQUITY_J2000)])
-        R = _truth_vec(tr, ["esun_x", "esun_y", "esun_z"], jj)
-        ve = np.cross(R, W)
-        ve = EARTH_SPEED * ve / np.linalg.norm(ve, axis=1)[:, None]
-        V = ve + _truth_vec(tr, ["v_x", "v_y", "v_z"], jj)
-        u0 = u0 + V / SPEED_OF_LIGHT
-        u0 = u0 / np.linalg.norm(u0, axis=1)[:, None]
-    q = _truth_vec(tr, ["qw", "qx", "qy", "qz"], jj)
-    q = q / np.linalg.norm(q, axis=1)[:, None]
-    s = _quat_rotate_inv(q, u0) @ GRO_FHST_MOUNT[u - 1].T
+    s = _gro_star_in_tracker(ctx, u, hr[track], jj, c.get("aberration", True))
     h_t, v_t = np.arctan2(s[:, 1], s[:, 2]), np.arctan2(-s[:, 0], s[:, 2])
     e = np.concatenate([_col(tl, cols[0])[m][track] - h_t, _col(tl, cols[1])[m][track] - v_t]) / ARCSEC
     ctx.setdefault("notes", []).append(f"FHST{u} {np.count_nonzero(track)} samples, {len(set(hr[track]))} stars")
@@ -698,6 +707,210 @@ def run_value(ctx, c):
             raise KeyError(f"run.json has no {c['path']}")
         v = v[k]
     return float(v)
+
+
+# ----------------------------------------------------------------------------- GRO OBC outputs against truth
+GRO_WHEEL_INERTIA = 0.848035            # kg m2 (D-052)
+GRO_PREFILTER_DELAY_S = 2.0 / (2.0 * math.pi * 0.1)  # two first-order 0.1 Hz stages (seed 5.2.1.1): 3.183 s
+
+
+def _time_window(c, t):
+    """Mask of times inside [from_s, until_s] (both optional)."""
+    ok = np.ones(len(t), dtype=bool)
+    if "from_s" in c:
+        ok &= t >= c["from_s"]
+    if "until_s" in c:
+        ok &= t <= c["until_s"]
+    return ok
+
+
+def _stat(e, c):
+    e = np.asarray(e, dtype=float)
+    if e.size == 0:
+        raise ValueError("no samples")
+    return float(np.max(np.abs(e))) if c.get("stat", "max") == "max" else float(np.sqrt(np.mean(e * e)))
+
+
+def gro_obc_rate_error(ctx, c):
+    """OBC GYROCOMP body rate W (OBC_TLM_RATE) minus truth (arcsec/s, every axis). W at t is the filtered count
+    change over the last ACSINT (512 ms) / ACSINT, so the truth it is compared with is the mean truth body rate
+    over [t - 0.512 - D, t - D], D = the prefilter's ramp delay, two first-order 0.1 Hz stages:
+    2 / (2 pi 0.1 Hz) = 3.18 s (seed 5.2.1.1, GRO-5.2.1.1-R2). Samples before settle_s (default 60 s) are not
+    judged. `stat`: max or rms."""
+    tl, tr = ctx["telemetry"], ctx["truth"]
+    cols = ["OBC_TLM_RATE.W_X", "OBC_TLM_RATE.W_Y", "OBC_TLM_RATE.W_Z", "OBC_TLM_RATE.W_VALID"]
+    t = _col(tl, "t_s")
+    m = ~np.isnan(_col(tl, cols[0]))
+    t = t[m]
+    w = np.stack([_col(tl, cc)[m] for cc in cols[:3]], axis=1)
+    ok = (_col(tl, cols[3])[m] > 0.5) & (t >= c.get("settle_s", 60.0)) & _time_window(c, t)
+    tt = _col(tr, "t_s")
+    wt = np.stack([_col(tr, n) for n in ("wx", "wy", "wz")], axis=1)
+    # mean over the window from the cumulative trapezoid of the truth rate
+    cum = np.vstack([np.zeros((1, 3)), np.cumsum(0.5 * (wt[1:] + wt[:-1]) * np.diff(tt)[:, None], axis=0)])
+    d, a = c.get("delay_s", GRO_PREFILTER_DELAY_S), 0.512
+    t1, t0 = t[ok] - d, t[ok] - d - a
+    ang = lambda x: np.stack([np.interp(x, tt, cum[:, i]) for i in range(3)], axis=1)
+    ref = (ang(t1) - ang(t0)) / a
+    return _stat((w[ok] - ref).ravel() / ARCSEC, c)
+
+
+def gro_obc_sun_error(ctx, c):
+    """OBC FSSPROC Sun angles atan(TA), atan(TB) (OBC_TLM_SUN with SUNPRS = 1) minus the truth angles of the
+    apparent Sun in the App. A.9 frame of the head the OBC used (FSS_HN) (deg). Fails with fewer than
+    `min_samples` (default 5)."""
+    tl, tr = ctx["telemetry"], ctx["truth"]
+    cols = ["OBC_TLM_SUN.FSS_TA", "OBC_TLM_SUN.FSS_TB", "OBC_TLM_SUN.FSS_SUNPRS", "OBC_TLM_SUN.FSS_HN"]
+    m, j = _gro_align(ctx, cols)
+    prs = _col(tl, cols[2])[m] > 0.5
+    if np.count_nonzero(prs) < c.get("min_samples", 5):
+        raise ValueError(f"OBC Sun present in only {np.count_nonzero(prs)} samples")
+    hn = _col(tl, cols[3])[m][prs].astype(int)
+    sb = _truth_vec(tr, ["sun_bx", "sun_by", "sun_bz"], j)[prs]
+    s = np.stack([GRO_FSS_MOUNT[h] @ v for h, v in zip(hn, sb)])
+    a_t, b_t = np.arctan2(s[:, 0], s[:, 2]), np.arctan2(s[:, 1], s[:, 2])
+    a_m, b_m = np.arctan(_col(tl, cols[0])[m][prs]), np.arctan(_col(tl, cols[1])[m][prs])
+    ctx.setdefault("notes", []).append(f"OBC FSS {np.count_nonzero(prs)} samples")
+    return _stat(np.degrees(np.concatenate([a_m - a_t, b_m - b_t])), c)
+
+
+def gro_obc_field_error(ctx, c):
+    """OBC MAGPROC field BE (OBC_TLM_FIELD, gauss, with BE_VALID) minus the truth field in body axes (nT, per
+    axis), inside the optional [from_s, until_s] window."""
+    tl, tr = ctx["telemetry"], ctx["truth"]
+    cols = ["OBC_TLM_FIELD.BE_X", "OBC_TLM_FIELD.BE_Y", "OBC_TLM_FIELD.BE_Z", "OBC_TLM_FIELD.BE_VALID"]
+    m, j = _gro_align(ctx, cols)
+    t = _col(tl, "t_s")[m]
+    ok = (_col(tl, cols[3])[m] > 0.5) & _time_window(c, t)
+    be = np.stack([_col(tl, cc)[m] for cc in cols[:3]], axis=1)[ok] * 1e-4  # G -> T
+    return _stat((be - _truth_vec(tr, ["bx", "by", "bz"], j)[ok]).ravel() * 1e9, c)
+
+
+def gro_obc_wheel_error(ctx, c):
+    """OBC TACPRO wheel momenta HW (OBC_TLM_WHEEL, N m s) minus truth I_w x (speed relative to the body) (N m s),
+    max over the four wheels (I_w = 0.848035 kg m2, D-052)."""
+    tl, tr = ctx["telemetry"], ctx["truth"]
+    cols = [f"OBC_TLM_WHEEL.HW{i}" for i in range(1, 5)]
+    m, j = _gro_align(ctx, cols)
+    t = _col(tl, "t_s")[m]
+    ok = t >= c.get("settle_s", 1.0)
+    e = [(_col(tl, cols[i])[m] - GRO_WHEEL_INERTIA * _col(tr, f"ws{i + 1}")[j])[ok] for i in range(4)]
+    return _stat(np.concatenate(e), c)
+
+
+def gro_obc_star_error(ctx, c):
+    """OBC STARAVG averages FHHA, FHVA of FHST `unit` (OBC_TLM_STARn with IVASD = 1) minus the mean of the truth
+    star angles (H = atan2(y, z), V = atan2(-x, z) in the App. A.8 frame, as gro_fhst_error) at the four
+    256-ms samples the average holds (arcsec). The star is the one truth tracks at all four samples;
+    averages spanning a star change are not judged."""
+    tl, tr = ctx["telemetry"], ctx["truth"]
+    u = int(c["unit"])
+    cols = [f"OBC_TLM_STAR{u}.STAR{u}_FHHA", f"OBC_TLM_STAR{u}.STAR{u}_FHVA", f"OBC_TLM_STAR{u}.STAR{u}_IVASD"]
+    m, j = _gro_align(ctx, cols)
+    ok = (_col(tl, cols[2])[m] > 0.5) & _time_window(c, _col(tl, "t_s")[m])
+    ok &= j >= 6
+    jj = j[ok]
+    hr = _col(tr, f"fhst{u}_hr")
+    lag = [0, 2, 4, 6]  # ticks of 128 ms back to the four samples
+    same = np.all([hr[jj - k] == hr[jj] for k in lag], axis=0) & (hr[jj] > 0)
+    jj = jj[same]
+    if len(jj) < c.get("min_samples", 100):
+        raise ValueError(f"OBC STAR{u}: only {len(jj)} valid averages")
+    h_t = np.zeros(len(jj))
+    v_t = np.zeros(len(jj))
+    for k in lag:
+        sv = _gro_star_in_tracker(ctx, u, hr[jj - k], jj - k, c.get("aberration", True))
+        h_t += np.arctan2(sv[:, 1], sv[:, 2]) / len(lag)
+        v_t += np.arctan2(-sv[:, 0], sv[:, 2]) / len(lag)
+    fh = _col(tl, cols[0])[m][ok][same] * GRO_FHST_KST_RAD
+    fv = _col(tl, cols[1])[m][ok][same] * GRO_FHST_KST_RAD
+    ctx.setdefault("notes", []).append(f"OBC STAR{u} {len(jj)} averages, {len(set(hr[jj].astype(int)))} stars")
+    return _stat(np.concatenate([fh - h_t, fv - v_t]) / ARCSEC, c)
+
+
+def gro_obc_los_error(ctx, c):
+    """OBC STARDAT line of sight (OBC_TLM_LOS: XSC, YSC, ZSC = sqrt(1 - XSC^2 - YSC^2), in the axes of FHST
+    LOS_FHST) minus the truth star direction in that frame averaged over the four samples of the STARAVG
+    average it was computed from (arcsec, angle between the two). `min_samples` default 5."""
+    tl, tr = ctx["telemetry"], ctx["truth"]
+    cols = ["OBC_TLM_LOS.LOS_XSC", "OBC_TLM_LOS.LOS_YSC", "OBC_TLM_LOS.LOS_FHST", "OBC_TLM_LOS.LOS_VALID"]
+    m, j = _gro_align(ctx, cols)
+    ok = (_col(tl, cols[3])[m] > 0.5) & (j >= 6)
+    units = _col(tl, cols[2])[m].astype(int) + 1
+    errs = []
+    for idx in np.nonzero(ok)[0]:
+        u, jr = int(units[idx]), int(j[idx])
+        hr = _col(tr, f"fhst{u}_hr")
+        ks = [jr - k for k in (0, 2, 4, 6)]
+        if hr[jr] <= 0 or any(hr[k] != hr[jr] for k in ks):
+            continue
+        sv = _gro_star_in_tracker(ctx, u, hr[ks], np.array(ks), c.get("aberration", True)).mean(axis=0)
+        sv /= np.linalg.norm(sv)
+        x, y = _col(tl, cols[0])[m][idx], _col(tl, cols[1])[m][idx]
+        los = np.array([x, y, math.sqrt(max(0.0, 1.0 - x * x - y * y))])
+        errs.append(math.acos(min(1.0, float(los @ sv))) / ARCSEC)
+    if len(errs) < c.get("min_samples", 5):
+        raise ValueError(f"OBC LOS: only {len(errs)} judged samples")
+    ctx.setdefault("notes", []).append(f"OBC LOS {len(errs)} samples")
+    return _stat(errs, c)
+
+
+def gro_obc_position_error(ctx, c):
+    """|OBC onboard ephemeris GROP (OBC_TLM_POS) - truth position| (m), max (or rms) over the valid samples."""
+    tl, tr = ctx["telemetry"], ctx["truth"]
+    cols = ["OBC_TLM_POS.GROP_X", "OBC_TLM_POS.GROP_Y", "OBC_TLM_POS.GROP_Z", "OBC_TLM_POS.GROP_VALID"]
+    m, j = _gro_align(ctx, cols)
+    ok = _col(tl, cols[3])[m] > 0.5
+    p = np.stack([_col(tl, cc)[m] for cc in cols[:3]], axis=1)[ok]
+    return _stat(np.linalg.norm(p - _truth_vec(tr, ["r_x", "r_y", "r_z"], j)[ok], axis=1), c)
+
+
+def gro_obc_orient_error(ctx, c):
+    """OBC ORIENT Earth-centre azimuth/elevation (OBC_TLM_ORIENT GEOAZ, GEOEL) minus the same from truth
+    (-r in body axes: GEOAZ = atan2(-Q2, -Q1) in [0, 2 pi), GEOEL = acos(-Q3/|Q|), GRO-5.2.2.2-R5) (rad), inside
+    [from_s, until_s]: ORIENT uses the attitude the ground loaded (Q1..Q4) until KININT exists, so the window
+    must be one where the truth attitude equals it."""
+    tl, tr = ctx["telemetry"], ctx["truth"]
+    cols = ["OBC_TLM_ORIENT.GEOAZ", "OBC_TLM_ORIENT.GEOEL", "OBC_TLM_OCCULT.ORIENT_VALID"]
+    m, j = _gro_align(ctx, cols[:2])
+    t = _col(tl, "t_s")[m]
+    ok = _time_window(c, t) & (t > 2.1)
+    q = _truth_vec(tr, ["qw", "qx", "qy", "qz"], j)
+    rb = _quat_rotate_inv(q / np.linalg.norm(q, axis=1)[:, None], _truth_vec(tr, ["r_x", "r_y", "r_z"], j))
+    az_t = np.mod(np.arctan2(-rb[:, 1], -rb[:, 0]), 2 * math.pi)
+    el_t = np.arccos(-rb[:, 2] / np.linalg.norm(rb, axis=1))
+    daz = (_col(tl, cols[0])[m] - az_t + math.pi) % (2 * math.pi) - math.pi
+    return _stat(np.concatenate([daz[ok], (_col(tl, cols[1])[m] - el_t)[ok]]), c)
+
+
+def gro_obc_occult_errors(ctx, c):
+    """Samples where OBC OCCULT's OCSTATn (OBC_TLM_OCCULT) differs from truth: FHST n is occulted when the angle
+    between its boresight (App. A.8, body) and the truth Earth centre is below asin(6500 km / |r|) + IFOV
+    (IFOV 4 sqrt(2) deg, GRO-5.2.2.3-R2..R4). Samples within margin_rad (default 0.011: the 1e-2 rad accuracy
+    of GRO-5.2.2.3-R1 plus the 1e-4 rad GEOAZ/GEOEL LSB) of the boundary, or outside [from_s, until_s], are not
+    judged."""
+    tl, tr = ctx["telemetry"], ctx["truth"]
+    cols = ["OBC_TLM_OCCULT.OCSTAT1", "OBC_TLM_OCCULT.OCSTAT2", "OBC_TLM_OCCULT.ORIENT_VALID"]
+    m, j = _gro_align(ctx, cols)
+    t = _col(tl, "t_s")[m]
+    ok = _time_window(c, t) & (_col(tl, cols[2])[m] > 0.5)
+    q = _truth_vec(tr, ["qw", "qx", "qy", "qz"], j)
+    r = _truth_vec(tr, ["r_x", "r_y", "r_z"], j)
+    rb = _quat_rotate_inv(q / np.linalg.norm(q, axis=1)[:, None], -r)
+    rn = np.linalg.norm(r, axis=1)
+    eang = np.arcsin(np.minimum(1.0, 6500e3 / rn))
+    ifov = math.radians(4.0 * math.sqrt(2.0))
+    bad = 0
+    for u in (1, 2):
+        bore = GRO_FHST_MOUNT[u - 1][2]  # tracker +Z (boresight) in body
+        ang = np.arccos(np.clip(rb @ bore / rn, -1.0, 1.0))
+        lim = eang + ifov
+        sure = np.abs(ang - lim) > c.get("margin_rad", 0.011)
+        exp = ang < lim
+        got = _col(tl, cols[u - 1])[m] > 0.5
+        bad += int(np.count_nonzero(ok & sure & (exp != got)))
+        ctx.setdefault("notes", []).append(f"OCSTAT{u}: {int(np.count_nonzero(ok & sure & exp))} occulted samples")
+    return float(bad)
 
 
 # ----------------------------------------------------------------------------- GRO: torques against independent estimates
@@ -810,7 +1023,9 @@ METRICS = {f.__name__: f for f in [
     telemetry_value_before, telemetry_final, telemetry_mode_sequence, telemetry_mode_entry,
     telemetry_value_at_mode_entry, truth_spin_phase_drift, time_in_final_mode, telemetry_seq_gaps, dead_nodes, node_dead_at, sim_time,
     gro_iru_residual, gro_iru_bias, gro_fss_error, gro_fss_presence_errors, gro_tam_error, gro_fhst_error, gro_fhst_stars,
-    gro_tach_residual, gro_sclk_error, gro_eclipse_timing, run_value]}
+    gro_tach_residual, gro_sclk_error, gro_eclipse_timing, run_value,
+    gro_obc_rate_error, gro_obc_sun_error, gro_obc_field_error, gro_obc_wheel_error, gro_obc_star_error,
+    gro_obc_los_error, gro_obc_position_error, gro_obc_orient_error, gro_obc_occult_errors]}
 
 OPS = {
     "<=": lambda m, l: m <= l,

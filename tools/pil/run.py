@@ -47,6 +47,11 @@ def default_bus():
 
 
 def resolve(sc):
+    if sc.get("spacecraft", "hessi") == "gro":
+        from . import gro_cmd
+        out = dict(sc)
+        out["ground"] = gro_cmd.resolve_ground(sc)
+        return out
     db = icd.load(sc.get("spacecraft", "hessi"))
     out = dict(sc)
     ground = []
@@ -141,7 +146,7 @@ def post_process(out_dir, sc, args, wall_total, candump_log=None):
                               sc.get("spacecraft", "hessi"))
     truth = icd.read_csv_columns(os.path.join(out_dir, "truth.csv"))
     telem = icd.read_csv_columns(os.path.join(out_dir, "telemetry.csv"))
-    fsw_log = os.path.join(out_dir, "ACS.log")
+    fsw_log = os.path.join(out_dir, (runrec["nodes"][0]["name"] if runrec.get("nodes") else "ACS") + ".log")
     if "fsw_cycle" not in runrec and os.path.exists(fsw_log):
         runrec["fsw_cycle"] = parse_fsw_cycle(fsw_log)
     truncated = runrec["sim_seconds"] + 1e-6 < sc.get("duration_s", 0)
@@ -151,7 +156,7 @@ def post_process(out_dir, sc, args, wall_total, candump_log=None):
     if args.kill_fsw_at is not None:
         criteria_list = [c for c in criteria_list if c["metric"] != "dead_nodes"] + [{
             "id": "DESIGN-4-DEAD", "description": "flight node killed: declared dead after dead_ticks missed ticks",
-            "metric": "node_dead_at", "node": "ACS", "op": "in",
+            "metric": "node_dead_at", "node": runrec["nodes"][0]["name"] if runrec.get("nodes") else "ACS", "op": "in",
             "limit": [args.kill_fsw_at, args.kill_fsw_at + (runrec["dead_ticks"] + 1) * runrec["tick_us"] / 1e6]}]
     results = crit.evaluate(criteria_list, ctx)
     evaluated = [c for c in results if c["pass"] is not None]

@@ -26,7 +26,7 @@ TEST_RUNS = os.path.join(ROOT, "runs", "test")
 INPROC_SCENARIOS = ["hessi-acquisition", "hessi-acquisition-4dps", "hessi-commands", "hessi-fss-failure",
                     "hessi-reboot", "hessi-reboot-spec", "hessi-launch", "hessi-spin-up", "hessi-idle-trip-beta",
                     "hessi-idle-trip-rate", "hessi-eclipse", "hessi-bad-commands", "hessi-balance", "hessi-spin-hold",
-                    "hessi-prec-albedo-045", "gro-sim-openloop", "gro-sim-orbit"]
+                    "hessi-prec-albedo-045", "gro-sim-openloop", "gro-sim-orbit", "gro-obc-sensing"]
 # the sanitizer tier runs every in-process scenario except two long ones whose code paths others cover
 # there: hessi-bad-commands (hessi-launch + commands; the command handlers' bad input runs on the
 # sanitizer build in the node unit tests) and hessi-spin-hold (2 days of Normal; Normal spin control
@@ -34,13 +34,14 @@ INPROC_SCENARIOS = ["hessi-acquisition", "hessi-acquisition-4dps", "hessi-comman
 # (dynamics mode) runs the same GroSim code as gro-sim-openloop, which stays.
 SANITIZER_SCENARIOS = [s for s in INPROC_SCENARIOS if s not in ("hessi-bad-commands", "hessi-spin-hold", "gro-sim-orbit")]
 # plots are drawn (and so exercised) for these; the others skip them to keep the tier short
-PLOT_SCENARIOS = ("hessi-acquisition", "hessi-launch", "gro-sim-openloop")
+PLOT_SCENARIOS = ("hessi-acquisition", "hessi-launch", "gro-sim-openloop", "gro-obc-sensing")
 # the launch sweep's sample in the tier (seed 1 runs above; `./pil sweep` runs the full 50)
 LAUNCH_SAMPLE_SEEDS = [2, 3, 4, 5]
 # extra seeds run in the scenarios tier (sunlit and eclipse reboot starts; the spec case starts in eclipse)
 SCENARIO_SEEDS = {"hessi-reboot": [1, 2, 3, 4, 5], "hessi-reboot-spec": [2]}
 # hessi-launch (separation to science, ~44 h simulated) passes with the D-042 Spin-mode gate.
 VM_DURATION_S = 60.0      # socketcan run in the VM (TCG is slow; the inproc twin is compared frame by frame)
+VM_GRO_DURATION_S = 40.0  # the GRO OBC node over socketcan in the VM, compared with its inproc twin
 VM_SEED = 11
 
 
@@ -176,6 +177,19 @@ def tier_vm(t):
             len(fa) == len(fb) and first_diff is None and len(fa) > 0,
             f"{len(fa)} vs {len(fb)} frames" + (f", first difference at frame {first_diff}: {fa[first_diff]} vs "
                                                  f"{fb[first_diff]}" if first_diff is not None else ""))
+    # the GRO OBC node as its own process on vcan0 in the VM against its in-process twin (issue 5)
+    gro_sc = os.path.join(out, "gro-socketcan")
+    if os.path.exists(os.path.join(gro_sc, "bus.log")):
+        gro_inp = os.path.join(out, "gro-inproc-twin")
+        runmod.run(_ns("gro-obc-sensing", gro_inp, no_plots=True, seed=VM_SEED, duration=VM_GRO_DURATION_S))
+        ga = _frames(os.path.join(gro_sc, "bus.log"))
+        gb = _frames(os.path.join(gro_inp, "bus.log"))
+        gd = next((i for i, (x, y) in enumerate(zip(ga, gb)) if x != y), None)
+        n_obc = sum(1 for i, _, _ in ga if 0x300 <= i <= 0x3FF)
+        t.check("vm: gro-obc-sensing socketcan:vcan0 bus.log == inproc bus.log (OBC node as its own process)",
+                len(ga) == len(gb) and gd is None and n_obc > 0,
+                f"{len(ga)} vs {len(gb)} frames, {n_obc} OBC telemetry frames" +
+                (f", first difference at frame {gd}: {ga[gd]} vs {gb[gd]}" if gd is not None else ""))
     cd = os.path.join(sc_out, "candump.log")
     if os.path.exists(cd):
         # the real recorder (wall-clock stamps) and the runner's simulation-time log saw one bus
@@ -237,6 +251,12 @@ def inside_vm(out):
         check("flight process killed at 20 s: declared dead after 8 missed ticks, run finished",
               s["pass"] and s["dead_nodes"] == ["ACS"] and s["sim_seconds"] >= 40.0 - 1e-6,
               f"dead nodes {s['dead_nodes']}, sim {s['sim_seconds']:.1f} s")
+        # 4. the GRO OBC flight node as its own process (gro_obc_fsw) on vcan0 (issue 5)
+        s = runmod.run(_ns("gro-obc-sensing", os.path.join(out, "gro-socketcan"), bus="socketcan:vcan0",
+                           seed=VM_SEED, duration=VM_GRO_DURATION_S, no_plots=True))
+        check("gro-obc-sensing over socketcan:vcan0: the OBC process answered every tick",
+              s["dead_nodes"] == [] and s["sim_seconds"] >= VM_GRO_DURATION_S - 1e-6,
+              f"dead nodes {s['dead_nodes']}, sim {s['sim_seconds']:.1f} s in {s['wall_seconds']:.1f} s wall")
     with open(os.path.join(out, "vmtests.json"), "w") as f:
         json.dump({"checks": checks}, f, indent=2)
     return 0 if all(ok for _, ok, _ in checks) else 1

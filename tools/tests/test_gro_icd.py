@@ -77,3 +77,34 @@ def test_fhst_and_iru_resolutions(db):
     assert ch.length == 16 and not ch.is_signed                             # modulo-65536 pulse counter
     t = db.get_message_by_name("TACH").get_signal_by_name("TACH1_COUNT")
     assert t.length == 12                                                   # 4096 = register range + 1
+
+
+def test_ground_command_frames(db):  # issue 5: GND_CMD / OBC_CMD_ACK / OBC_CMD_COUNT (GRO-D-R3, GRO-D-R7)
+    ids = {m.name: m.frame_id for m in db.messages}
+    assert ids["GND_CMD"] == 0x050 and ids["OBC_CMD_ACK"] == 0x3F0 and ids["OBC_CMD_COUNT"] == 0x3F1
+    assert db.get_message_by_name("GND_CMD").senders == ["GND"]
+    assert db.get_message_by_name("OBC_CMD_ACK").senders == ["OBC"]
+    # SA1PER (App. D row D135 -> opcode 135 = 0x0087), seq 0x2A, CMD_TYPE 4 (R*4), 128.0 ms:
+    # float32 128.0 = 2^7 -> sign 0, exponent 127+7 = 134 = 0x86 -> 0x43000000; little-endian bytes
+    _, b = raw(db, "GND_CMD", {"CMD_OPCODE": 135, "CMD_SEQ": 0x2A, "CMD_TYPE": 4, "CMD_VALUE": 0x43000000})
+    assert b == bytes([0x87, 0x00, 0x2A, 0x04, 0x00, 0x00, 0x00, 0x43])
+    # TTURN (D163 -> 0x00A3) as R*8 = 1 + 2^-52 = 0x3FF0000000000001: upper half (CMD_TYPE 5) 0x3FF00000,
+    # lower half (CMD_TYPE 6, seq + 1) 0x00000001
+    _, hi = raw(db, "GND_CMD", {"CMD_OPCODE": 163, "CMD_SEQ": 7, "CMD_TYPE": 5, "CMD_VALUE": 0x3FF00000})
+    _, lo = raw(db, "GND_CMD", {"CMD_OPCODE": 163, "CMD_SEQ": 8, "CMD_TYPE": 6, "CMD_VALUE": 1})
+    assert hi == bytes([0xA3, 0x00, 0x07, 0x05, 0x00, 0x00, 0xF0, 0x3F])
+    assert lo == bytes([0xA3, 0x00, 0x08, 0x06, 0x01, 0x00, 0x00, 0x00])
+    # I*4 -1 (two's complement 0xFFFFFFFF) for B0 (D006)
+    _, b = raw(db, "GND_CMD", {"CMD_OPCODE": 6, "CMD_SEQ": 0, "CMD_TYPE": 3, "CMD_VALUE": 0xFFFFFFFF})
+    assert b == bytes([0x06, 0x00, 0x00, 0x03, 0xFF, 0xFF, 0xFF, 0xFF])
+    # ack: opcode 135, seq 0x2A, NOT_ALLOWED (7), value in effect 64.0 = 2^6 -> exponent 133 = 0x85 -> 0x42800000
+    _, b = raw(db, "OBC_CMD_ACK", {"ACK_OPCODE": 135, "ACK_SEQ": 0x2A, "ACK_STATUS": 7, "ACK_VALUE": 0x42800000})
+    assert b == bytes([0x87, 0x00, 0x2A, 0x07, 0x00, 0x00, 0x80, 0x42])
+    _, b = raw(db, "OBC_CMD_COUNT", {"CNT_ACCEPTED": 0x1234, "CNT_REJECTED": 0x56, "CNT_LAST_REJECT_OPCODE": 212,
+                                     "CNT_LAST_REJECT_STATUS": 2, "CNT_R8_ABORTED": 3})
+    assert b == bytes([0x34, 0x12, 0x56, 0x00, 0xD4, 0x00, 0x02, 0x03])
+    # status names agree with gro_cmd.h gro_cmd_status_t
+    st = db.get_message_by_name("OBC_CMD_ACK").get_signal_by_name("ACK_STATUS").choices
+    assert {int(k): str(v) for k, v in st.items()} == {0: "ACCEPTED", 1: "UNKNOWN_OPCODE", 2: "OUT_OF_RANGE",
+                                                       4: "NOT_FINITE", 5: "WRONG_TYPE", 6: "BAD_LENGTH",
+                                                       7: "NOT_ALLOWED", 8: "SEQUENCE", 9: "PENDING", 10: "RESERVED"}

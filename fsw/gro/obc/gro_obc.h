@@ -1,0 +1,127 @@
+/*
+ * gro_obc.h - the GRO onboard-computer (OBC) flight node on the GRO bus (issue 5).
+ *
+ * Seed 000 Sec 5.1 (OBC model requirements), 5.2.1 (sensor processing), 5.2.2 (observatory
+ * support), App. C, App. D; digests C and F. Bus: fsw/icd/gro.dbc (D-048, D-059).
+ *
+ * One state struct (gro_obc_t) holds the whole node: the App. D command variables, every
+ * function's state, the latest sensor frames, the executive and the transmit queue. No heap, no
+ * clock: time is the STEP tick count and the SCLK frame.
+ *
+ * Executive (D-059):
+ *  - The minor frame is the 128 ms bus tick. On STEP(k) the node runs, in Table 5-5 row order, every
+ *    function due in frame k for the current ACAD mode (gro_sched.h), then queues its outputs,
+ *    its telemetry and DONE_OBC(k).
+ *  - Sensor frames received before STEP(k) are the tick-k samples. IRU_A + IRU_B form one
+ *    sample set per tick (GYROD sees 2 sets per 256 ms cycle plus the last of the previous one).
+ *  - Mode control (MODECON, a later issue) is not implemented. The node enters Standby (mode 1) at
+ *    its first MODECON slot with the SM entry flags of Table 5-6 (GYRINIT, FLTINIT, MINIT, STARAVG
+ *    reset). Ground mode requests are recorded in ACADMDG, reported in telemetry, and left pending.
+ *  - Not implemented yet (later issues): KININT, ATTEST, ATTERR, the control laws, SAFECON,
+ *    ANTCON. ORIENT uses the attitude the ground loaded with Q1..Q4 (DINIT) as EPA until KININT
+ *    exists.
+ */
+#ifndef GRO_OBC_H
+#define GRO_OBC_H
+
+#include <stdbool.h>
+#include <stdint.h>
+
+#include "fsw_can.h"
+#include "gro_cmd.h"
+#include "gro_ephem.h"
+#include "gro_fssproc.h"
+#include "gro_gyro.h"
+#include "gro_magproc.h"
+#include "gro_occult.h"
+#include "gro_orient.h"
+#include "gro_staravg.h"
+#include "gro_stardat.h"
+#include "gro_tacpro.h"
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+#define GRO_OBC_TXQ_LEN 64u
+#define GRO_STEP_FLAG_STOP 0x01u
+
+/* Bus and executive error counters (telemetry OBC_TLM_ERR1). */
+typedef struct {
+    uint32_t unknown_id;   /* frame id not in gro.dbc or not for the OBC */
+    uint32_t bad_dlc;      /* known id, wrong length */
+    uint32_t step_repeat;  /* STEP(k) with k <= the last one */
+    uint32_t step_skip;    /* ticks missing between two STEPs */
+    uint32_t iru_partial;  /* tick with only one of IRU_A / IRU_B */
+    uint32_t bad_flags;    /* sensor frame with a flag outside 0/1 */
+    uint32_t sclk_invalid; /* SCLK frames with SCLK_VALID = 0 */
+    uint32_t eph_load_rejected; /* element sets refused by gro_ephem_load */
+} gro_obc_err_t;
+
+typedef struct {
+    /* App. D variables and the command decoder (gro_cmd.h) */
+    gro_cmd_vars_t v;
+    gro_cmd_t cmd;
+    uint32_t cmd_ack_sent; /* cmd.ack_count value last acknowledged on the bus */
+
+    /* functions */
+    gro_gyro_state_t gyro;
+    gro_tacpro_state_t tach;
+    gro_magproc_state_t mag;
+    gro_fss_state_t fss;
+    gro_stardat_state_t stardat;
+    gro_staravg_state_t staravg;
+    gro_ephem_state_t ephem;
+    gro_orient_state_t orient;
+    gro_occult_state_t occult;
+
+    /* latest bus inputs */
+    gro_iru_sample_t iru;
+    uint8_t iru_have_a, iru_have_b;
+    gro_tach_input_t tach_in;
+    gro_mag_input_t mag_in;
+    gro_fss_input_t fss_in;
+    gro_staravg_input_t fhst_in[GRO_STARAVG_UNITS];
+    double sclk_s;      /* SCLK: TCON seconds since 1957-09-01 0h UT */
+    uint8_t sclk_valid;
+
+    /* observatory support inputs */
+    double epa[4]; /* attitude estimate GCI -> ACAD body, Q1..Q3 vector, Q4 scalar (DINIT until KININT) */
+    double qoa[4]; /* ACAD -> observatory misalignment quaternion (DBC) */
+
+    /* STARDAT selection (ATTEST's job later): the FHST longest without a STARDAT pass */
+    uint8_t stardat_last;
+
+    /* command-variable values last pushed into the functions (changes are applied once) */
+    gro_cmd_vars_t applied;
+
+    /* executive */
+    uint8_t acadmd;          /* ACAD mode: 0 pre-init, 1 SM .. 7 VCM */
+    uint32_t frame;          /* minor frame (= STEP tick) being run */
+    bool have_tick;
+    uint32_t last_tick;
+    uint16_t rx_frames_tick; /* frames received since the last DONE */
+    uint8_t fhst_cmd_seq[2];
+    uint8_t cbt_ground_prev[2]; /* CBT(i) as last seen: a ground C<i>BREAK pulses on the rising edge */
+
+    gro_obc_err_t err;
+
+    /* transmit queue */
+    fsw_can_frame_t txq[GRO_OBC_TXQ_LEN];
+    uint32_t tx_head, tx_count, tx_dropped;
+} gro_obc_t;
+
+/* Power-on initialisation: App. D defaults, every function's default DBCs, mode 0. */
+void gro_obc_init(gro_obc_t *obc);
+
+/* fsw_node_ops_t entry points (lockstep: STEP -> outputs + telemetry + DONE_OBC). */
+void gro_obc_rx(void *node, const fsw_can_frame_t *frame);
+int gro_obc_tx_pop(void *node, fsw_can_frame_t *out);
+
+extern const fsw_node_ops_t GRO_OBC_OPS;
+
+#ifdef __cplusplus
+}
+#endif
+
+#endif /* GRO_OBC_H */

@@ -1,0 +1,56 @@
+/*
+ * gro_orient.h - GRO OBC spacecraft orientation ORIENT (seed Sec 5.2.2.2, L3365-3414; digest C
+ * sec 2.9). Requirements: GRO-5.2.2.2-R1 .. R6.
+ *
+ * Every 2.048 s, after EPHEM and before OCCULT:
+ *   EPO = QOA (x) EPA (printed form, gro_quat_mul), normalised           (R3)
+ *   C   = EULERC(EPO) (ECI -> observatory body)
+ *   RA/Dec of body +X = row 1 of C, of +Z = row 3 (digest C sec 2.9 REC; R2 has no equations):
+ *       RA = atan2(C_r2, C_r1) in [0, 2pi), Dec = asin(C_r3)
+ *   Q   = C * GROP (s/c position in body axes)                           (R4)
+ *   GEOAZ = atan2(-Q2, -Q1) in [0, 2pi); GEOEL = acos(-Q3/|Q|) in [0, pi] (R5)
+ *   GEOAZ, GEOEL quantised to the 1e-4 rad LSB (round to nearest; GEOAZ count 62832 -> 0) (R6)
+ * Decision (digest C sec 7, sec 2.9): the printed Q1..Q3 expressions are the transposed (body ->
+ * ECI) rotation, with a further sign typo in Q1; Q = EULERC(EPO) GROP is used instead, consistent
+ * with EULERC, CEULER and the EPO composition. The printed ARCTAN(-Q2/-Q1) is four-quadrant.
+ *
+ * Bad input (NULL, NaN/Inf, | |q| - 1 | > GRO_ORIENT_QNORM_TOL for EPA or QOA, |GROP| < 1 km):
+ * outputs held, valid unchanged, counted.
+ */
+#ifndef GRO_ORIENT_H
+#define GRO_ORIENT_H
+
+#include <stdint.h>
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+#define GRO_ORIENT_LSB_RAD 1.0e-4  /* GEOAZ / GEOEL LSB (GRO-5.2.2.2-R6) */
+#define GRO_ORIENT_QNORM_TOL 0.01  /* accepted | |q| - 1 | for EPA and QOA */
+#define GRO_ORIENT_MIN_R_KM 1.0    /* |GROP| below this is rejected */
+
+typedef struct {
+    double epo[4];        /* observatory quaternion (R3), unit */
+    double q_body_km[3];  /* GROP in observatory body axes (R4) */
+    double geoaz_rad;     /* Earth-centre azimuth, quantised, [0, 2pi) (R5, R6) */
+    double geoel_rad;     /* Earth-centre elevation from +Z, quantised, [0, pi] */
+    uint16_t geoaz_cnt;   /* the same in LSB counts (telemetry) */
+    uint16_t geoel_cnt;
+    double ra_x_rad, dec_x_rad; /* RA/Dec of observatory +X (R2) */
+    double ra_z_rad, dec_z_rad; /* RA/Dec of observatory +Z (R2) */
+    uint8_t valid;              /* 1 after the first good step */
+    uint32_t n_step;
+    uint32_t n_bad_input;
+} gro_orient_state_t;
+
+void gro_orient_init(gro_orient_state_t *s);
+
+/* One ORIENT execution. Returns 0 (GRO_APPC_OK) or GRO_APPC_EBADIN (outputs held, counted). */
+int gro_orient_step(gro_orient_state_t *s, const double epa[4], const double qoa[4], const double grop_km[3]);
+
+#ifdef __cplusplus
+}
+#endif
+
+#endif /* GRO_ORIENT_H */

@@ -1,0 +1,223 @@
+// GRO OBC flight node on the bus (fsw/gro/obc/gro_obc.c): lockstep, executive, inputs, commands,
+// telemetry. Expected values are hand calculations from the bus formats (gro.dbc) and the seed.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstring>
+#include <map>
+#include <memory>
+#include <vector>
+
+extern "C" {
+#include "gro_icd.h"
+#include "gro_obc.h"
+#include "gro_obc_version.h"
+}
+
+namespace {
+
+constexpr double kArcsec = M_PI / (180.0 * 3600.0);
+
+struct Node {
+  std::unique_ptr<gro_obc_t> obc = std::make_unique<gro_obc_t>();
+  std::vector<fsw_can_frame_t> out;  // every frame the node sent
+  Node() { gro_obc_init(obc.get()); }
+  void rx(uint32_t id, const uint8_t* d, int len) {
+    fsw_can_frame_t f{};
+    f.id = id;
+    f.dlc = uint8_t(len);
+    if (len > 0) std::memcpy(f.data, d, size_t(len));
+    gro_obc_rx(obc.get(), &f);
+    fsw_can_frame_t o;
+    while (gro_obc_tx_pop(obc.get(), &o)) out.push_back(o);
+  }
+  void step(uint32_t k) {
+    gro_icd_step_t s{};
+    s.step_tick = k;
+    uint8_t b[8];
+    rx(GRO_ICD_STEP_FRAME_ID, b, gro_icd_step_pack(b, &s, 8));
+  }
+  // IRU counters for tick k: every channel at n*k counts (mod 65536), gyros in low rate
+  void iru(uint32_t k, uint32_t n, bool low = true) {
+    gro_icd_iru_a_t a{};
+    gro_icd_iru_b_t b{};
+    const uint16_t c = uint16_t((n * k) & 0xFFFFu);
+    a.iru_ch1 = a.iru_ch2 = a.iru_ch3 = a.iru_ch4 = c;
+    b.iru_ch5 = b.iru_ch6 = c;
+    b.iru_low_g1 = b.iru_low_g2 = b.iru_low_g3 = low ? 1 : 0;
+    b.iru_pwr_g1 = b.iru_pwr_g2 = b.iru_pwr_g3 = 1;
+    b.iru_valid = 1;
+    uint8_t d[8];
+    rx(GRO_ICD_IRU_A_FRAME_ID, d, gro_icd_iru_a_pack(d, &a, 8));
+    rx(GRO_ICD_IRU_B_FRAME_ID, d, gro_icd_iru_b_pack(d, &b, 8));
+  }
+  std::vector<fsw_can_frame_t> frames(uint32_t id) const {
+    std::vector<fsw_can_frame_t> r;
+    for (const auto& f : out)
+      if (f.id == id) r.push_back(f);
+    return r;
+  }
+};
+
+}  // namespace
+
+// Lockstep (DESIGN.md sec 4): PING -> HELLO with the ICD version; STEP(k) -> outputs then DONE_OBC(k) last.
+TEST(GroObcNode, HandshakeAndDoneIsLast) {
+  Node n;
+  gro_icd_ping_t p{};
+  p.ping_session = 0xCAFE1234u;
+  uint8_t b[8];
+  n.rx(GRO_ICD_PING_FRAME_ID, b, gro_icd_ping_pack(b, &p, 8));
+  ASSERT_EQ(n.out.size(), 1u);
+  gro_icd_hello_obc_t h{};
+  ASSERT_EQ(n.out[0].id, uint32_t(GRO_ICD_HELLO_OBC_FRAME_ID));
+  gro_icd_hello_obc_unpack(&h, n.out[0].data, n.out[0].dlc);
+  EXPECT_EQ(h.hello_session, 0xCAFE1234u);
+  EXPECT_EQ(h.hello_icd_version, GRO_OBC_ICD_VERSION);
+  for (uint32_t k = 0; k < 20; ++k) {
+    n.out.clear();
+    n.iru(k, 0);
+    n.step(k);
+    ASSERT_FALSE(n.out.empty());
+    const fsw_can_frame_t& last = n.out.back();
+    ASSERT_EQ(last.id, uint32_t(GRO_ICD_DONE_OBC_FRAME_ID)) << k;
+    gro_icd_done_obc_t d{};
+    gro_icd_done_obc_unpack(&d, last.data, last.dlc);
+    EXPECT_EQ(d.done_tick, k);
+    EXPECT_EQ(d.done_rx_frames, 3u);  // IRU_A, IRU_B, STEP
+    EXPECT_EQ(d.done_tx_frames, n.out.size() - 1);
+  }
+  // GRO-5.2.4.6-R4: mode 0 at power-on, the first MODECON cycle enters SM (mode 1)
+  EXPECT_EQ(n.obc->acadmd, 1u);
+}
+
+// GRO-5.2.1.1.1-R3..R7, GRO-5.2.1.1.2-R3, R5..R7 through the node: constant-rate counters in low rate.
+// n = 100 counts per 128 ms tick at GSFL = 0.05 arcsec/count (Sec 1.2.1.2) is
+// 100 * 0.05" / 0.128 s = 39.0625 arcsec/s = 1.8938e-4 rad/s on every axis (GC = I, THETB = 0).
+TEST(GroObcNode, ConstantRateReachesTelemetry) {
+  Node n;
+  for (uint32_t k = 0; k < 800; ++k) {
+    n.iru(k, 100);
+    n.step(k);
+  }
+  const double expect = 100.0 * 0.05 * kArcsec / 0.128;
+  for (int i = 0; i < 3; ++i) EXPECT_NEAR(n.obc->gyro.w[i], expect, 1e-9 * expect + 1e-12) << i;
+  // OBC_TLM_RATE every 512 ms (4 ticks) in SM, LSB 1e-7 rad/s
+  const auto r = n.frames(GRO_ICD_OBC_TLM_RATE_FRAME_ID);
+  EXPECT_EQ(r.size(), 200u);
+  gro_icd_obc_tlm_rate_t m{};
+  gro_icd_obc_tlm_rate_unpack(&m, r.back().data, r.back().dlc);
+  EXPECT_EQ(m.w_valid, 1u);
+  EXPECT_NEAR(m.w_x * 1e-7, expect, 0.5e-7);
+  EXPECT_NEAR(m.w_z * 1e-7, expect, 0.5e-7);
+}
+
+// GRO-5.2.1.1.1-R6 through the node: the 16-bit counters wrap every 655 ticks at 100 counts/tick;
+// the rate must not jump at the wrap.
+TEST(GroObcNode, CounterWrapIsInvisible) {
+  Node n;
+  double wmin = 1e9, wmax = -1e9;
+  for (uint32_t k = 0; k < 2000; ++k) {
+    n.iru(k, 100);
+    n.step(k);
+    if (k > 400 && k % 4 == 0) {
+      wmin = std::min(wmin, n.obc->gyro.w[0]);
+      wmax = std::max(wmax, n.obc->gyro.w[0]);
+    }
+  }
+  EXPECT_GT(n.obc->gyro.n_wraps, 0u);
+  const double expect = 100.0 * 0.05 * kArcsec / 0.128;
+  EXPECT_NEAR(wmin, expect, 1e-9 * expect);
+  EXPECT_NEAR(wmax, expect, 1e-9 * expect);
+}
+
+// GRO-D-R1, GRO-D-R7 through the bus: TAM2 (D156, I*4 fixed 2) is acknowledged ACCEPTED with its value;
+// an unknown opcode is acknowledged UNKNOWN_OPCODE; a short frame BAD_LENGTH; MAGPROC then reads TAM 2.
+TEST(GroObcNode, GroundCommandsAreAcknowledgedAndApplied) {
+  Node n;
+  auto cmd = [&](uint16_t op, uint8_t seq, uint8_t type, uint32_t value, int len = 8) {
+    gro_icd_gnd_cmd_t c{};
+    c.cmd_opcode = op;
+    c.cmd_seq = seq;
+    c.cmd_type = type;
+    c.cmd_value = value;
+    uint8_t b[8];
+    gro_icd_gnd_cmd_pack(b, &c, 8);
+    n.rx(GRO_ICD_GND_CMD_FRAME_ID, b, len);
+  };
+  cmd(156, 7, 3, 0);    // TAM2
+  cmd(999, 8, 3, 0);    // no such opcode
+  cmd(155, 9, 3, 0, 5); // TAM1, truncated
+  const auto acks = n.frames(GRO_ICD_OBC_CMD_ACK_FRAME_ID);
+  ASSERT_EQ(acks.size(), 3u);
+  gro_icd_obc_cmd_ack_t a{};
+  gro_icd_obc_cmd_ack_unpack(&a, acks[0].data, 8);
+  EXPECT_EQ(a.ack_opcode, 156u);
+  EXPECT_EQ(a.ack_seq, 7u);
+  EXPECT_EQ(a.ack_status, 0u);  // ACCEPTED
+  EXPECT_EQ(a.ack_value, 2u);
+  gro_icd_obc_cmd_ack_unpack(&a, acks[1].data, 8);
+  EXPECT_EQ(a.ack_seq, 8u);
+  EXPECT_EQ(a.ack_status, 1u);  // UNKNOWN_OPCODE
+  gro_icd_obc_cmd_ack_unpack(&a, acks[2].data, 8);
+  EXPECT_EQ(a.ack_status, 6u);  // BAD_LENGTH
+  EXPECT_EQ(n.obc->v.selmag, 2);
+  n.iru(0, 0);
+  n.step(0);
+  EXPECT_EQ(n.obc->mag.cfg.selmag, 2u);  // pushed into MAGPROC at the next cycle
+}
+
+// Bad input of every kind is counted and survived: unknown ids, wrong lengths, repeated and
+// skipped STEPs, half an IRU sample set, NULL pointers.
+TEST(GroObcNode, BadBusInputIsCountedAndSurvived) {
+  Node n;
+  uint8_t z[8] = {0};
+  n.rx(0x7FF, z, 8);
+  n.rx(GRO_ICD_TACH_FRAME_ID, z, 3);
+  n.rx(GRO_ICD_STEP_FRAME_ID, z, 2);
+  EXPECT_EQ(n.obc->err.unknown_id, 1u);
+  EXPECT_EQ(n.obc->err.bad_dlc, 2u);
+  n.step(0);
+  n.step(0);  // repeat: answered, not rerun
+  EXPECT_EQ(n.obc->err.step_repeat, 1u);
+  EXPECT_EQ(n.frames(GRO_ICD_DONE_OBC_FRAME_ID).size(), 2u);
+  n.step(5);  // ticks 1..4 missing
+  EXPECT_EQ(n.obc->err.step_skip, 4u);
+  gro_icd_iru_a_t a{};
+  uint8_t b[8];
+  n.rx(GRO_ICD_IRU_A_FRAME_ID, b, gro_icd_iru_a_pack(b, &a, 8));
+  n.step(6);
+  EXPECT_EQ(n.obc->err.iru_partial, 1u);
+  gro_obc_rx(nullptr, nullptr);
+  fsw_can_frame_t f{};
+  gro_obc_rx(n.obc.get(), nullptr);
+  EXPECT_EQ(gro_obc_tx_pop(nullptr, &f), 0);
+  EXPECT_EQ(gro_obc_tx_pop(n.obc.get(), nullptr), 0);
+  // the node still runs
+  n.out.clear();
+  n.step(7);
+  EXPECT_EQ(n.out.back().id, uint32_t(GRO_ICD_DONE_OBC_FRAME_ID));
+}
+
+// Telemetry rates chosen for the OBC (D-059): EXEC/GYRO/ERR/CMD_COUNT every 2.048 s (16 ticks, phase 8),
+// FIELD and WHEEL every 512 ms, STAR1/2 every 256 ms, POS/TDRS/ORIENT/OCCULT every 2.048 s,
+// SUN and LOS every 32.768 s (256 ticks).
+TEST(GroObcNode, TelemetryRates) {
+  Node n;
+  for (uint32_t k = 0; k < 512; ++k) {
+    n.iru(k, 10);
+    n.step(k);
+  }
+  const std::map<uint32_t, size_t> expect = {
+      {GRO_ICD_OBC_TLM_EXEC_FRAME_ID, 32},   {GRO_ICD_OBC_TLM_GYRO_FRAME_ID, 32},
+      {GRO_ICD_OBC_TLM_ERR1_FRAME_ID, 32},   {GRO_ICD_OBC_TLM_ERR2_FRAME_ID, 32},
+      {GRO_ICD_OBC_CMD_COUNT_FRAME_ID, 32},  {GRO_ICD_OBC_TLM_FIELD_FRAME_ID, 128},
+      {GRO_ICD_OBC_TLM_WHEEL_FRAME_ID, 128}, {GRO_ICD_OBC_TLM_STAR1_FRAME_ID, 256},
+      {GRO_ICD_OBC_TLM_STAR2_FRAME_ID, 256}, {GRO_ICD_OBC_TLM_POS_FRAME_ID, 32},
+      {GRO_ICD_OBC_TLM_ORIENT_FRAME_ID, 32}, {GRO_ICD_OBC_TLM_OCCULT_FRAME_ID, 32},
+      {GRO_ICD_OBC_TLM_SUN_FRAME_ID, 2},     {GRO_ICD_OBC_TLM_LOS_FRAME_ID, 2},
+      {GRO_ICD_OBC_TLM_RATE_FRAME_ID, 128},
+  };
+  for (const auto& [id, count] : expect) EXPECT_EQ(n.frames(id).size(), count) << std::hex << id;
+  EXPECT_EQ(n.obc->tx_dropped, 0u);
+}

@@ -1,0 +1,240 @@
+// Unit tests: GRO OBC wheel tachometer processing TACPRO (seed Sec 5.2.1.4; digest C sec 2.5, 5 T-TACH-*).
+// Requirements: GRO-5.2.1.4-R1..R8. Expected values: hand calculations in the comments, and the simulator's
+// tachometer model (sim/devices/gro_tach) with the wheel inertia 0.848035 kg m^2 (D-049, D-057) as the
+// independent physics.
+#include <gtest/gtest.h>
+
+#include <Eigen/Core>
+#include <cmath>
+#include <cstdint>
+#include <limits>
+
+#include "core/rng.hpp"
+#include "devices/gro_tach.hpp"
+
+extern "C" {
+#include "gro_tacpro.h"
+}
+
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+constexpr double kIrwSi = 0.848035;                    // kg m^2 (seed line 3093 via D-049)
+constexpr double kFtLbfS = 0.3048 * 4.4482216152605;   // N m s per ft lbf s (exact definitions)
+const double kKwsSi = kIrwSi * (2.0 * kPi / 60.0) / 0.256;  // N m s per count per 256 ms
+
+gro_tach_input_t In(uint16_t a, uint16_t b, uint16_t c, uint16_t d)
+{
+    gro_tach_input_t in{};
+    in.count[0] = a;
+    in.count[1] = b;
+    in.count[2] = c;
+    in.count[3] = d;
+    for (int i = 0; i < 4; ++i) in.rw_on[i] = 1u;
+    in.fresh = 1u;
+    return in;
+}
+
+}  // namespace
+
+// GRO-5.2.1.4-R3 as a consistency condition (the rad->counts step is in the simulator): CONRW = KWS 0.256/I_rw
+// must equal 2 pi/60 rad per count. T-TACH-8: 393 ft lbf s / (6000 rpm = 628.3185 rad/s) = 0.6254789 slug ft^2.
+TEST(GroObcTach, DefaultKwsMatchesWheelInertiaAndTach)
+{
+    const gro_tacpro_config_t &c = GRO_TACPRO_CONFIG_DEFAULT;
+    EXPECT_EQ(gro_tacpro_config_check(&c), GRO_TACPRO_OK);
+    EXPECT_NEAR(kKwsSi, 0.34689851, 1e-8);  // 0.848035 * 0.104719755 / 0.256
+    for (int i = 0; i < 4; ++i) {
+        EXPECT_NEAR(c.kws[i], kKwsSi / kFtLbfS, 1e-12);
+        EXPECT_NEAR(c.kws[i], 0.25585921, 1e-8);
+        const double conrw = c.kws[i] * 0.256 / (kIrwSi / kFtLbfS);  // rad per count, I_rw in slug ft^2
+        EXPECT_NEAR(conrw, 2.0 * kPi / 60.0, 1e-12);
+    }
+    const double irw_seed = 393.0 / (6000.0 * 2.0 * kPi / 60.0);  // slug ft^2
+    EXPECT_NEAR(irw_seed, 0.6254789, 1e-7);
+    EXPECT_NEAR(kIrwSi / kFtLbfS, 0.62547892, 1e-6);  // the seed's I_rw is the same wheel
+    EXPECT_NEAR(GRO_FTLBFS_TO_NMS, kFtLbfS, 1e-15);
+}
+
+TEST(GroObcTach, ConfigRejects)
+{
+    gro_tacpro_state_t s;
+    gro_tacpro_init(&s);
+    gro_tacpro_config_t c = GRO_TACPRO_CONFIG_DEFAULT;
+    c.kws[2] = std::numeric_limits<double>::quiet_NaN();
+    EXPECT_EQ(gro_tacpro_load_config(&s, &c), GRO_TACPRO_EINVAL);
+    c = GRO_TACPRO_CONFIG_DEFAULT;
+    c.kws[0] = 0.0;
+    EXPECT_EQ(gro_tacpro_load_config(&s, &c), GRO_TACPRO_EINVAL);
+    c.kws[0] = -0.25;
+    EXPECT_EQ(gro_tacpro_load_config(&s, &c), GRO_TACPRO_EINVAL);
+    c.kws[0] = 1e6;
+    EXPECT_EQ(gro_tacpro_load_config(&s, &c), GRO_TACPRO_EINVAL);
+    c = GRO_TACPRO_CONFIG_DEFAULT;
+    c.nw_max = 0;
+    EXPECT_EQ(gro_tacpro_load_config(&s, &c), GRO_TACPRO_EINVAL);
+    c.nw_max = 2048;
+    EXPECT_EQ(gro_tacpro_load_config(&s, &c), GRO_TACPRO_EINVAL);
+    EXPECT_EQ(gro_tacpro_load_config(&s, nullptr), GRO_TACPRO_EINVAL);
+    EXPECT_EQ(s.n_rejected_loads, 7u);
+    EXPECT_EQ(s.cfg.kws[0], GRO_TACPRO_CONFIG_DEFAULT.kws[0]);
+    c = GRO_TACPRO_CONFIG_DEFAULT;
+    c.kws[3] = 0.26;
+    EXPECT_EQ(gro_tacpro_load_config(&s, &c), GRO_TACPRO_OK);
+    EXPECT_EQ(s.cfg.kws[3], 0.26);
+    gro_tacpro_init(nullptr);
+    gro_tacpro(nullptr, nullptr);
+    gro_tacpro_request_init(nullptr);
+}
+
+// T-TACH-1, T-TACH-2; GRO-5.2.1.4-R2, R4, R6, R7, R8.
+TEST(GroObcTach, MinitThenDifference)
+{
+    gro_tacpro_state_t s;
+    gro_tacpro_init(&s);
+    EXPECT_EQ(s.minit, 1u);
+    gro_tach_input_t in = In(1000, 10, 2000, 4095);
+    gro_tacpro(&s, &in);
+    EXPECT_EQ(s.minit, 0u);
+    for (int i = 0; i < 4; ++i) {
+        EXPECT_EQ(s.nw[i], 0);
+        EXPECT_EQ(s.hw[i], 0.0);
+        EXPECT_EQ(s.hw_valid[i], 1u);
+        EXPECT_EQ(s.owhl[i], in.count[i]);
+    }
+    in = In(1500, 0, 2000, 4095);
+    gro_tacpro(&s, &in);
+    const double kws = GRO_TACPRO_CONFIG_DEFAULT.kws[0];
+    EXPECT_EQ(s.nw[0], 500);
+    EXPECT_DOUBLE_EQ(s.hw[0], 500.0 * kws);
+    EXPECT_DOUBLE_EQ(s.hw_nms[0], 500.0 * kKwsSi);
+    EXPECT_EQ(s.nw[1], -10);
+    EXPECT_DOUBLE_EQ(s.hw[1], -10.0 * kws);
+    EXPECT_EQ(s.owhl[0], 1500u);
+    // MINIT again: the next cycle differences against itself.
+    gro_tacpro_request_init(&s);
+    in = In(100, 200, 300, 400);
+    gro_tacpro(&s, &in);
+    for (int i = 0; i < 4; ++i) EXPECT_EQ(s.nw[i], 0);
+}
+
+// T-TACH-3, -4, -5, -6; GRO-5.2.1.4-R5: sign(NW), not the printed sign(WHL).
+TEST(GroObcTach, RolloverUsesSignOfNw)
+{
+    // Unsigned register 4000 -> 100: raw -3900, |.| > 2047 -> -3900 + 4096 = +196.
+    EXPECT_EQ(gro_tach_nw(100, 4000), 196);
+    // The printed sign(WHL = 100) = +1 would give -3900 - 4096 = -7996.
+    EXPECT_NE(gro_tach_nw(100, 4000), -7996);
+    EXPECT_EQ(gro_tach_nw(4000, 100), -196);
+    // Signed register: 2000 -> -2000: raw -4000 -> +96; -2000 -> 2000: raw +4000 -> -96.
+    EXPECT_EQ(gro_tach_nw(-2000, 2000), 96);
+    EXPECT_EQ(gro_tach_nw(2000, -2000), -96);
+    // Boundary (strict >): |NW| = 2047 unchanged, 2048 corrected.
+    EXPECT_EQ(gro_tach_nw(2047, 0), 2047);
+    EXPECT_EQ(gro_tach_nw(0, 2047), -2047);
+    EXPECT_EQ(gro_tach_nw(2048, 0), -2048);
+    EXPECT_EQ(gro_tach_nw(0, 2048), 2048);
+    // Extreme inputs do not overflow.
+    EXPECT_EQ(gro_tach_nw(INT32_MAX, INT32_MIN), INT32_MAX);
+
+    gro_tacpro_state_t s;
+    gro_tacpro_init(&s);
+    gro_tach_input_t in = In(4000, 100, 4095, 0);
+    gro_tacpro(&s, &in);
+    in = In(100, 4000, 5, 4091);
+    gro_tacpro(&s, &in);
+    EXPECT_EQ(s.nw[0], 196);
+    EXPECT_EQ(s.nw[1], -196);
+    EXPECT_EQ(s.nw[2], 6);   // 4095 -> 5: -4090 + 4096
+    EXPECT_EQ(s.nw[3], -5);  // 0 -> 4091: 4091 - 4096
+    EXPECT_EQ(s.n_rollover, 4u);
+    EXPECT_DOUBLE_EQ(s.hw[0], 196.0 * GRO_TACPRO_CONFIG_DEFAULT.kws[0]);
+}
+
+// T-TACH-7; GRO-5.2.1.4-R1, R4..R7: the simulator's tach at constant wheel speeds (including 6000 rpm and
+// reversed wheels, with many register wraps), TACPRO every 256 ms: HW = I_rw w within one count of KWS on
+// every cycle, and exactly on average (the count carry telescopes).
+TEST(GroObcTach, SimulatorTachMomentum)
+{
+    sim::GroTachConfig cfg;
+    cfg.initial_counts = {4000, 10, 2048, 0};
+    sim::GroTach tach(cfg, sim::Rng::stream(3, "gro.tach"));
+    const Eigen::Vector4d w(300.0, -300.0, 6000.0 * 2.0 * kPi / 60.0, -123.4);  // rad/s
+    gro_tacpro_state_t s;
+    gro_tacpro_init(&s);
+    Eigen::Vector4d sum = Eigen::Vector4d::Zero();
+    const int n = 500;
+    for (int k = 0; k <= n; ++k) {
+        const sim::GroTachSample o = tach.sample(w, 0.256);
+        gro_tach_input_t in{};
+        for (int i = 0; i < 4; ++i) {
+            in.count[i] = o.counts[i];
+            in.rw_on[i] = o.rw_on[i];
+        }
+        in.fresh = 1u;
+        gro_tacpro(&s, &in);
+        if (k == 0) continue;  // MINIT cycle
+        for (int i = 0; i < 4; ++i) {
+            ASSERT_EQ(s.hw_valid[i], 1u);
+            ASSERT_NEAR(s.hw_nms[i], kIrwSi * w(i), kKwsSi * 1.0000001) << "wheel " << i << " k " << k;
+            sum(i) += s.hw_nms[i];
+        }
+    }
+    for (int i = 0; i < 4; ++i) EXPECT_NEAR(sum(i) / n, kIrwSi * w(i), 2.0 * kKwsSi / n);
+    // 6000 rpm = 1536 counts per 256 ms: inside the 2047 window and the 1600 plausibility limit.
+    EXPECT_EQ(std::abs(s.nw[2]), 1536);
+    EXPECT_GT(s.n_rollover, 100u);
+    EXPECT_EQ(s.n_implausible, 0u);
+}
+
+// Bad input: counts above 4095, stale frames, implausible jumps, flags.
+TEST(GroObcTach, BadInputCountedAndSurvived)
+{
+    gro_tacpro_state_t s;
+    gro_tacpro_init(&s);
+    gro_tach_input_t in = In(100, 100, 100, 100);
+    gro_tacpro(&s, &in);
+    in = In(200, 200, 200, 200);
+    gro_tacpro(&s, &in);
+    const double hw_prev = s.hw[0];
+    ASSERT_GT(hw_prev, 0.0);
+    // Count beyond 12 bits on wheel 1: HW held, re-seeded next cycle.
+    in = In(5000, 300, 300, 300);
+    gro_tacpro(&s, &in);
+    EXPECT_EQ(s.n_bad_count, 1u);
+    EXPECT_EQ(s.hw_valid[0], 0u);
+    EXPECT_EQ(s.hw[0], hw_prev);
+    in = In(400, 400, 400, 400);
+    gro_tacpro(&s, &in);
+    EXPECT_EQ(s.nw[0], 0);  // re-seeded
+    EXPECT_EQ(s.nw[1], 100);
+    // Stale frame: everything held, all wheels re-seed (a 512-ms gap can alias).
+    const double hw1 = s.hw[1];
+    gro_tach_input_t stale = In(0, 0, 0, 0);
+    stale.fresh = 0u;
+    gro_tacpro(&s, &stale);
+    gro_tacpro(&s, nullptr);
+    stale.fresh = 9u;
+    gro_tacpro(&s, &stale);
+    EXPECT_EQ(s.n_stale, 3u);
+    EXPECT_EQ(s.hw[1], hw1);
+    in = In(1500, 500, 500, 500);
+    gro_tacpro(&s, &in);
+    for (int i = 0; i < 4; ++i) EXPECT_EQ(s.nw[i], 0);
+    // A jump of 1800 counts (> 6000 rpm) is implausible: HW held, OWHL re-referenced.
+    in = In(3300, 600, 600, 600);
+    gro_tacpro(&s, &in);
+    EXPECT_EQ(s.n_implausible, 1u);
+    EXPECT_EQ(s.hw_valid[0], 0u);
+    EXPECT_EQ(s.hw[0], 0.0);
+    in = In(3310, 700, 700, 700);
+    gro_tacpro(&s, &in);
+    EXPECT_EQ(s.nw[0], 10);
+    // RWON = 0: the wheel is coasting, the tach still counts: processed and counted.
+    in = In(3320, 800, 800, 800);
+    in.rw_on[2] = 0u;
+    gro_tacpro(&s, &in);
+    EXPECT_EQ(s.n_wheel_off, 1u);
+    EXPECT_EQ(s.nw[2], 100);
+    for (int i = 0; i < 4; ++i) EXPECT_TRUE(std::isfinite(s.hw[i]));
+}
