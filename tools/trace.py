@@ -28,15 +28,31 @@ def scan():
                 path = os.path.join(dirpath, fn)
                 rel = os.path.relpath(path, ROOT)
                 test = None
+                pending = []  # IDs in a run of comment lines: they belong to the TEST that follows them, if any
+
+                def credit(rids, t):
+                    for rid in rids:
+                        hits.setdefault(rid, set()).add(f"{rel}" + (f" ({t})" if t and rel.endswith(".cpp") else ""))
+
                 with open(path, errors="replace") as f:
                     for line in f:
+                        ids = ID_RE.findall(line) + [f"{a}-{b.rstrip('_').replace('_', '.')}-{c}"
+                                                     for a, b, c in NAME_RE.findall(line)]
                         m = re.match(r"\s*TEST(?:_F)?\((\w+),\s*(\w+)\)", line)
                         if m:
                             test = f"{m.group(1)}.{m.group(2)}"
-                        ids = ID_RE.findall(line) + [f"{a}-{b.rstrip('_').replace('_', '.')}-{c}"
-                                                     for a, b, c in NAME_RE.findall(line)]
-                        for rid in ids:
-                            hits.setdefault(rid, set()).add(f"{rel}" + (f" ({test})" if test and rel.endswith(".cpp") else ""))
+                            credit(pending + ids, test)
+                            pending = []
+                        elif rel.endswith(".cpp") and line.strip().startswith("//"):
+                            pending += ids
+                        elif not line.strip():
+                            credit(pending, test)  # a comment run not directly above a TEST (file header, ...)
+                            pending = []
+                        else:
+                            credit(pending, test)  # a comment run inside a test body (or code after it)
+                            pending = []
+                            credit(ids, test)
+                credit(pending, test)
     return hits
 
 

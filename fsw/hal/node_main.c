@@ -7,6 +7,7 @@
 #include "fsw_socketcan.h"
 
 #include <stdio.h>
+#include <string.h>
 #include <time.h>
 
 static double now_us(void)
@@ -75,4 +76,43 @@ int fsw_node_run(const char *ifname, const fsw_node_ops_t *ops, void *node,
             ops->name, (unsigned long long)stats->steps, stats->mean_us, stats->worst_us);
     fsw_socketcan_close(fd);
     return rc;
+}
+
+static void node_usage(FILE *f, const char *prog, const char *what)
+{
+    fprintf(f,
+            "usage: %s --bus socketcan:<interface>\n"
+            "Runs %s on a SocketCAN interface in lockstep with the\n"
+            "simulator: it answers PING with HELLO, and each STEP(k) with its tick-k outputs\n"
+            "and DONE(k). It exits after a STEP carrying the STOP flag.\n",
+            prog, what);
+}
+
+int fsw_node_args(int argc, char **argv, const char *prog, const char *what, const char **ifname)
+{
+    int i;
+    *ifname = NULL;
+    for (i = 1; i < argc; ++i) {
+        if (strcmp(argv[i], "--help") == 0 || strcmp(argv[i], "-h") == 0) {
+            node_usage(stdout, prog, what);
+            return 0;
+        }
+        if (strcmp(argv[i], "--bus") == 0 && i + 1 < argc) {
+            const char *b = argv[++i];
+            if (strncmp(b, "socketcan:", 10) != 0 || b[10] == '\0') {
+                fprintf(stderr, "%s: --bus must be socketcan:<interface>, got '%s'\n", prog, b);
+                return 2;
+            }
+            *ifname = b + 10;
+        } else {
+            fprintf(stderr, "%s: unknown argument '%s'\n", prog, argv[i]);
+            node_usage(stderr, prog, what);
+            return 2;
+        }
+    }
+    if (*ifname == NULL) {
+        node_usage(stderr, prog, what);
+        return 2;
+    }
+    return -1;
 }

@@ -10,6 +10,7 @@
 import argparse
 import json
 import os
+import shutil
 import subprocess
 import sys
 
@@ -41,7 +42,7 @@ def gro_bench(build_dir, out_root):
     (dynamics, every torque) and gro-sim-openloop (prescribed attitude), with the simulator's own cost
     split (run.json cost_split_s: integrator, environment in the derivative, per-tick profile, devices)."""
     rows = []
-    for name in ("gro-sim-orbit", "gro-sim-openloop"):
+    for name in ("gro-sim-orbit", "gro-sim-openloop", "gro-obc-sensing"):
         sc = runmod.resolve(runmod.load_scenario(name))
         out = os.path.join(out_root, name)
         os.makedirs(out, exist_ok=True)
@@ -53,7 +54,7 @@ def gro_bench(build_dir, out_root):
         with open(os.path.join(out, "run.json")) as f:
             r = json.load(f)
         rows.append((name, r))
-    print("\nGRO simulator alone (all device models, 128-ms tick)")
+    print("\nGRO simulator, all device models, 128-ms tick (gro-sim-*: no flight node; gro-obc-sensing: with the OBC node)")
     print(f"{'scenario':<20} {'sim s':>8} {'wall s':>7} {'sim/wall':>9} {'evals/sim s':>11}   cost split (share of wall)")
     for name, r in rows:
         cs = r.get("cost_split_s", {})
@@ -64,6 +65,23 @@ def gro_bench(build_dir, out_root):
         split = ", ".join(f"{k} {100 * v / wall:.0f} %" for k, v in parts) + f", lockstep+logging {100 * rest / wall:.0f} %"
         print(f"{name:<20} {r['sim_seconds']:>8.0f} {wall:>7.2f} {r['sim_seconds'] / wall:>9.0f} "
               f"{r['integrator']['evaluations_per_sim_s']:>11.1f}   {split}")
+    obc = dict(rows).get("gro-obc-sensing")
+    if obc and obc.get("fsw_cycle"):
+        cyc = obc["fsw_cycle"]
+        print(f"\nGRO OBC node inproc (gro-obc-sensing, {cyc['steps']} cycles of 128 ms): cycle mean "
+              f"{cyc['mean_us']:.2f} us, worst {cyc['worst_us']:.1f} us (wall clock around the STEP handler, shared "
+              f"machine)")
+    exe = os.path.join(build_dir, "fsw", "gro_obc_fsw")
+    lib = os.path.join(build_dir, "fsw", "libfsw_gro_obc.a")
+    if os.path.exists(exe) and shutil.which("size"):
+        out = subprocess.run(["size", exe], capture_output=True, text=True).stdout.splitlines()
+        t, d, b = (int(x) for x in out[1].split()[:3])
+        print(f"GRO OBC flight process gro_obc_fsw (node + HAL + libc start-up): text {t} B, data {d} B, bss {b} B")
+    if os.path.exists(lib) and shutil.which("size"):
+        out = subprocess.run(["size", "-t", lib], capture_output=True, text=True).stdout.splitlines()
+        t, d, b = (int(x) for x in out[-1].split()[:3])
+        print(f"GRO OBC flight code libfsw_gro_obc.a (all functions, tables): text {t} B, data {d} B, bss {b} B "
+              f"(the node's state is one gro_obc_t, in the process's bss)")
     return rows
 
 

@@ -709,6 +709,64 @@ def run_value(ctx, c):
     return float(v)
 
 
+# ----------------------------------------------------------------------------- GRO OBC ground commands
+def _gro_acks(ctx):
+    """OBC_CMD_ACK frames in telemetry order: [(t, seq, opcode, status, value_bits)]."""
+    tl = ctx["telemetry"]
+    t, q = _col(tl, "t_s"), _col(tl, "OBC_CMD_ACK.ACK_SEQ")
+    op, st, val = (_col(tl, f"OBC_CMD_ACK.ACK_{k}") for k in ("OPCODE", "STATUS", "VALUE"))
+    ok = ~np.isnan(q)
+    return [(float(a), int(b), int(c), int(d), int(e)) for a, b, c, d, e in zip(t[ok], q[ok], op[ok], st[ok], val[ok])]
+
+
+def gro_obc_acks_expected(ctx, c):
+    """Number of expected GRO OBC acknowledgements (`expect`: [{seq, opcode, status, value_bits, t_s, req}],
+    `n_expected` of them) that are missing or carry another status or ACK_VALUE. The acks are matched in
+    order: each expected one with the next OBC_CMD_ACK of the same CMD_SEQ and opcode (and, with t_s, sent
+    in that tick), so the 8-bit sequence numbers may wrap. With `only` (a tag such as "R5") only the
+    expected acks carrying that tag in `req` are counted; without `expect` the list of the scenario's
+    first gro_obc_acks_expected criterion that has one is used."""
+    expect = c.get("expect")
+    n = c.get("n_expected")
+    if expect is None:
+        ref = next((x for x in ctx.get("scenario", {}).get("criteria", [])
+                    if x.get("metric") == "gro_obc_acks_expected" and "expect" in x), None)
+        if ref is None:
+            raise KeyError("no expected acknowledgements in the scenario")
+        expect, n = ref["expect"], ref.get("n_expected")
+    if n is not None and n != len(expect):
+        raise ValueError(f"{len(expect)} expected acks listed, n_expected says {n}")
+    got = _gro_acks(ctx)
+    pos, bad = 0, []
+    for e in expect:
+        j = pos
+        while j < len(got) and not (got[j][1] == e["seq"] and got[j][2] == e["opcode"] and
+                                    ("t_s" not in e or abs(got[j][0] - e["t_s"]) < 1e-4)):
+            j += 1
+        counted = "only" not in c or c["only"] in e.get("req", [])
+        if j == len(got):
+            if counted:
+                bad.append(f"{e.get('what', e['opcode'])} #{e['seq']}: no ack")
+            continue
+        pos = j + 1
+        if counted and (got[j][3] != e["status"] or got[j][4] != e["value_bits"]):
+            bad.append(f"{e.get('what', e['opcode'])} #{e['seq']}: status {got[j][3]} value 0x{got[j][4]:08x} "
+                       f"(want {e['status']}, 0x{e['value_bits']:08x})")
+    if bad:
+        ctx.setdefault("notes", []).extend(bad)
+        print("  ack mismatches: " + "; ".join(bad[:10]) + (" ..." if len(bad) > 10 else ""))
+    return float(len(bad))
+
+
+def gro_obc_ack_count_error(ctx, c):
+    """OBC_CMD_ACK frames in telemetry minus the GND_CMD frames the scenario's ground list puts on the bus
+    (every frame, whatever its length, must be acknowledged once: GRO-D-R7)."""
+    from . import gro_cmd
+    sent = sum(1 for g in gro_cmd.resolve_ground(ctx["scenario"]) for f in g["frames"]
+               if f["id"] == gro_cmd.GND_CMD_ID)
+    return float(len(_gro_acks(ctx)) - sent)
+
+
 # ----------------------------------------------------------------------------- GRO OBC outputs against truth
 GRO_WHEEL_INERTIA = 0.848035            # kg m2 (D-052)
 GRO_PREFILTER_DELAY_S = 2.0 / (2.0 * math.pi * 0.1)  # two first-order 0.1 Hz stages (seed 5.2.1.1): 3.183 s
@@ -1025,7 +1083,8 @@ METRICS = {f.__name__: f for f in [
     gro_iru_residual, gro_iru_bias, gro_fss_error, gro_fss_presence_errors, gro_tam_error, gro_fhst_error, gro_fhst_stars,
     gro_tach_residual, gro_sclk_error, gro_eclipse_timing, run_value,
     gro_obc_rate_error, gro_obc_sun_error, gro_obc_field_error, gro_obc_wheel_error, gro_obc_star_error,
-    gro_obc_los_error, gro_obc_position_error, gro_obc_orient_error, gro_obc_occult_errors]}
+    gro_obc_los_error, gro_obc_position_error, gro_obc_orient_error, gro_obc_occult_errors,
+    gro_obc_acks_expected, gro_obc_ack_count_error]}
 
 OPS = {
     "<=": lambda m, l: m <= l,

@@ -213,4 +213,36 @@ def make_gro_plots(out_dir, truth, telem, title):
     ax.set_xlabel("simulation time [h]")
     ax.grid(alpha=0.3)
     _save(fig, pdir, "sensors.png", f"{title}: Sun sensors and star trackers (bus)", made)
+
+    # 5. OBC processed outputs against truth (when the OBC node ran)
+    tw, wx = _series(telem, "OBC_TLM_RATE.W_X")
+    if tw is not None and len(tw) > 1:
+        fig, ax = plt.subplots(3, 1, figsize=(10, 9), sharex=True)
+        for a, k in zip("XYZ", ("wx", "wy", "wz")):
+            tt, w = _series(telem, f"OBC_TLM_RATE.W_{a}")
+            ax[0].plot(tt / 3600.0, w * RAD2DEG * 3600.0, lw=0.6, label=f"OBC W_{a}")
+            ax[0].plot(th, _get(truth, k) * RAD2DEG * 3600.0, lw=0.6, ls="--", label=f"truth {k}")
+        ax[0].set_ylabel("body rate [arcsec/s]")
+        ax[0].legend(loc="upper right", fontsize=7, ncol=2)
+        ax[0].grid(alpha=0.3)
+        for a, k in zip("XYZ", ("bx", "by", "bz")):
+            tt, b = _series(telem, f"OBC_TLM_FIELD.BE_{a}")
+            if tt is not None:
+                ax[1].plot(tt / 3600.0, b * 1e5, lw=0.6, label=f"OBC BE_{a}")
+            ax[1].plot(th, _get(truth, k) * 1e9, lw=0.6, ls="--", label=f"truth {k}")
+        ax[1].set_ylabel("field, body [nT]")
+        ax[1].legend(loc="upper right", fontsize=7, ncol=2)
+        ax[1].grid(alpha=0.3)
+        for u in (1, 2):
+            tt, iv = _series(telem, f"OBC_TLM_STAR{u}.STAR{u}_IVASD")
+            if tt is not None:
+                ax[2].step(tt / 3600.0, 2 * (u - 1) + 0.8 * iv, where="post", lw=0.6, label=f"STAR{u} IVASD")
+            tt, oc = _series(telem, f"OBC_TLM_OCCULT.OCSTAT{u}")
+            if tt is not None:
+                ax[2].step(tt / 3600.0, 2 * (u - 1) + 1 + 0.8 * oc, where="post", lw=0.6, label=f"OCSTAT{u}")
+        ax[2].set_yticks([0, 1, 2, 3])
+        ax[2].set_yticklabels(["FHST1 avg valid", "FHST1 occulted", "FHST2 avg valid", "FHST2 occulted"], fontsize=8)
+        ax[2].set_xlabel("simulation time [h]")
+        ax[2].grid(alpha=0.3)
+        _save(fig, pdir, "obc.png", f"{title}: OBC processed outputs (telemetry) against truth", made)
     return made

@@ -26,7 +26,8 @@ TEST_RUNS = os.path.join(ROOT, "runs", "test")
 INPROC_SCENARIOS = ["hessi-acquisition", "hessi-acquisition-4dps", "hessi-commands", "hessi-fss-failure",
                     "hessi-reboot", "hessi-reboot-spec", "hessi-launch", "hessi-spin-up", "hessi-idle-trip-beta",
                     "hessi-idle-trip-rate", "hessi-eclipse", "hessi-bad-commands", "hessi-balance", "hessi-spin-hold",
-                    "hessi-prec-albedo-045", "gro-sim-openloop", "gro-sim-orbit", "gro-obc-sensing"]
+                    "hessi-prec-albedo-045", "gro-sim-openloop", "gro-sim-orbit", "gro-obc-sensing",
+                    "gro-obc-commands"]
 # the sanitizer tier runs every in-process scenario except two long ones whose code paths others cover
 # there: hessi-bad-commands (hessi-launch + commands; the command handlers' bad input runs on the
 # sanitizer build in the node unit tests) and hessi-spin-hold (2 days of Normal; Normal spin control

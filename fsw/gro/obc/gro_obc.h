@@ -17,9 +17,10 @@
  *  - Mode control (MODECON, a later issue) is not implemented. The node enters Standby (mode 1) at
  *    its first MODECON slot with the SM entry flags of Table 5-6 (GYRINIT, FLTINIT, MINIT, STARAVG
  *    reset). Ground mode requests are recorded in ACADMDG, reported in telemetry, and left pending.
- *  - Not implemented yet (later issues): KININT, ATTEST, ATTERR, the control laws, SAFECON,
- *    ANTCON. ORIENT uses the attitude the ground loaded with Q1..Q4 (DINIT) as EPA until KININT
- *    exists.
+ *  - KININT, ATTERR, ATTEST and its measurement models are written and unit-tested
+ *    (gro_kinint, gro_atterr, gro_attest, gro_attmeas) but not yet called by this node (issue 6).
+ *    Until they are, ORIENT uses the attitude the ground loaded with Q1..Q4 (DINIT) as EPA.
+ *  - Not implemented yet (later issues): MODECON, the control laws, SAFECON, ANTCON.
  */
 #ifndef GRO_OBC_H
 #define GRO_OBC_H

@@ -40,6 +40,14 @@ int fsw_node_run(const char *ifname, const fsw_node_ops_t *ops, void *node,
                  uint32_t step_id, uint32_t done_id, uint8_t stop_flag_mask,
                  fsw_cycle_stats_t *stats);
 
+/**
+ * The command line every flight node process takes: `<prog> --bus socketcan:<interface>` (or --help).
+ * prog names the process and what runs in it (`what`, one line for the help text). On success *ifname
+ * points into argv and the return is -1; otherwise the process should exit with the returned status
+ * (0 after --help, 2 on a bad or missing argument, with a message on stderr).
+ */
+int fsw_node_args(int argc, char **argv, const char *prog, const char *what, const char **ifname);
+
 #ifdef __cplusplus
 }
 #endif
