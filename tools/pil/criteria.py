@@ -971,6 +971,29 @@ def gro_obc_occult_errors(ctx, c):
     return float(bad)
 
 
+def gro_obc_attitude_error(ctx, c):
+    """Angle between the OBC's attitude estimate EPA (OBC_TLM_ATT: GCI -> body, Q1..Q3 vector, Q4 >= 0 scalar,
+    Wertz A(q)) and truth (q_ib, body -> GCI) (arcsec), inside [from_s, until_s]. With `per_s`, the error
+    divided by the time since from_s (default 0) is returned instead (a drift rate, arcsec/s)."""
+    tl, tr = ctx["telemetry"], ctx["truth"]
+    cols = ["OBC_TLM_ATT.EPA1", "OBC_TLM_ATT.EPA2", "OBC_TLM_ATT.EPA3", "OBC_TLM_ATT.EPA_VALID"]
+    m, j = _gro_align(ctx, cols)
+    t = _col(tl, "t_s")[m]
+    ok = (_col(tl, cols[3])[m] > 0.5) & _time_window(c, t)
+    v = np.stack([_col(tl, cc)[m] for cc in cols[:3]], axis=1)
+    w = np.sqrt(np.maximum(0.0, 1.0 - np.sum(v * v, axis=1)))
+    q = _truth_vec(tr, ["qw", "qx", "qy", "qz"], j)
+    q = q / np.linalg.norm(q, axis=1)[:, None]
+    # EPA = (x, y, z, w) of the estimated q_ib (D-059); error angle = 2 acos(|<q_est, q_true>|)
+    d = np.abs(w * q[:, 0] + np.sum(v * q[:, 1:], axis=1))
+    ang = 2.0 * np.arccos(np.clip(d, -1.0, 1.0)) / ARCSEC
+    if c.get("per_s"):
+        dt = t - c.get("from_s", 0.0)
+        keep = ok & (dt > c.get("min_dt_s", 60.0))
+        return _stat(ang[keep] / dt[keep], c)
+    return _stat(ang[ok], c)
+
+
 # ----------------------------------------------------------------------------- GRO: torques against independent estimates
 GRO_MU = 3.986005e14        # GRO-2.2.5.3-R1
 SOLAR_PRESSURE_1AU = 4.56e-6  # N/m2, fully absorbed (seed Sec 2.2.5.2)
@@ -1084,7 +1107,7 @@ METRICS = {f.__name__: f for f in [
     gro_tach_residual, gro_sclk_error, gro_eclipse_timing, run_value,
     gro_obc_rate_error, gro_obc_sun_error, gro_obc_field_error, gro_obc_wheel_error, gro_obc_star_error,
     gro_obc_los_error, gro_obc_position_error, gro_obc_orient_error, gro_obc_occult_errors,
-    gro_obc_acks_expected, gro_obc_ack_count_error]}
+    gro_obc_acks_expected, gro_obc_ack_count_error, gro_obc_attitude_error]}
 
 OPS = {
     "<=": lambda m, l: m <= l,

@@ -99,6 +99,8 @@ void gro_obc_init(gro_obc_t *obc)
     gro_cmd_vars_init(&obc->v);
     gro_cmd_init(&obc->cmd);
     gro_gyro_init(&obc->gyro);
+    gro_kinint_init(&obc->kin);
+    (void)gro_kinint_set_attitude_f(&obc->kin, obc->v.dinit);
     gro_tacpro_init(&obc->tach);
     gro_magproc_init(&obc->mag);
     gro_fss_init(&obc->fss);
@@ -108,7 +110,7 @@ void gro_obc_init(gro_obc_t *obc)
     gro_orient_init(&obc->orient);
     gro_occult_init(&obc->occult);
     obc->qoa[3] = 1.0; /* ACAD = observatory axes until a misalignment is loaded */
-    obc->epa[3] = 1.0;
+    memcpy(obc->epa, obc->kin.epa, sizeof(obc->epa));
     obc->acadmd = 0u;  /* GRO-5.2.4.6-R4: the first MODECON cycle enters SM */
     obc->stardat_last = 1u;
     /* the variables the functions were initialised with are App. D's defaults: nothing to push */
@@ -279,6 +281,11 @@ static void apply_variables(gro_obc_t *obc)
             (void)gro_gyro_set_channel(&obc->gyro, i, v->igy[i]);
         }
     }
+    if (memcmp(v->dinit, a->dinit, sizeof(v->dinit)) != 0) { /* a Q1..Q4 command arrived */
+        /* Q1..Q4 load the attitude estimate; a non-unit set is refused and counted by KININT */
+        (void)gro_kinint_set_attitude_f(&obc->kin, v->dinit);
+        memcpy(obc->epa, obc->kin.epa, sizeof(obc->epa));
+    }
     if (v->fltron != a->fltron) {
         (void)gro_gyro_set_prefilter(&obc->gyro, v->fltron ? 1u : 0u);
     }
@@ -328,22 +335,6 @@ static void modecon_minimal(gro_obc_t *obc)
 static uint32_t acsint_ms(uint8_t mode)
 {
     return (mode >= 6u) ? 256u : 512u; /* GRO-5.2.4.6-R32 */
-}
-
-static void epa_from_dinit(gro_obc_t *obc)
-{
-    double q[4];
-    double n;
-    int i;
-    for (i = 0; i < 4; ++i) {
-        q[i] = (double)obc->v.dinit[i];
-    }
-    n = sqrt(q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3]);
-    if (isfinite(n) && fabs(n - 1.0) <= 0.01) {
-        for (i = 0; i < 4; ++i) {
-            obc->epa[i] = q[i] / n;
-        }
-    }
 }
 
 /* STARDAT on the tracker with a valid average that waited longest (ATTEST's selection rule,
@@ -411,6 +402,17 @@ static void tlm_rate(gro_obc_t *obc)
     m.w_z = to_sbits(obc->gyro.w[2], 1e-7, 21);
     m.w_valid = obc->gyro.rates_valid ? 1u : 0u;
     tx_push(obc, GRO_ICD_OBC_TLM_RATE_FRAME_ID, buf, gro_icd_obc_tlm_rate_pack(buf, &m, sizeof(buf)));
+}
+
+static void tlm_att(gro_obc_t *obc)
+{
+    uint8_t buf[8];
+    struct gro_icd_obc_tlm_att_t m;
+    m.epa1 = to_sbits(obc->epa[0], 1e-6, 21);
+    m.epa2 = to_sbits(obc->epa[1], 1e-6, 21);
+    m.epa3 = to_sbits(obc->epa[2], 1e-6, 21);
+    m.epa_valid = obc->gyro.rates_valid ? 1u : 0u;
+    tx_push(obc, GRO_ICD_OBC_TLM_ATT_FRAME_ID, buf, gro_icd_obc_tlm_att_pack(buf, &m, sizeof(buf)));
 }
 
 static void tlm_sun(gro_obc_t *obc)
@@ -625,9 +627,14 @@ static void run_cycle(gro_obc_t *obc, uint32_t k)
         tlm_star(obc);
     }
     if (gro_sched_due(GRO_F_KININT, mode, k)) {
-        /* GYROCOMP runs at the KININT rate, before it (GRO-5.2.1.1.2-R1); KININT: issue 6 */
+        /* GYROCOMP runs at the KININT rate, before it (GRO-5.2.1.1.2-R1) */
         gro_gyrocomp(&obc->gyro, acsint_ms(mode));
+        if (obc->gyro.rates_valid) {
+            (void)gro_kinint_step(&obc->kin, obc->gyro.theta, acsint_ms(mode));
+            memcpy(obc->epa, obc->kin.epa, sizeof(obc->epa));
+        }
         tlm_rate(obc);
+        tlm_att(obc);
     }
     if (gro_sched_due(GRO_F_EPHEM, mode, k)) {
         if (obc->sclk_valid) {
@@ -635,7 +642,6 @@ static void run_cycle(gro_obc_t *obc, uint32_t k)
         }
     }
     if (gro_sched_due(GRO_F_ORIENT, mode, k)) {
-        epa_from_dinit(obc);
         if (obc->ephem.valid) {
             (void)gro_orient_step(&obc->orient, obc->epa, obc->qoa, obc->ephem.grop);
         }

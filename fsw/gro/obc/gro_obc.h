@@ -17,9 +17,10 @@
  *  - Mode control (MODECON, a later issue) is not implemented. The node enters Standby (mode 1) at
  *    its first MODECON slot with the SM entry flags of Table 5-6 (GYRINIT, FLTINIT, MINIT, STARAVG
  *    reset). Ground mode requests are recorded in ACADMDG, reported in telemetry, and left pending.
- *  - KININT, ATTERR, ATTEST and its measurement models are written and unit-tested
- *    (gro_kinint, gro_atterr, gro_attest, gro_attmeas) but not yet called by this node (issue 6).
- *    Until they are, ORIENT uses the attitude the ground loaded with Q1..Q4 (DINIT) as EPA.
+ *  - KININT propagates EPA from the attitude the ground loads with Q1..Q4 (DINIT) with the
+ *    compensated gyro increments; ORIENT uses it. ATTERR, ATTEST and its measurement models are
+ *    written and unit-tested (gro_atterr, gro_attest, gro_attmeas) but not yet called by this
+ *    node (issue 6): without ATTEST the estimate drifts with the gyro bias.
  *  - Not implemented yet (later issues): MODECON, the control laws, SAFECON, ANTCON.
  */
 #ifndef GRO_OBC_H
@@ -33,6 +34,7 @@
 #include "gro_ephem.h"
 #include "gro_fssproc.h"
 #include "gro_gyro.h"
+#include "gro_kinint.h"
 #include "gro_magproc.h"
 #include "gro_occult.h"
 #include "gro_orient.h"
@@ -67,6 +69,7 @@ typedef struct {
 
     /* functions */
     gro_gyro_state_t gyro;
+    gro_kinint_state_t kin;
     gro_tacpro_state_t tach;
     gro_magproc_state_t mag;
     gro_fss_state_t fss;
@@ -87,7 +90,7 @@ typedef struct {
     uint8_t sclk_valid;
 
     /* observatory support inputs */
-    double epa[4]; /* attitude estimate GCI -> ACAD body, Q1..Q3 vector, Q4 scalar (DINIT until KININT) */
+    double epa[4]; /* attitude estimate GCI -> ACAD body, Q1..Q3 vector, Q4 scalar (KININT's EPA) */
     double qoa[4]; /* ACAD -> observatory misalignment quaternion (DBC) */
 
     /* STARDAT selection (ATTEST's job later): the FHST longest without a STARDAT pass */
