@@ -216,7 +216,7 @@ TEST(GroObcNode, TelemetryRates) {
       {GRO_ICD_OBC_TLM_STAR2_FRAME_ID, 256}, {GRO_ICD_OBC_TLM_POS_FRAME_ID, 32},
       {GRO_ICD_OBC_TLM_ORIENT_FRAME_ID, 32}, {GRO_ICD_OBC_TLM_OCCULT_FRAME_ID, 32},
       {GRO_ICD_OBC_TLM_SUN_FRAME_ID, 2},     {GRO_ICD_OBC_TLM_LOS_FRAME_ID, 2},
-      {GRO_ICD_OBC_TLM_RATE_FRAME_ID, 128},
+      {GRO_ICD_OBC_TLM_RATE_FRAME_ID, 128},   {GRO_ICD_OBC_TLM_ATT_FRAME_ID, 128},
   };
   for (const auto& [id, count] : expect) EXPECT_EQ(n.frames(id).size(), count) << std::hex << id;
   EXPECT_EQ(n.obc->tx_dropped, 0u);
