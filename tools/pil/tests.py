@@ -42,7 +42,7 @@ LAUNCH_SAMPLE_SEEDS = [2, 3, 4, 5]
 SCENARIO_SEEDS = {"hessi-reboot": [1, 2, 3, 4, 5], "hessi-reboot-spec": [2]}
 # hessi-launch (separation to science, ~44 h simulated) passes with the D-042 Spin-mode gate.
 VM_DURATION_S = 60.0      # socketcan run in the VM (TCG is slow; the inproc twin is compared frame by frame)
-VM_GRO_DURATION_S = 40.0  # the GRO OBC node over socketcan in the VM, compared with its inproc twin
+VM_GRO_DURATION_S = 40.96  # 320 ticks: the GRO OBC node over socketcan in the VM, compared with its inproc twin
 VM_SEED = 11
 
 
