@@ -20,8 +20,6 @@
 #include <string>
 #include <vector>
 
-#include <unistd.h>
-
 extern "C" {
 #include "gro_icd.h"
 #include "gro_obc.h"
@@ -176,13 +174,9 @@ int main(int argc, char** argv) {
   hil::RunnerArgs args;
   int dds_domain = -1;
   bool use_dds = false;
-  std::string fsw_path;
-  bool spawn = true;
   const int st = hil::parse_runner_args(argc, argv, "pil_gro", usage, args,
                                         [&](const std::string& o, const std::function<std::string()>& value) {
                                           if (o == "--dds") use_dds = true;
-                                          else if (o == "--fsw") fsw_path = value();
-                                          else if (o == "--no-spawn") spawn = false;
                                           else if (o == "--dds-domain") dds_domain = std::stoi(value());
                                           else return false;
                                           return true;
@@ -571,17 +565,8 @@ int main(int argc, char** argv) {
       transport = std::move(t);
       transport_name = "inproc";
     } else if (bus.rfind("socketcan:", 0) == 0 && bus.size() > 10) {
-      if (spawn) {
-        if (fsw_path.empty()) {
-          char self[4096];
-          const ssize_t n = ::readlink("/proc/self/exe", self, sizeof(self) - 1);
-          self[n > 0 ? n : 0] = '\0';
-          std::string dir(self);
-          for (int up = 0; up < 2; ++up) dir = dir.substr(0, dir.find_last_of('/'));
-          fsw_path = dir + "/fsw/gro_obc_fsw";
-        }
-        for (auto& n : nodes) n.spawn_argv = {fsw_path, "--bus", bus};
-      }
+      if (args.spawn)
+        for (auto& n : nodes) n.spawn_argv = {hil::flight_binary(args, "gro_obc_fsw"), "--bus", bus};
       transport = std::make_unique<hil::SocketcanTransport>(bus.substr(10), nodes, out_dir);
       transport_name = bus;
     } else {

@@ -72,24 +72,11 @@ Eigen::Quaterniond random_quaternion(sim::Rng& rng) {
     return q.normalized();
 }
 
-std::string dirname_of(const std::string& p) {
-    const auto s = p.find_last_of('/');
-    return s == std::string::npos ? "." : p.substr(0, s);
-}
-
 }  // namespace
 
 int main(int argc, char** argv) {
     hil::RunnerArgs args;
-    std::string fsw_path;
-    bool spawn = true;
-    const int st = hil::parse_runner_args(argc, argv, "pil_hessi", usage, args,
-                                          [&](const std::string& o, const std::function<std::string()>& value) {
-                                              if (o == "--fsw") fsw_path = value();
-                                              else if (o == "--no-spawn") spawn = false;
-                                              else return false;
-                                              return true;
-                                          });
+    const int st = hil::parse_runner_args(argc, argv, "pil_hessi", usage, args, nullptr);
     if (st >= 0) return st;
     const std::string& scenario_path = args.scenario_path;
     const std::string& bus = args.bus;
@@ -319,15 +306,7 @@ int main(int argc, char** argv) {
             transport = std::move(t);
             transport_name = "inproc";
         } else if (bus.rfind("socketcan:", 0) == 0 && bus.size() > 10) {
-            if (spawn) {
-                if (fsw_path.empty()) {
-                    char self[4096];
-                    const ssize_t n = ::readlink("/proc/self/exe", self, sizeof(self) - 1);
-                    self[n > 0 ? n : 0] = '\0';
-                    fsw_path = dirname_of(dirname_of(self)) + "/fsw/hessi_fsw";
-                }
-                node.spawn_argv = {fsw_path, "--bus", bus};
-            }
+            if (args.spawn) node.spawn_argv = {hil::flight_binary(args, "hessi_fsw"), "--bus", bus};
             transport = std::make_unique<hil::SocketcanTransport>(bus.substr(10), std::vector<hil::NodeSpec>{node}, out_dir);
             transport_name = bus;
         } else {

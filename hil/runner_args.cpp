@@ -3,6 +3,8 @@
 #include <cstdlib>
 #include <exception>
 
+#include <unistd.h>
+
 #include "runner_args.hpp"
 
 namespace hil {
@@ -31,6 +33,8 @@ int parse_runner_args(int argc, char** argv, const char* prog, void (*usage)(std
             else if (a == "--kill-fsw-at") out.kill_at = std::stod(value());
             else if (a == "--dead-ticks") out.dead_ticks = std::stoi(value());
             else if (a == "--tick-timeout-ms") out.tick_timeout_ms = std::stoi(value());
+            else if (a == "--fsw") out.fsw_path = value();
+            else if (a == "--no-spawn") out.spawn = false;
             else if (!extra || !extra(a, value)) {
                 std::fprintf(stderr, "%s: unknown argument '%s' (see --help)\n", prog, a.c_str());
                 return 2;
@@ -49,6 +53,18 @@ int parse_runner_args(int argc, char** argv, const char* prog, void (*usage)(std
         return 2;
     }
     return -1;
+}
+
+std::string flight_binary(const RunnerArgs& args, const char* name) {
+    if (!args.fsw_path.empty()) return args.fsw_path;
+    char self[4096];
+    const ssize_t n = ::readlink("/proc/self/exe", self, sizeof(self) - 1);
+    std::string dir(self, n > 0 ? std::size_t(n) : 0);
+    for (int up = 0; up < 2; ++up) {
+        const auto s = dir.find_last_of('/');
+        dir = s == std::string::npos ? "." : dir.substr(0, s);
+    }
+    return dir + "/fsw/" + name;
 }
 
 }  // namespace hil

@@ -18,7 +18,13 @@ struct RunnerArgs {
     double kill_at = -1.0;           ///< < 0: no kill
     int dead_ticks = -1;             ///< < 0: the scenario's
     int tick_timeout_ms = -1;        ///< < 0: the scenario's
+    std::string fsw_path;            ///< --fsw: the flight node executable (SocketCAN); empty = the build's
+    bool spawn = true;               ///< --no-spawn: the flight node process is started by someone else
 };
+
+/// The flight node executable a SocketCAN run starts: --fsw if given, else <build>/fsw/<name>, where <build>
+/// is two directories above this runner (build/hil/pil_x -> build/fsw/<name>).
+std::string flight_binary(const RunnerArgs& args, const char* name);
 
 /// Runner-specific options: called with the option and a function that returns its value (exiting with a
 /// message when it is missing); returns false when the option is unknown. May throw on a bad value.
