@@ -21,8 +21,8 @@ variable in effect after the frame, in the ack encoding of fsw/icd/gro.dbc) come
 in this file: the variables (var, elem) with the TSV's boot values ("Y"/"P" fixed rows, parametric
 defaults, 0 otherwise), the fixed values and side_effects column, and the frame rules of the GND_CMD /
 OBC_CMD_ACK comments in gro.dbc and gro_cmd.h. It does not read the generated C table. The one
-node-side write the model knows of: EPHEM clears EPH_LOAD_PEND at the next STEP (gro_obc.c
-apply_variables). A rejected frame's ack carrying the value in effect before it proves it changed nothing.
+node-side writes the model knows of: EPHEM clears EPH_LOAD_PEND, ATTEST ATT_LOAD_PEND and ATT_INIT_PEND at the
+next STEP (gro_obc.c apply_variables). A rejected frame's ack carrying the value in effect before it proves it changed nothing.
 
 Frames go out at most FRAMES_PER_TICK per 128 ms tick (an R*8 pair is never split), in script order, each
 dictionary row from a new tick. Epoch, orbit, attitude and sensor settings are copied from
@@ -58,7 +58,7 @@ FRAMES_PER_TICK = 4
 MARGIN_TICKS = 40         # > 2 OBC_CMD_COUNT periods (every 16 ticks) after the last command
 SIDE_RE = re.compile(r"([a-z_][a-z0-9_]*)\[(\d+)\]:(Byte|L1|I4|R4|R8)=(-?[\d.eE+-]+)")
 SIDE_CTYPE = {"Byte": "u8", "L1": "bool", "I4": "i32", "R4": "f32", "R8": "f64"}
-UNKNOWN_OPCODES = [0, 188, 199, 200, 274, 999, 65535]
+UNKNOWN_OPCODES = [0, 188, 199, 200, 300, 999, 65535]
 
 # Valid values chosen per command where the generic choice would be meaningless: a complete, valid
 # TDRS-East element set for the EPHSEL..EPHLOAD sequence (geosynchronous, epoch = the scenario epoch), so
@@ -259,10 +259,11 @@ class Model:
                 "_st": st, "_side": k in self.side_written}
 
     def step(self):
-        """A STEP: EPHEM takes (or refuses) a committed element set and clears EPH_LOAD_PEND."""
-        k = ("eph_load_pend", 0)
-        if k in self.val:
-            self.val[k] = 0.0
+        """A STEP: EPHEM takes (or refuses) a committed element set and clears EPH_LOAD_PEND; ATTEST takes the
+        staged DBC set (ATTLOAD) and the FLTINIT request (ATTINIT) and clears theirs (gro_obc.c)."""
+        for k in (("eph_load_pend", 0), ("att_load_pend", 0), ("att_init_pend", 0)):
+            if k in self.val:
+                self.val[k] = 0.0
 
 
 # ----------------------------------------------------------------------------- the scenario

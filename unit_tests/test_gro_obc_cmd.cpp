@@ -321,6 +321,33 @@ const AddRow kAdd[] = {
     {"A071", "EPHM0", "EPH_EL", 6, kR8, false, -6.28318531, 6.28318531, 0},
     {"A072", "EPHEPOCH", "EPH_EL", 7, kR8, false, 0, 4294967295.0, 0},
     {"A073", "EPHLOAD", "EPH_LOAD_PEND", 0, kL1, true, 1, 1, 0},
+    // ATTEST / ATTERR DBCs (D-069): flags and ST bits applied at once, the staged table committed by ATTLOAD
+    {"A074", "AEOFF", "AEOFF", 0, kL1, false, 0, 1, 0},
+    {"A075", "ATTST1", "ATT_ST", 1, kByte, false, 0, 1, 1},
+    {"A076", "ATTST2", "ATT_ST", 2, kByte, false, 0, 1, 0},
+    {"A077", "ATTST3", "ATT_ST", 3, kByte, false, 0, 1, 0},
+    {"A078", "ATTST4", "ATT_ST", 4, kByte, false, 0, 1, 0},
+    {"A079", "DCMD1", "DCMD", 1, kR4, false, -1, 1, 0},
+    {"A080", "DCMD2", "DCMD", 2, kR4, false, -1, 1, 0},
+    {"A081", "DCMD3", "DCMD", 3, kR4, false, -1, 1, 0},
+    {"A082", "DCMD4", "DCMD", 4, kR4, false, -1, 1, 1},
+    {"A083", "ATTPA0", "ATT_DBC", 1, kR8, false, 1e-20, 100, 1e-6},
+    {"A084", "ATTPG0", "ATT_DBC", 2, kR8, false, 1e-30, 100, 2.35044e-13},
+    {"A085", "ATTTPSNOM", "ATT_DBC", 3, kR8, false, 0.001, 86400, 32.768},
+    {"A086", "ATTTPD", "ATT_DBC", 4, kR8, false, 0, 86400, 0.1},
+    {"A087", "ATTTPMAX", "ATT_DBC", 5, kR8, false, 0.001, 86400, 655.36},
+    {"A088", "ATTRL", "ATT_DBC", 6, kR8, false, 1e-20, 1, 5.87610763e-10},   // (5")^2
+    {"A089", "ATTRU", "ATT_DBC", 7, kR8, false, 1e-20, 1, 1.322124217e-9},  // (7.5")^2
+    {"A090", "ATTRLM", "ATT_DBC", 8, kR8, false, 0, 1, 0.00122},
+    {"A091", "ATTKS", "ATT_DBC", 9, kR8, false, 1e-9, 1, 1.5e-4},
+    {"A092", "ATTVLOW", "ATT_DBC", 10, kR8, false, 1e-9, 1, 1.5e-4},
+    {"A093", "ATTVHIGH", "ATT_DBC", 11, kR8, false, 1e-9, 1, 5e-3},
+    {"A094", "ATTRF", "ATT_DBC", 12, kR8, false, 1e-20, 1, 1.1e-7},
+    {"A095", "ATTTMD", "ATT_DBC", 13, kR8, false, 0, 10, 0.384},
+    {"A096", "ATTSCP11I", "ATT_INT", 1, kI4, false, -1074, 1024, -31},
+    {"A097", "ATTNFALIM", "ATT_INT", 2, kI4, false, 0, 255, 3},
+    {"A098", "ATTLOAD", "ATT_LOAD_PEND", 0, kL1, true, 1, 1, 0},
+    {"A099", "ATTINIT", "ATT_INIT_PEND", 0, kL1, true, 1, 1, 0},
 };
 
 // ---- access to gro_cmd_vars_t by App. D variable name (hand-written map) ----
@@ -364,6 +391,8 @@ const std::vector<FieldDef> &Fields() {
         S_("AQTBL", aqtbl), S_("SBTIMEL", sbtimel), S_("SYNCTM", synctm), S_("LIMKEY2", limkey2),
         S_("DBC_PATCH_ID", dbc_patch_id), S_("DBC_PATCH_VALUE", dbc_patch_value), S_("DBC_PATCH_PEND", dbc_patch_pend),
         S_("EPH_BODY", eph_body), A_("EPH_EL", eph_el), S_("EPH_LOAD_PEND", eph_load_pend),
+        S_("AEOFF", aeoff), A_("ATT_ST", att_st), A_("DCMD", dcmd), A_("ATT_DBC", att_dbc), A_("ATT_INT", att_int),
+        S_("ATT_LOAD_PEND", att_load_pend), S_("ATT_INIT_PEND", att_init_pend),
     };
     return f;
 }
@@ -460,6 +489,15 @@ std::vector<Cmd> AllCmds() {
         const std::string mn = r.mnemonic;
         if (mn == "SA1NEG" || mn == "SA2NEG") c.side.push_back({"SADIR", r.elem, 1.0});
         if (mn == "SA1POS" || mn == "SA2POS") c.side.push_back({"SADIR", r.elem, 0.0});
+        // VG / VR: project ranges in SI (D-069: App. D's "counts" conflict with the W formulas)
+        if (mn == "VGX" || mn == "VGY" || mn == "VGZ") {
+            c.lo = 0.0;
+            c.hi = 1e-6;
+        }
+        if (mn == "VRX" || mn == "VRY" || mn == "VRZ") {
+            c.lo = 0.0;
+            c.hi = 1e-12;
+        }
         out.push_back(c);
     }
     for (const auto &r : kAdd) {
@@ -491,7 +529,8 @@ double ValidProbe(const Cmd &c) {
         return (p8 >= c.lo && p8 <= c.hi) ? p8 : std::nextafter((c.lo + c.hi) / 2.0, c.hi);
     }
     const double p = (c.type == kI4) ? 3.0 : 0.0625;
-    return (p >= c.lo && p <= c.hi) ? p : std::floor((c.lo + c.hi) / 2.0);
+    if (p >= c.lo && p <= c.hi) return p;
+    return (c.type == kR4) ? (c.lo + c.hi) / 2.0 : std::floor((c.lo + c.hi) / 2.0);
 }
 
 uint32_t F32Bits(float f) {
@@ -720,7 +759,7 @@ TEST(GroObcCmd, MalformedFramesRejected) {
     Fixture f;
     gro_cmd_vars_t before;
     std::memcpy(&before, &f.v, sizeof before);
-    for (uint16_t op : {0, 188, 199, 200, 274, 275, 999, 65535}) {  // unknown opcodes (V-D-06)
+    for (uint16_t op : {0, 188, 199, 200, 300, 301, 999, 65535}) {  // unknown opcodes (V-D-06; last addition A099 = 299)
         EXPECT_EQ(f.Send(Frame(op, 1, 1, 0)), GRO_CMD_ST_UNKNOWN_OPCODE) << op;
     }
     EXPECT_EQ(f.c.rejected[GRO_CMD_ST_UNKNOWN_OPCODE], 8u);

@@ -1195,6 +1195,7 @@ void GroSim::push_sensors_every(uint64_t k, const Env&, const Kinematics& s, std
   const GroIruSample g = iru_.sample_increment(s.theta_b - iru_theta_last_, dt > 0.0 ? dt : tick_s_);
   iru_theta_last_ = s.theta_b;
   iru_t_last_ = t_s_;
+  iru_bias_last_ = g.rate_bias_rad_s;
   {
     gro_icd_iru_a_t m{};
     m.iru_ch1 = g.counts[0];
@@ -1451,7 +1452,8 @@ std::vector<std::string> GroSim::truth_columns() const {
           "tdrse_x", "tdrse_y", "tdrse_z",                     // TDRS-East position, GCI (J2000), m
           "tdrsw_x", "tdrsw_y", "tdrsw_z",                     // TDRS-West position, GCI (J2000), m
           "amb_steps", "amb_halvings", "amb_doublings", "amb_restarts", "amb_rebases", "amb_evaluations",
-          "amb_halvings_refused", "amb_k"};
+          "amb_halvings_refused", "amb_k",
+          "iru_b1", "iru_b2", "iru_b3", "iru_b4", "iru_b5", "iru_b6"};  // IRU channel drift at the last sample, rad/s
 }
 
 void GroSim::truth_row(std::vector<double>& row) const {
@@ -1512,6 +1514,7 @@ void GroSim::truth_row(std::vector<double>& row) const {
   row.insert(row.end(), {double(c.steps), double(c.halvings), double(c.doublings), double(c.restarts),
                          double(c.rebases), double(c.evaluations), double(c.halvings_refused),
                          amb_ ? double(amb_->k()) : 0.0});
+  row.insert(row.end(), iru_bias_last_.begin(), iru_bias_last_.end());
 }
 
 }  // namespace sim

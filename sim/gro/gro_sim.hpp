@@ -445,6 +445,7 @@ class GroSim : public SimModel {
   std::array<double, kGroThrusters> thr_scale0_{};
   // device sampling
   Eigen::Vector3d iru_theta_last_ = Eigen::Vector3d::Zero();
+  std::array<double, kGroIruChannels> iru_bias_last_{};  ///< truth: per-channel rate bias of the last IRU sample
   Eigen::Vector4d tach_phi_last_ = Eigen::Vector4d::Zero();
   double iru_t_last_ = 0.0, tach_t_last_ = 0.0, fhst_t_last_ = 0.0;
   bool iru_first_ = true, tach_first_ = true, fhst_first_ = true;

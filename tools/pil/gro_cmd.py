@@ -12,6 +12,10 @@ A scenario's ground list for GRO may hold
   {"t_s": T, "uplink_ephemeris": true}          the GRO element set of the scenario's own orbit
                                                 (EPHSEL 0, EPHA..EPHEPOCH, EPHLOAD), as the ground's
                                                 orbit determination would give it
+  {"t_s": T, "uplink_attitude": {"error_arcsec": [ex, ey, ez]}}
+                                                Q1..Q4 = the scenario's initial attitude with a small
+                                                rotation error of those components (body axes, arcsec),
+                                                as a ground attitude solution would give it
 and resolve_ground() turns each into {"t_s", "frames": [{"id", "data"}], "what"} for pil_gro.
 """
 import csv
@@ -99,6 +103,37 @@ def ephemeris_commands(sc):
             ("EPHEPOCH", (jd - SCLK_EPOCH_JD) * 86400.0), ("EPHLOAD", None)]
 
 
+ARCSEC_RAD = math.pi / 648000.0
+
+
+def attitude_commands(sc, spec):
+    """Q1..Q4 for the scenario's initial attitude (attitude.initial.q_ib = [w, x, y, z]) rotated by the
+    small error spec["error_arcsec"] (body axes). The OBC's EPA is (Q1, Q2, Q3, Q4) = (x, y, z, w) of q_ib, the
+    convention of the gro-obc-sensing scenario; the error enters as q_ib (x) dq, dq = (cos(|e|/2), sin(|e|/2) e/|e|)."""
+    init = sc.get("attitude", {}).get("initial", {})
+    if "q_ib" not in init:
+        raise SystemExit("pil: uplink_attitude needs attitude.initial.q_ib in the scenario")
+    w, x, y, z = (float(c) for c in init["q_ib"])
+    n = math.sqrt(w * w + x * x + y * y + z * z)
+    w, x, y, z = w / n, x / n, y / n, z / n
+    e = [float(c) * ARCSEC_RAD for c in (spec or {}).get("error_arcsec", [0.0, 0.0, 0.0])]
+    if len(e) != 3 or not all(math.isfinite(c) for c in e):
+        raise SystemExit("pil: uplink_attitude.error_arcsec must be 3 finite numbers")
+    ang = math.sqrt(sum(c * c for c in e))
+    if ang > 0.0:
+        s_ = math.sin(0.5 * ang) / ang
+        dw, dx, dy, dz = math.cos(0.5 * ang), e[0] * s_, e[1] * s_, e[2] * s_
+    else:
+        dw, dx, dy, dz = 1.0, 0.0, 0.0, 0.0
+    qw = w * dw - x * dx - y * dy - z * dz
+    qx = w * dx + x * dw + y * dz - z * dy
+    qy = w * dy - x * dz + y * dw + z * dx
+    qz = w * dz + x * dy - y * dx + z * dw
+    if qw < 0.0:
+        qw, qx, qy, qz = -qw, -qx, -qy, -qz
+    return [("Q1", qx), ("Q2", qy), ("Q3", qz), ("Q4", qw)]
+
+
 def resolve_ground(sc):
     """Scenario ground list -> entries with encoded frames; sequence numbers run over the whole script."""
     d = load_dictionary()
@@ -114,15 +149,24 @@ def resolve_ground(sc):
             out.append({"t_s": t, "frames": [{"id": int(r.get("id", GND_CMD_ID)), "data": list(r["data"])}],
                         "what": g.get("what", "raw frame")})
             continue
-        cmds = ephemeris_commands(sc) if g.get("uplink_ephemeris") else [(g.get("cmd"), g.get("value"))]
+        if g.get("uplink_ephemeris"):
+            cmds = ephemeris_commands(sc)
+        elif "uplink_attitude" in g:
+            cmds = attitude_commands(sc, g["uplink_attitude"])
+        else:
+            cmds = [(g.get("cmd"), g.get("value"))]
         if cmds[0][0] is None:
-            raise SystemExit(f"pil: ground[{i}] needs cmd, raw or uplink_ephemeris")
+            raise SystemExit(f"pil: ground[{i}] needs cmd, raw, uplink_ephemeris or uplink_attitude")
         frames = []
         for m, v in cmds:
             fr = encode(d, m, v, g.get("seq", seq) if len(cmds) == 1 else seq)
             seq += len(fr)
             frames += [{"id": GND_CMD_ID, "data": f} for f in fr]
-        what = "uplink ephemeris" if g.get("uplink_ephemeris") else f"{cmds[0][0]}" + (
-            f" = {cmds[0][1]}" if cmds[0][1] is not None else "")
+        if g.get("uplink_ephemeris"):
+            what = "uplink ephemeris"
+        elif "uplink_attitude" in g:
+            what = "uplink attitude (error %s arcsec)" % (g["uplink_attitude"] or {}).get("error_arcsec", [0, 0, 0])
+        else:
+            what = f"{cmds[0][0]}" + (f" = {cmds[0][1]}" if cmds[0][1] is not None else "")
         out.append({"t_s": t, "frames": frames, "what": what})
     return out

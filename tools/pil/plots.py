@@ -245,4 +245,49 @@ def make_gro_plots(out_dir, truth, telem, title):
         ax[2].set_xlabel("simulation time [h]")
         ax[2].grid(alpha=0.3)
         _save(fig, pdir, "obc.png", f"{title}: OBC processed outputs (telemetry) against truth", made)
+
+    # 6. attitude determination (issue 6): estimate error on truth against the filter's own 3 sigma
+    ta_, _ = _series(telem, "OBC_TLM_ASIG.AE_SIG_AX")
+    if ta_ is not None and len(ta_) > 2:
+        from . import criteria as crit
+        ctx = {"truth": truth, "telemetry": telem}
+        try:
+            te, e, _ = crit._gro_att_body_error(ctx)
+        except ValueError:
+            te = None
+        if te is not None:
+            fig, ax = plt.subplots(3, 1, figsize=(10, 9), sharex=True)
+            for i, a in enumerate("XYZ"):
+                ax[0].plot(te / 3600.0, e[:, i], lw=0.6, label=f"error {a}", color=f"C{i}")
+                ts, sg = _series(telem, f"OBC_TLM_ASIG.AE_SIG_A{a}")
+                ax[0].plot(ts / 3600.0, 3.0 * sg, lw=0.8, ls="--", color=f"C{i}")
+                ax[0].plot(ts / 3600.0, -3.0 * sg, lw=0.8, ls="--", color=f"C{i}")
+            ax[0].set_ylim(-40, 40)
+            ax[0].set_ylabel("attitude error [arcsec]\n(dashed: +-3 sigma, filter)")
+            ax[0].legend(loc="upper right", fontsize=8)
+            ax[0].grid(alpha=0.3)
+            tb_, _ = _series(telem, "OBC_TLM_THETB.THETB_X")
+            if tb_ is not None:
+                tt_ = _get(truth, "t_s")
+                for i, (a, ch) in enumerate(zip("XYZ", (1, 3, 5))):
+                    tb, th_ = _series(telem, f"OBC_TLM_THETB.THETB_{a}")
+                    b = np.interp(tb, tt_, _get(truth, f"iru_b{ch}")) if _get(truth, f"iru_b{ch}") is not None else 0.0
+                    ax[1].plot(tb / 3600.0, (th_ - b) / crit.ARCSEC, lw=0.8, color=f"C{i}",
+                               label=f"THETB {a} - truth drift of channel {a}A")
+                    ts, sg = _series(telem, f"OBC_TLM_BSIG.AE_SIG_B{a}")
+                    ax[1].plot(ts / 3600.0, 3.0 * sg, lw=0.6, ls="--", color=f"C{i}")
+                    ax[1].plot(ts / 3600.0, -3.0 * sg, lw=0.6, ls="--", color=f"C{i}")
+                ax[1].set_ylim(-0.05, 0.05)
+                ax[1].set_ylabel("drift error [arcsec/s]\n(A channels; dashed +-3 sigma)")
+                ax[1].legend(loc="upper right", fontsize=7)
+                ax[1].grid(alpha=0.3)
+            ts, sen = _series(telem, "OBC_TLM_AEST.AE_SENSOR")
+            _, upd = _series(telem, "OBC_TLM_AEST.AE_UPDATE")
+            if ts is not None:
+                ax[2].plot(ts / 3600.0, np.where(upd > 0.5, sen + 1, 0), ".", ms=3, label="sensor updating (1 FHST1, 2 FHST2, 3 FSS; 0 none)")
+            ax[2].set_yticks([0, 1, 2, 3])
+            ax[2].set_xlabel("simulation time [h]")
+            ax[2].legend(loc="upper right", fontsize=8)
+            ax[2].grid(alpha=0.3)
+            _save(fig, pdir, "attdet.png", f"{title}: ATTEST estimate error on truth and its covariance", made)
     return made

@@ -16,6 +16,7 @@ import subprocess
 import sys
 import time
 
+from . import criteria as crit
 from . import icd
 from . import run as runmod
 
@@ -27,15 +28,17 @@ INPROC_SCENARIOS = ["hessi-acquisition", "hessi-acquisition-4dps", "hessi-comman
                     "hessi-reboot", "hessi-reboot-spec", "hessi-launch", "hessi-spin-up", "hessi-idle-trip-beta",
                     "hessi-idle-trip-rate", "hessi-eclipse", "hessi-bad-commands", "hessi-balance", "hessi-spin-hold",
                     "hessi-prec-albedo-045", "gro-sim-openloop", "gro-sim-orbit", "gro-obc-sensing",
-                    "gro-obc-commands"]
+                    "gro-obc-commands", "gro-attdet-hold", "gro-attdet-slew", "gro-attdet-faults"]
 # the sanitizer tier runs every in-process scenario except two long ones whose code paths others cover
 # there: hessi-bad-commands (hessi-launch + commands; the command handlers' bad input runs on the
 # sanitizer build in the node unit tests) and hessi-spin-hold (2 days of Normal; Normal spin control
 # runs in hessi-launch and hessi-fss-failure). Together they took 3.5 min under ASan. gro-sim-orbit
-# (dynamics mode) runs the same GroSim code as gro-sim-openloop, which stays.
-SANITIZER_SCENARIOS = [s for s in INPROC_SCENARIOS if s not in ("hessi-bad-commands", "hessi-spin-hold", "gro-sim-orbit")]
+# (dynamics mode) runs the same GroSim code as gro-sim-openloop, which stays; gro-attdet-hold (three orbits
+# of the ATTEST loop) runs the code of gro-attdet-slew and gro-attdet-faults, which stay.
+SANITIZER_SCENARIOS = [s for s in INPROC_SCENARIOS
+                       if s not in ("hessi-bad-commands", "hessi-spin-hold", "gro-sim-orbit", "gro-attdet-hold")]
 # plots are drawn (and so exercised) for these; the others skip them to keep the tier short
-PLOT_SCENARIOS = ("hessi-acquisition", "hessi-launch", "gro-sim-openloop", "gro-obc-sensing")
+PLOT_SCENARIOS = ("hessi-acquisition", "hessi-launch", "gro-sim-openloop", "gro-obc-sensing", "gro-attdet-hold")
 # the launch sweep's sample in the tier (seed 1 runs above; `./pil sweep` runs the full 50)
 LAUNCH_SAMPLE_SEEDS = [2, 3, 4, 5]
 # extra seeds run in the scenarios tier (sunlit and eclipse reboot starts; the spec case starts in eclipse)
@@ -43,6 +46,8 @@ SCENARIO_SEEDS = {"hessi-reboot": [1, 2, 3, 4, 5], "hessi-reboot-spec": [2]}
 # hessi-launch (separation to science, ~44 h simulated) passes with the D-042 Spin-mode gate.
 VM_DURATION_S = 60.0      # socketcan run in the VM (TCG is slow; the inproc twin is compared frame by frame)
 VM_GRO_DURATION_S = 40.96  # 320 ticks: the GRO OBC node over socketcan in the VM, compared with its inproc twin
+VM_ATTDET_DURATION_S = 819.2  # 6400 ticks, 25 ATTEST cycles: gro-attdet-hold over socketcan in the VM
+VM_ATTDET_SETTLED_S = 300.0   # from here the VM run's estimate must hold the hold scenario's 10 arcsec per axis
 VM_SEED = 11
 
 
@@ -191,6 +196,36 @@ def tier_vm(t):
                 len(ga) == len(gb) and gd is None and n_obc > 0,
                 f"{len(ga)} vs {len(gb)} frames, {n_obc} OBC telemetry frames" +
                 (f", first difference at frame {gd}: {ga[gd]} vs {gb[gd]}" if gd is not None else ""))
+    # ATTEST closing the loop over SocketCAN (issue 6): the VM run's own telemetry against its own truth, and
+    # frame for frame against the in-process twin
+    ad_sc = os.path.join(out, "attdet-socketcan")
+    if os.path.exists(os.path.join(ad_sc, "telemetry.csv")):
+        ctx = {"truth": icd.read_csv_columns(os.path.join(ad_sc, "truth.csv")),
+               "telemetry": icd.read_csv_columns(os.path.join(ad_sc, "telemetry.csv"))}
+        try:
+            err = crit.gro_attdet_axis_error(ctx, {"from_s": VM_ATTDET_SETTLED_S})
+            n_upd = crit.gro_attest_count(ctx, {"where": {"AE_UPDATE": 1}})
+            n_bad = crit.gro_attest_star_id_errors(ctx, {})
+            nees = crit.gro_attdet_nees(ctx, {"from_s": VM_ATTDET_SETTLED_S})
+        except (KeyError, ValueError) as e:
+            err, n_upd, n_bad, nees = float("inf"), 0, -1, float("nan")
+            log(f"vm attdet evaluation failed: {e}")
+        t.check(f"vm: gro-attdet-hold over socketcan:vcan0 ({VM_ATTDET_DURATION_S:.0f} s): ATTEST updates, right stars, "
+                f"per-axis error on truth <= 10 arcsec from {VM_ATTDET_SETTLED_S:.0f} s, NEES <= 3 (not overconfident; "
+                f"early on the filter is conservative: PG0 is 2.5x the AIDR)",
+                err <= 10.0 and n_upd >= 15 and n_bad == 0 and nees <= 3.0,
+                f"max error {err:.2f} arcsec, {n_upd} updates, {n_bad} wrong identifications, NEES {nees:.2f}")
+        ad_inp = os.path.join(out, "attdet-inproc-twin")
+        runmod.run(_ns("gro-attdet-hold", ad_inp, no_plots=True, seed=VM_SEED, duration=VM_ATTDET_DURATION_S))
+        aa = _frames(os.path.join(ad_sc, "bus.log"))
+        ab = _frames(os.path.join(ad_inp, "bus.log"))
+        adf = next((i for i, (x, y) in enumerate(zip(aa, ab)) if x != y), None)
+        t.check("vm: gro-attdet-hold socketcan:vcan0 bus.log == inproc bus.log (OBC node as its own process)",
+                len(aa) == len(ab) and adf is None and len(aa) > 0,
+                f"{len(aa)} vs {len(ab)} frames" + (f", first difference at frame {adf}: {aa[adf]} vs {ab[adf]}"
+                                                    if adf is not None else ""))
+    else:
+        t.check("vm: gro-attdet-hold over socketcan:vcan0 left its telemetry", False)
     cd = os.path.join(sc_out, "candump.log")
     if os.path.exists(cd):
         # the real recorder (wall-clock stamps) and the runner's simulation-time log saw one bus
@@ -257,6 +292,12 @@ def inside_vm(out):
                            seed=VM_SEED, duration=VM_GRO_DURATION_S, no_plots=True))
         check("gro-obc-sensing over socketcan:vcan0: the OBC process answered every tick",
               s["dead_nodes"] == [] and s["sim_seconds"] >= VM_GRO_DURATION_S - 1e-6,
+              f"dead nodes {s['dead_nodes']}, sim {s['sim_seconds']:.1f} s in {s['wall_seconds']:.1f} s wall")
+        # 5. attitude determination closing the loop over SocketCAN (issue 6); judged on the host (tier_vm)
+        s = runmod.run(_ns("gro-attdet-hold", os.path.join(out, "attdet-socketcan"), bus="socketcan:vcan0",
+                           seed=VM_SEED, duration=VM_ATTDET_DURATION_S, no_plots=True))
+        check("gro-attdet-hold over socketcan:vcan0: the OBC process answered every tick",
+              s["dead_nodes"] == [] and s["sim_seconds"] >= VM_ATTDET_DURATION_S - 1e-6,
               f"dead nodes {s['dead_nodes']}, sim {s['sim_seconds']:.1f} s in {s['wall_seconds']:.1f} s wall")
     with open(os.path.join(out, "vmtests.json"), "w") as f:
         json.dump({"checks": checks}, f, indent=2)

@@ -137,7 +137,7 @@ def test_at_most_four_frames_per_tick_and_room_after_the_last(sc, expect):
 
 def test_every_dictionary_row_accepted(rows, expect):  # GRO-D-R1
     acc = {e["opcode"] for e in expect if e["status"] == ST["ACCEPTED"] and "R1" in e["req"]}
-    assert len(rows) == 260
+    assert len(rows) == 187 + 99  # App. D + additions A001..A099
     assert [r["id"] for r in rows if r["opcode"] not in acc] == []
 
 

@@ -248,6 +248,7 @@ void gro_attest_init(gro_attest_state_t *s)
     s->n_load_ok = 0u;
     s->n_load_rejected = 0u;
     s->n_override = 0u;
+    s->n_bias_reset = 0u;
 }
 
 int gro_attest_mode_runs(int32_t acadm)
@@ -294,6 +295,38 @@ int gro_attest_set_pm11_diag(gro_attest_state_t *s, unsigned axis, double value)
     s->pm11[axis * 4u] = value;
     s->n_override++;
     return 0;
+}
+
+int gro_attest_reset_bias_axis(gro_attest_state_t *s, unsigned axis)
+{
+    unsigned j;
+
+    if (s == NULL) {
+        return -1;
+    }
+    if (axis > 2u) {
+        s->n_bad_input++;
+        return -1;
+    }
+    for (j = 0u; j < 3u; ++j) {
+        s->pm22[axis + 3u * j] = 0.0; /* row axis of PM22 */
+        s->pm22[j + 3u * axis] = 0.0; /* column axis */
+        s->pm12[j + 3u * axis] = 0.0; /* column axis of PM12 (= row axis of PM21) */
+    }
+    s->pm22[axis * 4u] = s->cfg.pg0;
+    s->n_bias_reset++;
+    return 0;
+}
+
+void gro_attest_end_nomeas(gro_attest_state_t *s)
+{
+    if ((s == NULL) || !s->running) {
+        return;
+    }
+    s->n_nomeas++;
+    s->vsd = 0u;
+    s->running = 0u;
+    s->sel = (uint8_t)GRO_ATTEST_NONE;
 }
 
 /* ------------------------------------------------------------------------- diagnostics */

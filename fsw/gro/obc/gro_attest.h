@@ -224,6 +224,7 @@ typedef struct {
     uint32_t n_load_ok;
     uint32_t n_load_rejected;
     uint32_t n_override;     /* accepted PM11 diagonal overrides (App. D PM111/PM115/PM119) */
+    uint32_t n_bias_reset;   /* gro_attest_reset_bias_axis() calls accepted */
 } gro_attest_state_t;
 
 void gro_attest_cfg_default(gro_attest_cfg_t *cfg);
@@ -248,6 +249,15 @@ int gro_attest_set_fhst(gro_attest_state_t *s, unsigned fhst);
  * (0, GRO_ATTEST_P_MAX] rad^2. The axis' off-diagonal PM11 and PM12 terms are zeroed so that P stays
  * positive definite. Returns 0, or -1 (counted) on a bad axis / value. */
 int gro_attest_set_pm11_diag(gro_attest_state_t *s, unsigned axis, double value);
+
+/* A gyro channel change (IGY) replaces that axis' drift: its drift variance restarts at PG0 and its
+ * correlations (PM22 row/column, PM12 column) are zeroed, so P stays positive definite (D-069).
+ * Returns 0, or -1 (counted) on a bad axis. */
+int gro_attest_reset_bias_axis(gro_attest_state_t *s, unsigned axis);
+
+/* The measurement model found no usable sensor this cycle (an external selection such as
+ * gro_attmeas drove it): ends the cycle without an update, counted in n_nomeas (R14). */
+void gro_attest_end_nomeas(gro_attest_state_t *s);
 
 /* Step 1 of a cycle: R4 save, R5, R6, R7-R11. */
 gro_attest_begin_t gro_attest_begin(gro_attest_state_t *s, const gro_attest_input_t *in);

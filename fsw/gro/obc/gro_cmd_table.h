@@ -18,9 +18,9 @@
 extern "C" {
 #endif
 
-#define GRO_CMD_TABLE_SIZE 274u /* opcodes 0..273; 0 and 188..200 unused */
+#define GRO_CMD_TABLE_SIZE 300u /* opcodes 0..299; 0 and 188..200 unused */
 #define GRO_CMD_N_APPD 187u    /* App. D rows D001-D187 = opcodes 1..187 */
-#define GRO_CMD_N_ADD 73u     /* project additions A001.. = opcodes 201.. */
+#define GRO_CMD_N_ADD 99u     /* project additions A001.. = opcodes 201.. */
 #define GRO_CMD_ADD_BASE 200u
 #define GRO_CMD_MAX_SIDE 2u
 
@@ -334,7 +334,33 @@ typedef enum {
     GRO_CMD_EPHM0 = 271, /* A071 */
     GRO_CMD_EPHEPOCH = 272, /* A072 */
     GRO_CMD_EPHLOAD = 273, /* A073 */
-    GRO_CMD_OPCODE_END = 274
+    GRO_CMD_AEOFF = 274, /* A074 */
+    GRO_CMD_ATTST1 = 275, /* A075 */
+    GRO_CMD_ATTST2 = 276, /* A076 */
+    GRO_CMD_ATTST3 = 277, /* A077 */
+    GRO_CMD_ATTST4 = 278, /* A078 */
+    GRO_CMD_DCMD1 = 279, /* A079 */
+    GRO_CMD_DCMD2 = 280, /* A080 */
+    GRO_CMD_DCMD3 = 281, /* A081 */
+    GRO_CMD_DCMD4 = 282, /* A082 */
+    GRO_CMD_ATTPA0 = 283, /* A083 */
+    GRO_CMD_ATTPG0 = 284, /* A084 */
+    GRO_CMD_ATTTPSNOM = 285, /* A085 */
+    GRO_CMD_ATTTPD = 286, /* A086 */
+    GRO_CMD_ATTTPMAX = 287, /* A087 */
+    GRO_CMD_ATTRL = 288, /* A088 */
+    GRO_CMD_ATTRU = 289, /* A089 */
+    GRO_CMD_ATTRLM = 290, /* A090 */
+    GRO_CMD_ATTKS = 291, /* A091 */
+    GRO_CMD_ATTVLOW = 292, /* A092 */
+    GRO_CMD_ATTVHIGH = 293, /* A093 */
+    GRO_CMD_ATTRF = 294, /* A094 */
+    GRO_CMD_ATTTMD = 295, /* A095 */
+    GRO_CMD_ATTSCP11I = 296, /* A096 */
+    GRO_CMD_ATTNFALIM = 297, /* A097 */
+    GRO_CMD_ATTLOAD = 298, /* A098 */
+    GRO_CMD_ATTINIT = 299, /* A099 */
+    GRO_CMD_OPCODE_END = 300
 } gro_cmd_opcode_t;
 
 /* Every variable the dictionary names (one per field; arrays are 0-based, element e of the spec
@@ -425,6 +451,13 @@ typedef struct {
     uint8_t eph_body; /* EPHSEL */
     double eph_el[7]; /* EPHA, EPHE, EPHI, EPHRAAN, EPHARGP, EPHM0, EPHEPOCH */
     bool eph_load_pend; /* EPHLOAD */
+    bool aeoff; /* AEOFF */
+    uint8_t att_st[4]; /* ATTST1, ATTST2, ATTST3, ATTST4 */
+    float dcmd[4]; /* DCMD1, DCMD2, DCMD3, DCMD4 */
+    double att_dbc[13]; /* ATTPA0, ATTPG0, ATTTPSNOM, ATTTPD, ATTTPMAX, ATTRL, ATTRU, ATTRLM, ATTKS, ATTVLOW, ATTVHIGH, ATTRF, ATTTMD */
+    int32_t att_int[2]; /* ATTSCP11I, ATTNFALIM */
+    bool att_load_pend; /* ATTLOAD */
+    bool att_init_pend; /* ATTINIT */
 } gro_cmd_vars_t;
 
 /* Boot (FSW-init) values: App. D "(default)" entries, parametric defaults, project decisions. */

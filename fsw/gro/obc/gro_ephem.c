@@ -79,6 +79,7 @@ void gro_ephem_init(gro_ephem_state_t *s)
     v3_zero(s->tdrep);
     v3_zero(s->tdrwp);
     v3_zero(s->si);
+    v3_zero(s->ve);
     s->t_last_s = 0.0;
     s->valid = 0u;
     s->n_step = 0u;
@@ -188,6 +189,20 @@ void gro_ephem_step(gro_ephem_state_t *s, double t_s)
         }
     } else {
         ++s->n_smpos_fail;
+    }
+    {
+        /* VE: the Earth moves opposite to the geocentric Sun (central difference of SMPOS) */
+        gro_smpos_t ahead, behind;
+        const double h = GRO_EPHEM_VE_HALF_S;
+        if ((gro_smpos(GRO_TCON_EPOCH_JD + (t_s + h) / 86400.0, &ahead) == GRO_APPC_OK) &&
+            (gro_smpos(GRO_TCON_EPOCH_JD + (t_s - h) / 86400.0, &behind) == GRO_APPC_OK)) {
+            unsigned i;
+            for (i = 0u; i < 3u; ++i) {
+                s->ve[i] = -(ahead.sun_eci_km[i] - behind.sun_eci_km[i]) / (2.0 * h);
+            }
+        } else {
+            ++s->n_smpos_fail;
+        }
     }
     if (any_bad == 0) {
         s->valid = 1u;

@@ -11,7 +11,10 @@
  *   TDRS-E : FASTOX two-body, position -> TDREP;  TDRS-W : -> TDRWP
  * all ECI = J2000 mean equator and equinox, km and km/s (units fixed by GEORAD = 6500 km, digest C
  * sec 2.8). Time t = TCON seconds since 1957-09-01 0h UT (gro_appc.h), epoch in the same scale.
- * EPHEM also outputs SI, the SMPOS Sun unit vector (J2000), for ATTEST (digest C sec 2.8 REC).
+ * EPHEM also outputs SI, the SMPOS Sun unit vector (J2000), for ATTEST (digest C sec 2.8 REC), and
+ * VE, the Earth's orbital velocity (J2000, km/s) that ATTEST's aberration correction needs (seed
+ * Eq 2-12; D-069): VE = -(R_S(t + h) - R_S(t - h)) / 2h with SMPOS's geocentric Sun position and
+ * h = GRO_EPHEM_VE_HALF_S. A failed SMPOS call holds VE (counted with the Sun vector).
  *
  * Element loads (ground command) are validated as a whole set; a rejected set leaves the active
  * set untouched and is counted. Rejected: NULL, any NaN/Inf, a <= 0, e < 0, e >= 1, perigee radius
@@ -49,6 +52,7 @@ extern "C" {
 #define GRO_TDRS_E_LON_DEG (-41.0)        /* TDRS-East default sub-satellite longitude (41 W) */
 #define GRO_TDRS_W_LON_DEG (-171.0)       /* TDRS-West default (171 W) */
 #define GRO_GEO_A_KM 42164.17             /* (mu / omega_E^2)^(1/3), omega_E = 7.2921159e-5 rad/s */
+#define GRO_EPHEM_VE_HALF_S 3600.0       /* VE central-difference half baseline [s] */
 #define GRO_EPHEM_DEFAULT_EPOCH_JD 2448353.5 /* 1991-04-07 0h UT */
 
 /* Uplinked element set for one body. */
@@ -65,6 +69,7 @@ typedef struct {
     double tdrep[3]; /* TDRS-East position [km] */
     double tdrwp[3]; /* TDRS-West position [km] */
     double si[3];    /* Sun unit vector (SMPOS) */
+    double ve[3];    /* VE: Earth orbital velocity, J2000 [km/s] (ATTEST aberration, D-069) */
     double t_last_s; /* time of the last good step */
     uint8_t valid;   /* 1 after the first good step */
     uint8_t stale[GRO_EPHEM_BODIES];

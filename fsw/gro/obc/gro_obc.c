@@ -109,6 +109,19 @@ void gro_obc_init(gro_obc_t *obc)
     gro_ephem_init(&obc->ephem);
     gro_orient_init(&obc->orient);
     gro_occult_init(&obc->occult);
+    gro_attest_init(&obc->att);
+    gro_attmeas_init(&obc->attm);
+    {
+        /* The FHST variances the filter uses are those of STARAVG's four-sample average: 10 arcsec
+         * 1 sigma per sample (Sec 1.2.1.1) / sqrt(4) = 5 arcsec near the centre, and 7.5 arcsec for
+         * the digest's 15 arcsec outer zone (D-069; the module defaults are the digest's per-sample
+         * values). */
+        gro_attmeas_cfg_t cm = obc->attm.cfg;
+        cm.rl = GRO_OBC_ATT_RL;
+        cm.ru = GRO_OBC_ATT_RU;
+        (void)gro_attmeas_load(&obc->attm, &cm);
+    }
+    gro_atterr_init(&obc->aerr);
     obc->qoa[3] = 1.0; /* ACAD = observatory axes until a misalignment is loaded */
     memcpy(obc->epa, obc->kin.epa, sizeof(obc->epa));
     obc->acadmd = 0u;  /* GRO-5.2.4.6-R4: the first MODECON cycle enters SM */
@@ -269,6 +282,81 @@ static void rx_command(gro_obc_t *obc, const fsw_can_frame_t *frame)
     }
 }
 
+/* ATTEST / ATTERR command variables (D-069). Loads go through the modules' validated loads; a
+ * refused one leaves the active tables unchanged and is counted in err.att_load_rejected. */
+static void load_attest_cfg(gro_obc_t *obc, const gro_attest_cfg_t *ca, const gro_attmeas_cfg_t *cm)
+{
+    if (gro_attest_cfg_check(ca) != GRO_ATTEST_CFG_OK || gro_attmeas_cfg_check(cm) != GRO_ATTMEAS_CFG_OK) {
+        obc->err.att_load_rejected++;
+        return;
+    }
+    (void)gro_attest_load(&obc->att, ca);
+    (void)gro_attmeas_load(&obc->attm, cm);
+}
+
+static void apply_attest_variables(gro_obc_t *obc)
+{
+    gro_cmd_vars_t *v = &obc->v;
+    const gro_cmd_vars_t *a = &obc->applied;
+    gro_attest_cfg_t ca = obc->att.cfg;
+    gro_attmeas_cfg_t cm = obc->attm.cfg;
+    int change = 0;
+    unsigned i;
+    for (i = 0u; i < 3u; ++i) {
+        /* App. D VG/VR: 0 (the App. D value) keeps the ATTEST default; a commanded value is loaded */
+        if (memcmp(&v->vg[i], &a->vg[i], sizeof(float)) != 0) {
+            ca.vg[i] = (v->vg[i] > 0.0f) ? (double)v->vg[i] : GRO_ATTEST_VG_DEFAULT;
+            change = 1;
+        }
+        if (memcmp(&v->vr[i], &a->vr[i], sizeof(float)) != 0) {
+            ca.vr[i] = (v->vr[i] > 0.0f) ? (double)v->vr[i] : GRO_ATTEST_VR_DEFAULT;
+            change = 1;
+        }
+        if (memcmp(&v->pm11[4u * i], &a->pm11[4u * i], sizeof(float)) != 0) { /* PM111, PM115, PM119: diagonal override */
+            if (gro_attest_set_pm11_diag(&obc->att, i, (double)v->pm11[4u * i]) != 0) {
+                obc->err.att_load_rejected++;
+            }
+        }
+    }
+    if (v->aeoff != a->aeoff) {
+        ca.aeoff = v->aeoff ? 1u : 0u;
+        change = 1;
+    }
+    if (memcmp(v->att_st, a->att_st, sizeof(v->att_st)) != 0) {
+        for (i = 0u; i < 4u; ++i) {
+            ca.st[i] = v->att_st[i];
+            cm.st[i] = v->att_st[i]; /* the two modules always share ST1..ST4 */
+        }
+        change = 1;
+    }
+    if (v->att_load_pend) {
+        ca.pa0 = v->att_dbc[0];
+        ca.pg0 = v->att_dbc[1];
+        ca.tpsnom = v->att_dbc[2];
+        ca.tpd = v->att_dbc[3];
+        ca.tpmax = v->att_dbc[4];
+        cm.rl = v->att_dbc[5];
+        cm.ru = v->att_dbc[6];
+        cm.rlm = v->att_dbc[7];
+        cm.ks = v->att_dbc[8];
+        cm.vlow = v->att_dbc[9];
+        cm.vhigh = v->att_dbc[10];
+        cm.rf = v->att_dbc[11];
+        cm.tmd = v->att_dbc[12];
+        cm.scp11i = v->att_int[0];
+        cm.nfalim = (uint8_t)((v->att_int[1] >= 0 && v->att_int[1] <= 255) ? v->att_int[1] : 255);
+        v->att_load_pend = false;
+        change = 1;
+    }
+    if (change) {
+        load_attest_cfg(obc, &ca, &cm);
+    }
+    if (v->att_init_pend) {
+        gro_attest_request_init(&obc->att); /* FLTINIT = 1 */
+        v->att_init_pend = false;
+    }
+}
+
 /* Push command variables that changed since the last cycle into the functions. Each push goes
  * through the function's own validated setter; a refused push is counted there. */
 static void apply_variables(gro_obc_t *obc)
@@ -278,9 +366,13 @@ static void apply_variables(gro_obc_t *obc)
     int i;
     for (i = 0; i < 3; ++i) {
         if (v->igy[i] != a->igy[i]) {
-            (void)gro_gyro_set_channel(&obc->gyro, i, v->igy[i]);
+            /* another channel has another drift: ATTEST re-learns this axis' drift (D-069) */
+            if (gro_gyro_set_channel(&obc->gyro, i, v->igy[i]) == 0) {
+                (void)gro_attest_reset_bias_axis(&obc->att, (unsigned)i);
+            }
         }
     }
+    apply_attest_variables(obc);
     if (memcmp(v->dinit, a->dinit, sizeof(v->dinit)) != 0) { /* a Q1..Q4 command arrived */
         /* Q1..Q4 load the attitude estimate; a non-unit set is refused and counted by KININT */
         (void)gro_kinint_set_attitude_f(&obc->kin, v->dinit);
@@ -327,6 +419,7 @@ static void modecon_minimal(gro_obc_t *obc)
         obc->acadmd = 1u;
         gro_gyro_request_init(&obc->gyro);    /* GYRINIT = 1 */
         gro_gyro_request_fltinit(&obc->gyro); /* FLTINIT = 1 */
+        gro_attest_request_init(&obc->att);    /* FLTINIT = 1 (ATTEST A-1) */
         gro_tacpro_request_init(&obc->tach);  /* MINIT = 1 */
         gro_staravg_mode_entry(&obc->staravg); /* ISTCNT = 0, STRAVG = 0 */
     }
@@ -368,7 +461,7 @@ static int run_stardat(gro_obc_t *obc)
     return -1;
 }
 
-static void send_fhst_cmd(gro_obc_t *obc, unsigned unit, uint8_t brk)
+static void send_fhst_cmd(gro_obc_t *obc, unsigned unit, uint8_t brk, int16_t rfov_h, int16_t rfov_v)
 {
     uint8_t buf[8];
     struct gro_icd_obc_fhst1_cmd_t c; /* FHST2_CMD has the same layout */
@@ -376,18 +469,133 @@ static void send_fhst_cmd(gro_obc_t *obc, unsigned unit, uint8_t brk)
     obc->fhst_cmd_seq[unit] = (uint8_t)(obc->fhst_cmd_seq[unit] + 1u);
     c.fhst_seq = obc->fhst_cmd_seq[unit];
     c.break_track = brk;
-    c.offset_mode = 0u;
+    /* ATTEST offset pointing (R27): a non-zero HRFOV/VRFOV searches the 1.5 deg RFOV there; (0, 0),
+     * the first entry, is the normal whole-field search (D-069) */
+    c.offset_mode = (rfov_h != 0 || rfov_v != 0) ? 1u : 0u;
     c.shutter_open = obc->v.scshut[unit] ? 1u : 0u;
     c.fhst_power = 1u;
     c.scthres = (uint8_t)((obc->v.scthres[unit] >= 0 && obc->v.scthres[unit] <= 3) ? obc->v.scthres[unit] : 0);
-    c.rfov_h = 0;
-    c.rfov_v = 0;
+    c.rfov_h = rfov_h;
+    c.rfov_v = rfov_v;
     if (unit == 0u) {
         tx_push(obc, GRO_ICD_OBC_FHST1_CMD_FRAME_ID, buf, gro_icd_obc_fhst1_cmd_pack(buf, &c, sizeof(buf)));
     } else {
         struct gro_icd_obc_fhst2_cmd_t c2;
         memcpy(&c2, &c, sizeof(c2));
         tx_push(obc, GRO_ICD_OBC_FHST2_CMD_FRAME_ID, buf, gro_icd_obc_fhst2_cmd_pack(buf, &c2, sizeof(buf)));
+    }
+}
+
+/* ---------------------------------------------------------------- ATTEST (D-069) */
+
+/* Table 5-3 inputs as the producing functions left them in this frame. An output its producer
+ * does not hold as valid is handed over as NaN, which ATTEST saves as missing (and counts). */
+static void attest_inputs(const gro_obc_t *obc, gro_attest_input_t *in)
+{
+    const double nan = (double)NAN;
+    unsigned i;
+    memset(in, 0, sizeof(*in));
+    for (i = 0u; i < 2u; ++i) {
+        const gro_staravg_unit_t *u = &obc->staravg.u[i];
+        in->fhha[i] = u->fhha;
+        in->fhva[i] = u->fhva;
+        in->fhm[i] = u->fhm;
+        in->fht[i] = u->fht;
+        in->ivasd[i] = u->ivasd ? 1u : 0u;
+        in->ocstat[i] = obc->occult.ocstat[i] ? 1u : 0u;
+    }
+    for (i = 0u; i < 4u; ++i) {
+        in->epa[i] = obc->kin.valid ? obc->kin.epa[i] : nan;
+    }
+    for (i = 0u; i < 3u; ++i) {
+        in->be[i] = obc->mag.be[i]; /* STARDAT's field correction: a stale field is still the best one */
+        in->md[i] = obc->mag.md[i];
+        in->grop[i] = obc->ephem.valid ? obc->ephem.grop[i] : nan;
+        in->grov[i] = obc->ephem.valid ? obc->ephem.grov[i] : nan;
+        in->si[i] = obc->ephem.valid ? obc->ephem.si[i] : nan;
+        in->ve[i] = obc->ephem.valid ? obc->ephem.ve[i] : nan;
+        in->w[i] = obc->gyro.rates_valid ? obc->gyro.w[i] : nan;
+    }
+    in->sunprs = (obc->fss.valid && obc->fss.sunprs) ? 1u : 0u;
+    in->hn = obc->fss.hn ? 1u : 0u;
+    in->ta = obc->fss.ta;
+    in->tb = obc->fss.tb;
+    in->tu = obc->sclk_valid ? obc->sclk_s : nan;
+}
+
+static void run_attest(gro_obc_t *obc)
+{
+    gro_attest_input_t in;
+    gro_attmeas_input_t mi;
+    gro_stardat_input_t sd;
+    const gro_attest_saved_t *sv = &obc->att.saved;
+    gro_attest_begin_t rc;
+    unsigned i, j;
+
+    attest_inputs(obc, &in);
+    rc = gro_attest_begin(&obc->att, &in);
+    obc->att_init = obc->att.init_done;
+    if (obc->att.init_done) {
+        gro_attmeas_reset(&obc->attm); /* NFAIL = 0, LSTID = 0, NFOV = NFOVO, FSS = 0 */
+    }
+    if (rc != GRO_ATTEST_RUN) {
+        return;
+    }
+    memset(&mi, 0, sizeof(mi));
+    memset(&sd, 0, sizeof(sd));
+    for (i = 0u; i < 4u; ++i) {
+        mi.sepa[i] = sv->sepa[i];
+    }
+    for (i = 0u; i < 3u; ++i) {
+        mi.rxs[i] = sv->rxs[i];
+        mi.vxs[i] = sv->vxs[i];
+        mi.vexs[i] = sv->vexs[i];
+        mi.wu[i] = sv->wu[i];
+        mi.sixs[i] = sv->sixs[i];
+        sd.bes[i] = sv->bes[i];
+        sd.mds[i] = sv->mds[i];
+        for (j = 0u; j < 3u; ++j) {
+            mi.pm11[i][j] = obc->att.pm11[i + 3u * j]; /* column storage (gro_attest.h) */
+        }
+    }
+    for (i = 0u; i < 2u; ++i) {
+        mi.staru[i] = sv->staru[i];
+        mi.ocstats[i] = sv->ocstats[i];
+        sd.h[i] = sv->fhhas[i];
+        sd.v[i] = sv->fhvas[i];
+        sd.ts[i] = (double)sv->fhts[i];
+        sd.is[i] = (double)sv->fhms[i];
+    }
+    mi.sunps = sv->sunps;
+    mi.head = sv->head;
+    mi.xpc = sv->xpc;
+    mi.ypc = sv->ypc;
+    mi.cmdbkt = obc->v.cmdbkt ? 1u : 0u;
+
+    obc->att_ran = 1u;
+    if (gro_attmeas_process(&obc->attm, &mi, &obc->stardat, &sd, &obc->attm_out) == GRO_ATTMEAS_OK &&
+        obc->attm_out.vsd) {
+        gro_attest_meas_t m;
+        for (i = 0u; i < 6u; ++i) {
+            m.h1[i] = obc->attm_out.h[0][i];
+            m.h2[i] = obc->attm_out.h[1][i];
+        }
+        m.z1 = obc->attm_out.z[0];
+        m.z2 = obc->attm_out.z[1];
+        m.r1 = obc->attm_out.r[0];
+        m.r2 = obc->attm_out.r[1];
+        if (gro_attest_update(&obc->att, (gro_attest_sensor_t)obc->attm_out.sensor, &m) == GRO_ATTEST_UPD_BADMEAS) {
+            gro_attest_end_nomeas(&obc->att);
+        }
+    } else {
+        gro_attest_end_nomeas(&obc->att);
+    }
+    /* offset pointing (R27): a raised break-track request goes to the tracker now */
+    for (i = 0u; i < 2u; ++i) {
+        if (obc->attm.cbt[i].pending) {
+            send_fhst_cmd(obc, i, 1u, obc->attm.cbt[i].h, obc->attm.cbt[i].v);
+            gro_attmeas_cbt_ack(&obc->attm, i);
+        }
     }
 }
 
@@ -521,6 +729,79 @@ static void tlm_support(gro_obc_t *obc)
     tx_push(obc, GRO_ICD_OBC_TLM_OCCULT_FRAME_ID, buf, gro_icd_obc_tlm_occult_pack(buf, &c, sizeof(buf)));
 }
 
+static double sqrt_pos(double v)
+{
+    return (isfinite(v) && v > 0.0) ? sqrt(v) : 0.0;
+}
+
+/* ATTEST frames, every 32.768 s after the cycle (gro.dbc OBC_TLM_AEST..ARES) */
+static void tlm_attest(gro_obc_t *obc)
+{
+    uint8_t buf[8];
+    const double as = 1.0 / GRO_ATTEST_ARCSEC_RAD;
+    const gro_attest_state_t *at = &obc->att;
+    const gro_attmeas_meas_t *mo = &obc->attm_out;
+    struct gro_icd_obc_tlm_aest_t e;
+    struct gro_icd_obc_tlm_asig_t a;
+    struct gro_icd_obc_tlm_bsig_t b;
+    struct gro_icd_obc_tlm_thetb_t t;
+    struct gro_icd_obc_tlm_ares_t r;
+    const int ran = obc->att_ran;
+
+    e.ae_cycles = (uint16_t)(at->n_cycles & 0xFFFFu);
+    e.ae_updates = (uint16_t)(at->n_updates & 0xFFFFu);
+    e.ae_sensor = (uint8_t)((ran && mo->vsd && mo->sensor < 3u) ? mo->sensor : 3u);
+    e.ae_vsd = (ran && mo->vsd) ? 1u : 0u;
+    e.ae_update = (ran && mo->vsd && at->ienupd) ? 1u : 0u;
+    e.ae_init = obc->att_init ? 1u : 0u;
+    e.ae_tries = (uint8_t)(ran ? (mo->tries & 3u) : 0u);
+    e.ae_aeoff = at->cfg.aeoff ? 1u : 0u;
+    e.ae_reason1 = (uint8_t)(ran ? (mo->reason[0] & 15u) : 0u);
+    e.ae_reason2 = (uint8_t)(ran ? (mo->reason[1] & 15u) : 0u);
+    e.ae_hr = (uint16_t)((ran && mo->vsd && mo->sensor < 2u && mo->hr < 16384u) ? mo->hr : 0u);
+    e.ae_fhst_next = obc->attm.fhst ? 1u : 0u;
+    e.ae_run = (uint8_t)(ran ? 1u : 0u);
+    tx_push(obc, GRO_ICD_OBC_TLM_AEST_FRAME_ID, buf, gro_icd_obc_tlm_aest_pack(buf, &e, sizeof(buf)));
+
+    a.ae_sig_ax = (uint16_t)to_ubits(sqrt_pos(at->pm11[0]) * as, 0.01, 16);
+    a.ae_sig_ay = (uint16_t)to_ubits(sqrt_pos(at->pm11[4]) * as, 0.01, 16);
+    a.ae_sig_az = (uint16_t)to_ubits(sqrt_pos(at->pm11[8]) * as, 0.01, 16);
+    a.ae_n_idfail = (uint8_t)((obc->attm.n_id_fail + obc->attm.n_id_ambig) & 0xFFu);
+    a.ae_n_nosensor = (uint8_t)(at->n_nomeas & 0xFFu);
+    tx_push(obc, GRO_ICD_OBC_TLM_ASIG_FRAME_ID, buf, gro_icd_obc_tlm_asig_pack(buf, &a, sizeof(buf)));
+
+    b.ae_sig_bx = (uint16_t)to_ubits(sqrt_pos(at->pm22[0]) * as, 1e-5, 16);
+    b.ae_sig_by = (uint16_t)to_ubits(sqrt_pos(at->pm22[4]) * as, 1e-5, 16);
+    b.ae_sig_bz = (uint16_t)to_ubits(sqrt_pos(at->pm22[8]) * as, 1e-5, 16);
+    b.ae_vs1 = (uint16_t)to_ubits(ran ? mo->vs1 * as : 0.0, 0.1, 16);
+    tx_push(obc, GRO_ICD_OBC_TLM_BSIG_FRAME_ID, buf, gro_icd_obc_tlm_bsig_pack(buf, &b, sizeof(buf)));
+
+    t.thetb_x = to_sbits(obc->kin.thetb[0], 2e-11, 21);
+    t.thetb_y = to_sbits(obc->kin.thetb[1], 2e-11, 21);
+    t.thetb_z = to_sbits(obc->kin.thetb[2], 2e-11, 21);
+    t.thetb_updated = obc->thetb_updated ? 1u : 0u;
+    obc->thetb_updated = 0u;
+    tx_push(obc, GRO_ICD_OBC_TLM_THETB_FRAME_ID, buf, gro_icd_obc_tlm_thetb_pack(buf, &t, sizeof(buf)));
+
+    r.ae_z1 = (int16_t)to_sbits((ran && mo->vsd) ? mo->z[0] * as : 0.0, 0.01, 16);
+    r.ae_z2 = (int16_t)to_sbits((ran && mo->vsd) ? mo->z[1] * as : 0.0, 0.01, 16);
+    r.ae_sig_r = (uint16_t)to_ubits((ran && mo->vsd) ? sqrt_pos(mo->r[0]) * as : 0.0, 0.01, 16);
+    r.ae_n_badmeas = (uint8_t)((at->n_bad_meas + at->n_not_pd) & 0xFFu);
+    r.ae_n_loadrej = (uint8_t)(obc->err.att_load_rejected & 0xFFu);
+    tx_push(obc, GRO_ICD_OBC_TLM_ARES_FRAME_ID, buf, gro_icd_obc_tlm_ares_pack(buf, &r, sizeof(buf)));
+}
+
+static void tlm_atterr(gro_obc_t *obc)
+{
+    uint8_t buf[8];
+    struct gro_icd_obc_tlm_aerr_t m;
+    m.aerr_x = to_sbits(obc->aerr.e[0], 1e-6, 21);
+    m.aerr_y = to_sbits(obc->aerr.e[1], 1e-6, 21);
+    m.aerr_z = to_sbits(obc->aerr.e[2], 1e-6, 21);
+    m.aerr_valid = obc->aerr.valid ? 1u : 0u;
+    tx_push(obc, GRO_ICD_OBC_TLM_AERR_FRAME_ID, buf, gro_icd_obc_tlm_aerr_pack(buf, &m, sizeof(buf)));
+}
+
 static void tlm_housekeeping(gro_obc_t *obc)
 {
     uint8_t buf[8];
@@ -581,6 +862,7 @@ static void run_cycle(gro_obc_t *obc, uint32_t k)
     int los_unit = -1;
     unsigned i;
     obc->frame = k;
+    obc->att_ran = 0u;
 
     /* the tick-k IRU sample set (64 ms in the seed; the bus carries one set per 128 ms tick) */
     if (obc->iru_have_a && obc->iru_have_b) {
@@ -621,7 +903,7 @@ static void run_cycle(gro_obc_t *obc, uint32_t k)
             const uint8_t ground = (obc->v.cbt[i] && !obc->cbt_ground_prev[i]) ? 1u : 0u;
             obc->cbt_ground_prev[i] = obc->v.cbt[i] ? 1u : 0u;
             if (obc->staravg.u[i].cbt || ground) {
-                send_fhst_cmd(obc, i, 1u);
+                send_fhst_cmd(obc, i, 1u, 0, 0);
             }
         }
         tlm_star(obc);
@@ -630,8 +912,16 @@ static void run_cycle(gro_obc_t *obc, uint32_t k)
         /* GYROCOMP runs at the KININT rate, before it (GRO-5.2.1.1.2-R1) */
         gro_gyrocomp(&obc->gyro, acsint_ms(mode));
         if (obc->gyro.rates_valid) {
+            double se[6];
+            if (gro_attest_take(&obc->att, se)) { /* UPDATE = 1: SE1..6 for this KININT (R3) */
+                (void)gro_kinint_set_estimate(&obc->kin, se, 1u);
+            }
             (void)gro_kinint_step(&obc->kin, obc->gyro.theta, acsint_ms(mode));
             memcpy(obc->epa, obc->kin.epa, sizeof(obc->epa));
+            if (obc->kin.thetb_changed) { /* K-9: the new drift compensation goes to GYROCOMP */
+                (void)gro_gyro_set_bias(&obc->gyro, obc->kin.thetb);
+                obc->thetb_updated = 1u;
+            }
         }
         tlm_rate(obc);
         tlm_att(obc);
@@ -652,9 +942,27 @@ static void run_cycle(gro_obc_t *obc, uint32_t k)
         }
         tlm_support(obc);
     }
+    if (gro_sched_due(GRO_F_ATTEST, mode, k) && gro_attest_mode_runs((int32_t)mode)) {
+        const uint32_t before = obc->stardat.n_computed;
+        run_attest(obc); /* calls STARDAT for the FHSTs it tries */
+        los_unit = (obc->stardat.n_computed != before) ? (int)obc->stardat.fhst : -1;
+        tlm_attest(obc);
+    }
     if (gro_sched_due(GRO_F_STARDAT, mode, k)) {
-        los_unit = run_stardat(obc);
+        if (!obc->att_ran) {
+            los_unit = run_stardat(obc); /* ATTEST off or without an attitude: STARDAT alone */
+        }
         tlm_los(obc, los_unit >= 0);
+    }
+    if (gro_sched_due(GRO_F_ATTERR, mode, k)) {
+        double d[4];
+        for (i = 0u; i < 4u; ++i) {
+            d[i] = (double)obc->v.dcmd[i];
+        }
+        (void)gro_atterr_step(&obc->aerr, mode, d, NULL, obc->qoa, obc->epa);
+        if ((k % 16u) == 12u) {
+            tlm_atterr(obc);
+        }
     }
     if (gro_sched_due(GRO_F_MAGCON, mode, k)) {
         tlm_field_wheel(obc); /* the MAGPROC / TACPRO results MAGCON and WHECON would use */

@@ -17,10 +17,13 @@
  *  - Mode control (MODECON, a later issue) is not implemented. The node enters Standby (mode 1) at
  *    its first MODECON slot with the SM entry flags of Table 5-6 (GYRINIT, FLTINIT, MINIT, STARAVG
  *    reset). Ground mode requests are recorded in ACADMDG, reported in telemetry, and left pending.
- *  - KININT propagates EPA from the attitude the ground loads with Q1..Q4 (DINIT) with the
- *    compensated gyro increments; ORIENT uses it. ATTERR, ATTEST and its measurement models are
- *    written and unit-tested (gro_atterr, gro_attest, gro_attmeas) but not yet called by this
- *    node (issue 6): without ATTEST the estimate drifts with the gyro bias.
+ *  - Attitude determination (issue 6, D-069): KININT propagates EPA from the attitude the ground
+ *    loads with Q1..Q4 (DINIT) with the compensated gyro increments. Every 32.768 s ATTEST
+ *    (gro_attest: save, propagation, the two-pass update) runs with gro_attmeas, which owns the
+ *    sensor selection, calls STARDAT, corrects the FHST data, identifies the star against the
+ *    onboard catalogue (or compensates the FSS) and hands the two scalar measurements to the
+ *    filter. The next KININT applies SE1..3 to EPA and SE4..6 to THETB, which GYROCOMP uses from
+ *    then on. ATTERR computes E against the commanded attitude D (DCMD1..4) with QOA every 512 ms.
  *  - Not implemented yet (later issues): MODECON, the control laws, SAFECON, ANTCON.
  */
 #ifndef GRO_OBC_H
@@ -30,6 +33,9 @@
 #include <stdint.h>
 
 #include "fsw_can.h"
+#include "gro_attest.h"
+#include "gro_atterr.h"
+#include "gro_attmeas.h"
 #include "gro_cmd.h"
 #include "gro_ephem.h"
 #include "gro_fssproc.h"
@@ -47,6 +53,8 @@ extern "C" {
 #endif
 
 #define GRO_OBC_TXQ_LEN 64u
+#define GRO_OBC_ATT_RL 5.876107630e-10 /* (5 arcsec)^2 [rad^2], FHST average near the FOV centre (D-069) */
+#define GRO_OBC_ATT_RU 1.322124217e-9  /* (7.5 arcsec)^2 [rad^2], outer zone (D-069) */
 #define GRO_STEP_FLAG_STOP 0x01u
 
 /* Bus and executive error counters (telemetry OBC_TLM_ERR1). */
@@ -59,6 +67,7 @@ typedef struct {
     uint32_t bad_flags;    /* sensor frame with a flag outside 0/1 */
     uint32_t sclk_invalid; /* SCLK frames with SCLK_VALID = 0 */
     uint32_t eph_load_rejected; /* element sets refused by gro_ephem_load */
+    uint32_t att_load_rejected; /* ATTEST DBC loads refused (ATTLOAD, VG/VR, AEOFF, ST) */
 } gro_obc_err_t;
 
 typedef struct {
@@ -78,6 +87,13 @@ typedef struct {
     gro_ephem_state_t ephem;
     gro_orient_state_t orient;
     gro_occult_state_t occult;
+    gro_attest_state_t att;     /* ATTEST filter core */
+    gro_attmeas_state_t attm;   /* ATTEST measurement processing (owns sensor selection, D-069) */
+    gro_attmeas_meas_t attm_out; /* the last cycle's measurement (telemetry) */
+    gro_atterr_state_t aerr;
+    uint8_t att_ran;            /* 1 = ATTEST ran its measurement processing in this frame */
+    uint8_t att_init;           /* 1 = A-1 ran in the last ATTEST cycle */
+    uint8_t thetb_updated;      /* an ATTEST update reached THETB since the last THETB frame */
 
     /* latest bus inputs */
     gro_iru_sample_t iru;
@@ -93,7 +109,7 @@ typedef struct {
     double epa[4]; /* attitude estimate GCI -> ACAD body, Q1..Q3 vector, Q4 scalar (KININT's EPA) */
     double qoa[4]; /* ACAD -> observatory misalignment quaternion (DBC) */
 
-    /* STARDAT selection (ATTEST's job later): the FHST longest without a STARDAT pass */
+    /* STARDAT when ATTEST does not call it (AEOFF, no attitude): the FHST longest without a pass */
     uint8_t stardat_last;
 
     /* command-variable values last pushed into the functions (changes are applied once) */
