@@ -21,8 +21,8 @@ variable in effect after the frame, in the ack encoding of fsw/icd/gro.dbc) come
 in this file: the variables (var, elem) with the TSV's boot values ("Y"/"P" fixed rows, parametric
 defaults, 0 otherwise), the fixed values and side_effects column, and the frame rules of the GND_CMD /
 OBC_CMD_ACK comments in gro.dbc and gro_cmd.h. It does not read the generated C table. The one
-node-side writes the model knows of: EPHEM clears EPH_LOAD_PEND, ATTEST ATT_LOAD_PEND and ATT_INIT_PEND at the
-next STEP (gro_obc.c apply_variables). A rejected frame's ack carrying the value in effect before it proves it changed nothing.
+node-side writes the model knows of: EPHEM clears EPH_LOAD_PEND, ATTEST ATT_LOAD_PEND, ATT_INIT_PEND and
+DBC_PATCH_PEND at the next STEP (gro_obc.c apply_variables). A rejected frame's ack carrying the value in effect before it proves it changed nothing.
 
 Frames go out at most FRAMES_PER_TICK per 128 ms tick (an R*8 pair is never split), in script order, each
 dictionary row from a new tick. Epoch, orbit, attitude and sensor settings are copied from
@@ -260,8 +260,9 @@ class Model:
 
     def step(self):
         """A STEP: EPHEM takes (or refuses) a committed element set and clears EPH_LOAD_PEND; ATTEST takes the
-        staged DBC set (ATTLOAD) and the FLTINIT request (ATTINIT) and clears theirs (gro_obc.c)."""
-        for k in (("eph_load_pend", 0), ("att_load_pend", 0), ("att_init_pend", 0)):
+        staged DBC set (ATTLOAD), the FLTINIT request (ATTINIT) and a DBC patch (DBCPATCH) and clears their flags
+        (gro_obc.c)."""
+        for k in (("eph_load_pend", 0), ("att_load_pend", 0), ("att_init_pend", 0), ("dbc_patch_pend", 0)):
             if k in self.val:
                 self.val[k] = 0.0
 

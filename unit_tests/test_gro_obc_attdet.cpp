@@ -16,6 +16,8 @@
 #include <string>
 #include <vector>
 
+#include "gro_obc_test_node.hpp"
+
 extern "C" {
 #include "gro_attest.h"
 #include "gro_cmd.h"
@@ -36,7 +38,7 @@ constexpr double kTconJd0 = 2436082.5;  // TCON epoch 1957-09-01 0h (gro_appc.h)
 double tconOfJd(double jd) { return (jd - kTconJd0) * 86400.0; }
 
 // GND_CMD wire types (tools/pil/gro_cmd.py docstring): 1 Byte, 2 L*1, 3 I*4, 4 R*4, 5/6 R*8 upper/lower.
-constexpr uint8_t kByte = 1, kL1 = 2, kR4 = 4, kR8Hi = 5, kR8Lo = 6;
+constexpr uint8_t kByte = 1, kL1 = 2, kI4 = 3, kR4 = 4, kR8Hi = 5, kR8Lo = 6;
 
 uint32_t f32bits(float f) {
   uint32_t b;
@@ -44,38 +46,11 @@ uint32_t f32bits(float f) {
   return b;
 }
 
-struct Node {
-  std::unique_ptr<gro_obc_t> obc = std::make_unique<gro_obc_t>();
-  std::vector<fsw_can_frame_t> out;
+struct Node : GroObcTestNode {
   uint8_t seq = 0;
   double sclk0 = tconOfJd(2448408.5);  // 1991-06-01 0h UT
-  Node() { gro_obc_init(obc.get()); }
-  void rx(uint32_t id, const uint8_t* d, int len) {
-    fsw_can_frame_t f{};
-    f.id = id;
-    f.dlc = uint8_t(len);
-    if (len > 0) std::memcpy(f.data, d, size_t(len));
-    gro_obc_rx(obc.get(), &f);
-    fsw_can_frame_t o;
-    while (gro_obc_tx_pop(obc.get(), &o)) out.push_back(o);
-  }
-  void step(uint32_t k) {
-    gro_icd_step_t s{};
-    s.step_tick = k;
-    uint8_t b[8];
-    rx(GRO_ICD_STEP_FRAME_ID, b, gro_icd_step_pack(b, &s, 8));
-  }
   // IRU counters constant (zero rate), gyros in low rate, all valid
-  void iru() {
-    gro_icd_iru_a_t a{};
-    gro_icd_iru_b_t b{};
-    b.iru_low_g1 = b.iru_low_g2 = b.iru_low_g3 = 1;
-    b.iru_pwr_g1 = b.iru_pwr_g2 = b.iru_pwr_g3 = 1;
-    b.iru_valid = 1;
-    uint8_t d[8];
-    rx(GRO_ICD_IRU_A_FRAME_ID, d, gro_icd_iru_a_pack(d, &a, 8));
-    rx(GRO_ICD_IRU_B_FRAME_ID, d, gro_icd_iru_b_pack(d, &b, 8));
-  }
+  void iru() { GroObcTestNode::iru(0, 0); }
   void sclk(double t) {
     gro_icd_sclk_t s{};
     s.sclk_s = uint32_t(std::floor(t));
@@ -121,12 +96,6 @@ struct Node {
       }
     }
     return -1;
-  }
-  std::vector<fsw_can_frame_t> frames(uint32_t id) const {
-    std::vector<fsw_can_frame_t> r;
-    for (const auto& f : out)
-      if (f.id == id) r.push_back(f);
-    return r;
   }
 };
 
@@ -698,6 +667,48 @@ TEST(GroObcAttdetNode, CommandedAttitudeReachesAtterr) {  // GRO-5.2.3.3-R3, R8
   EXPECT_GT(n.obc->aerr.n_bad_cmd, bad);
   EXPECT_NEAR(n.obc->aerr.e[2], 2 * std::sin(phi / 2), 1e-9);
   EXPECT_TRUE(allFinite(n.obc->aerr.e, 3));
+}
+
+// Generic DBC patch (DBCSEL item id, DBCPATCH value; D-070): the node applies the ATTEST items at the next
+// STEP, one item in a copy of the active tables, loaded only if the whole table validates (GRO-D-R1, R7).
+// Item ids from gro_obc.h: 601 CI, 607 NCAMAX, 611 MAXFOV_1, 613 NFOVO_1, 622 = HRFOV(1, 2).
+TEST(GroObcAttdetNode, DbcPatchAttestItems) {
+  Node n;
+  n.run(0, 4);
+  auto patch = [&](int32_t id, float v, uint32_t k) {
+    n.cmd(GRO_CMD_DBCSEL, kI4, uint32_t(id));
+    n.cmdR4(GRO_CMD_DBCPATCH, v);
+    EXPECT_EQ(n.lastAck(), GRO_CMD_ST_ACCEPTED) << id;
+    n.run(k, k + 1);
+  };
+  const uint32_t rej0 = n.obc->err.att_load_rejected;
+  // CI = 1 / 299792.458 km/s = 3.33564e-6 s/km by default; a new value in range is taken as float32
+  patch(601, 3.0e-6f, 4);
+  EXPECT_EQ(n.obc->attm.cfg.ci, double(3.0e-6f));
+  // HRFOV(1, 2) = 100 KST counts
+  patch(622, 100.0f, 5);
+  EXPECT_EQ(n.obc->attm.cfg.hrfov[0][1], 100);
+  // NFOVO_1 = 5 (<= MAXFOV_1 = 5 by default): both modules take it
+  patch(613, 5.0f, 6);
+  EXPECT_EQ(n.obc->attm.cfg.nfovo[0], 5u);
+  EXPECT_EQ(n.obc->att.cfg.nfovo[0], 5u);
+  EXPECT_EQ(n.obc->err.att_load_rejected, rej0);
+  // refused, each counted, tables unchanged: MAXFOV_1 = 3 < NFOVO_1 = 5 (whole-table check), a
+  // non-integral MAXFOV, NCAMAX beyond the ROM catalogue (3616 entries), CI <= 0
+  patch(611, 3.0f, 7);
+  patch(611, 2.5f, 8);
+  patch(607, 5000.0f, 9);
+  patch(601, -1.0f, 10);
+  EXPECT_EQ(n.obc->err.att_load_rejected, rej0 + 4u);
+  EXPECT_EQ(n.obc->attm.cfg.maxfov[0], 5u);
+  EXPECT_EQ(n.obc->attm.cfg.ncamax, 3616u);
+  EXPECT_EQ(n.obc->attm.cfg.ci, double(3.0e-6f));
+  // an id nobody owns
+  const uint32_t unk0 = n.obc->err.dbc_patch_unknown;
+  patch(999, 1.0f, 11);
+  EXPECT_EQ(n.obc->err.dbc_patch_unknown, unk0 + 1u);
+  EXPECT_EQ(n.obc->err.att_load_rejected, rej0 + 4u);
+  EXPECT_FALSE(n.obc->v.dbc_patch_pend);  // the owner cleared the request
 }
 
 // -------------------------------------------------------------------------------------- node: the loop

@@ -8,6 +8,8 @@
 #include <memory>
 #include <vector>
 
+#include "gro_obc_test_node.hpp"
+
 extern "C" {
 #include "gro_icd.h"
 #include "gro_obc.h"
@@ -18,46 +20,7 @@ namespace {
 
 constexpr double kArcsec = M_PI / (180.0 * 3600.0);
 
-struct Node {
-  std::unique_ptr<gro_obc_t> obc = std::make_unique<gro_obc_t>();
-  std::vector<fsw_can_frame_t> out;  // every frame the node sent
-  Node() { gro_obc_init(obc.get()); }
-  void rx(uint32_t id, const uint8_t* d, int len) {
-    fsw_can_frame_t f{};
-    f.id = id;
-    f.dlc = uint8_t(len);
-    if (len > 0) std::memcpy(f.data, d, size_t(len));
-    gro_obc_rx(obc.get(), &f);
-    fsw_can_frame_t o;
-    while (gro_obc_tx_pop(obc.get(), &o)) out.push_back(o);
-  }
-  void step(uint32_t k) {
-    gro_icd_step_t s{};
-    s.step_tick = k;
-    uint8_t b[8];
-    rx(GRO_ICD_STEP_FRAME_ID, b, gro_icd_step_pack(b, &s, 8));
-  }
-  // IRU counters for tick k: every channel at n*k counts (mod 65536), gyros in low rate
-  void iru(uint32_t k, uint32_t n, bool low = true) {
-    gro_icd_iru_a_t a{};
-    gro_icd_iru_b_t b{};
-    const uint16_t c = uint16_t((n * k) & 0xFFFFu);
-    a.iru_ch1 = a.iru_ch2 = a.iru_ch3 = a.iru_ch4 = c;
-    b.iru_ch5 = b.iru_ch6 = c;
-    b.iru_low_g1 = b.iru_low_g2 = b.iru_low_g3 = low ? 1 : 0;
-    b.iru_pwr_g1 = b.iru_pwr_g2 = b.iru_pwr_g3 = 1;
-    b.iru_valid = 1;
-    uint8_t d[8];
-    rx(GRO_ICD_IRU_A_FRAME_ID, d, gro_icd_iru_a_pack(d, &a, 8));
-    rx(GRO_ICD_IRU_B_FRAME_ID, d, gro_icd_iru_b_pack(d, &b, 8));
-  }
-  std::vector<fsw_can_frame_t> frames(uint32_t id) const {
-    std::vector<fsw_can_frame_t> r;
-    for (const auto& f : out)
-      if (f.id == id) r.push_back(f);
-    return r;
-  }
-};
+using Node = GroObcTestNode;
 
 }  // namespace
 

@@ -14,6 +14,12 @@ def _get(d, k):
     return np.asarray(d[k], dtype=float) if k in d else None
 
 
+def _band(ax, t_h, sigma, color, k=3.0, lw=0.8):
+    """Dashed +-k sigma envelope."""
+    for sgn in (1.0, -1.0):
+        ax.plot(t_h, sgn * k * sigma, lw=lw, ls="--", color=color)
+
+
 def _series(tl, col):
     t = _get(tl, "t_s")
     x = _get(tl, col)
@@ -260,8 +266,7 @@ def make_gro_plots(out_dir, truth, telem, title):
             for i, a in enumerate("XYZ"):
                 ax[0].plot(te / 3600.0, e[:, i], lw=0.6, label=f"error {a}", color=f"C{i}")
                 ts, sg = _series(telem, f"OBC_TLM_ASIG.AE_SIG_A{a}")
-                ax[0].plot(ts / 3600.0, 3.0 * sg, lw=0.8, ls="--", color=f"C{i}")
-                ax[0].plot(ts / 3600.0, -3.0 * sg, lw=0.8, ls="--", color=f"C{i}")
+                _band(ax[0], ts / 3600.0, sg, f"C{i}")
             ax[0].set_ylim(-40, 40)
             ax[0].set_ylabel("attitude error [arcsec]\n(dashed: +-3 sigma, filter)")
             ax[0].legend(loc="upper right", fontsize=8)
@@ -275,8 +280,7 @@ def make_gro_plots(out_dir, truth, telem, title):
                     ax[1].plot(tb / 3600.0, (th_ - b) / crit.ARCSEC, lw=0.8, color=f"C{i}",
                                label=f"THETB {a} - truth drift of channel {a}A")
                     ts, sg = _series(telem, f"OBC_TLM_BSIG.AE_SIG_B{a}")
-                    ax[1].plot(ts / 3600.0, 3.0 * sg, lw=0.6, ls="--", color=f"C{i}")
-                    ax[1].plot(ts / 3600.0, -3.0 * sg, lw=0.6, ls="--", color=f"C{i}")
+                    _band(ax[1], ts / 3600.0, sg, f"C{i}", lw=0.6)
                 ax[1].set_ylim(-0.05, 0.05)
                 ax[1].set_ylabel("drift error [arcsec/s]\n(A channels; dashed +-3 sigma)")
                 ax[1].legend(loc="upper right", fontsize=7)

@@ -156,6 +156,21 @@ def _frames(path, skip_ids=(0x012, 0x013)):
     return out
 
 
+def _twin_check(t, label, vm_run, twin_out, scenario, duration):
+    """Runs the in-process twin of a VM SocketCAN run (same scenario, seed, duration) and checks that both
+    bus logs hold the same frames, in the same order, with the same simulation time stamps. Returns the VM
+    run's frames."""
+    runmod.run(_ns(scenario, twin_out, no_plots=True, seed=VM_SEED, duration=duration))
+    fa = _frames(os.path.join(vm_run, "bus.log"))
+    fb = _frames(os.path.join(twin_out, "bus.log"))
+    d = next((i for i, (x, y) in enumerate(zip(fa, fb)) if x != y), None)
+    n_obc = sum(1 for i, _, _ in fa if 0x300 <= i <= 0x3FF) if scenario.startswith("gro-") else None
+    t.check(label, len(fa) == len(fb) and d is None and len(fa) > 0 and n_obc != 0,
+            f"{len(fa)} vs {len(fb)} frames" + (f", {n_obc} OBC telemetry frames" if n_obc is not None else "") +
+            (f", first difference at frame {d}: {fa[d]} vs {fb[d]}" if d is not None else ""))
+    return fa
+
+
 def tier_vm(t):
     out = os.path.join(TEST_RUNS, "vm")
     shutil.rmtree(out, ignore_errors=True)
@@ -174,28 +189,13 @@ def tier_vm(t):
     # the same scenario and seed in-process must give the same frames, in the same order, with the
     # same simulation time stamps, as the SocketCAN run inside the VM
     sc_out = os.path.join(out, "socketcan")
-    inp_out = os.path.join(out, "inproc-twin")
-    runmod.run(_ns("hessi-acquisition", inp_out, no_plots=True, seed=VM_SEED, duration=VM_DURATION_S))
-    fa = _frames(os.path.join(sc_out, "bus.log"))
-    fb = _frames(os.path.join(inp_out, "bus.log"))
-    first_diff = next((i for i, (x, y) in enumerate(zip(fa, fb)) if x != y), None)
-    t.check("vm: socketcan:vcan0 bus.log == inproc bus.log (IDs, data, simulation time stamps, order)",
-            len(fa) == len(fb) and first_diff is None and len(fa) > 0,
-            f"{len(fa)} vs {len(fb)} frames" + (f", first difference at frame {first_diff}: {fa[first_diff]} vs "
-                                                 f"{fb[first_diff]}" if first_diff is not None else ""))
+    fa = _twin_check(t, "vm: socketcan:vcan0 bus.log == inproc bus.log (IDs, data, simulation time stamps, order)",
+                     sc_out, os.path.join(out, "inproc-twin"), "hessi-acquisition", VM_DURATION_S)
     # the GRO OBC node as its own process on vcan0 in the VM against its in-process twin (issue 5)
     gro_sc = os.path.join(out, "gro-socketcan")
     if os.path.exists(os.path.join(gro_sc, "bus.log")):
-        gro_inp = os.path.join(out, "gro-inproc-twin")
-        runmod.run(_ns("gro-obc-sensing", gro_inp, no_plots=True, seed=VM_SEED, duration=VM_GRO_DURATION_S))
-        ga = _frames(os.path.join(gro_sc, "bus.log"))
-        gb = _frames(os.path.join(gro_inp, "bus.log"))
-        gd = next((i for i, (x, y) in enumerate(zip(ga, gb)) if x != y), None)
-        n_obc = sum(1 for i, _, _ in ga if 0x300 <= i <= 0x3FF)
-        t.check("vm: gro-obc-sensing socketcan:vcan0 bus.log == inproc bus.log (OBC node as its own process)",
-                len(ga) == len(gb) and gd is None and n_obc > 0,
-                f"{len(ga)} vs {len(gb)} frames, {n_obc} OBC telemetry frames" +
-                (f", first difference at frame {gd}: {ga[gd]} vs {gb[gd]}" if gd is not None else ""))
+        _twin_check(t, "vm: gro-obc-sensing socketcan:vcan0 bus.log == inproc bus.log (OBC node as its own process)",
+                    gro_sc, os.path.join(out, "gro-inproc-twin"), "gro-obc-sensing", VM_GRO_DURATION_S)
     # ATTEST closing the loop over SocketCAN (issue 6): the VM run's own telemetry against its own truth, and
     # frame for frame against the in-process twin
     ad_sc = os.path.join(out, "attdet-socketcan")
@@ -215,15 +215,8 @@ def tier_vm(t):
                 f"early on the filter is conservative: PG0 is 2.5x the AIDR)",
                 err <= 10.0 and n_upd >= 15 and n_bad == 0 and nees <= 3.0,
                 f"max error {err:.2f} arcsec, {n_upd} updates, {n_bad} wrong identifications, NEES {nees:.2f}")
-        ad_inp = os.path.join(out, "attdet-inproc-twin")
-        runmod.run(_ns("gro-attdet-hold", ad_inp, no_plots=True, seed=VM_SEED, duration=VM_ATTDET_DURATION_S))
-        aa = _frames(os.path.join(ad_sc, "bus.log"))
-        ab = _frames(os.path.join(ad_inp, "bus.log"))
-        adf = next((i for i, (x, y) in enumerate(zip(aa, ab)) if x != y), None)
-        t.check("vm: gro-attdet-hold socketcan:vcan0 bus.log == inproc bus.log (OBC node as its own process)",
-                len(aa) == len(ab) and adf is None and len(aa) > 0,
-                f"{len(aa)} vs {len(ab)} frames" + (f", first difference at frame {adf}: {aa[adf]} vs {ab[adf]}"
-                                                    if adf is not None else ""))
+        _twin_check(t, "vm: gro-attdet-hold socketcan:vcan0 bus.log == inproc bus.log (OBC node as its own process)",
+                    ad_sc, os.path.join(out, "attdet-inproc-twin"), "gro-attdet-hold", VM_ATTDET_DURATION_S)
     else:
         t.check("vm: gro-attdet-hold over socketcan:vcan0 left its telemetry", False)
     cd = os.path.join(sc_out, "candump.log")

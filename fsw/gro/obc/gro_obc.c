@@ -357,6 +357,80 @@ static void apply_attest_variables(gro_obc_t *obc)
     }
 }
 
+/* Generic DBC patch (App. D additions DBCSEL, DBCPATCH; D-070): the ATTEST DBCs that have no command of
+ * their own. A patch changes one item in a copy of the active tables, which are loaded only if the whole
+ * set validates (gro_attest_cfg_check, gro_attmeas_cfg_check); a refused patch is counted in
+ * err.att_load_rejected, an id no module owns in err.dbc_patch_unknown. Integer items must be integral.
+ * The FSS head axes stay ROM (one component at a time cannot keep the triad orthonormal). */
+static int patch_int(double x, double lo, double hi, int32_t *out)
+{
+    if (!isfinite(x) || x < lo || x > hi || floor(x) < x) {
+        return 0;
+    }
+    *out = (int32_t)x;
+    return 1;
+}
+
+static void apply_dbc_patch(gro_obc_t *obc)
+{
+    gro_cmd_vars_t *v = &obc->v;
+    gro_attest_cfg_t ca = obc->att.cfg;
+    gro_attmeas_cfg_t cm = obc->attm.cfg;
+    const int32_t id = v->dbc_patch_id;
+    const double x = (double)v->dbc_patch_value;
+    int32_t n = 0;
+    int ok = 1;
+    v->dbc_patch_pend = false;
+    if (id == GRO_OBC_PATCH_CI) {
+        cm.ci = x;
+    } else if (id == GRO_OBC_PATCH_RSN) {
+        cm.rsn = x;
+    } else if (id == GRO_OBC_PATCH_XPC_LO) {
+        cm.xpc_lo = x;
+    } else if (id == GRO_OBC_PATCH_XPC_HI) {
+        cm.xpc_hi = x;
+    } else if (id == GRO_OBC_PATCH_YPC_LO) {
+        cm.ypc_lo = x;
+    } else if (id == GRO_OBC_PATCH_YPC_HI) {
+        cm.ypc_hi = x;
+    } else if (id == GRO_OBC_PATCH_NCAMAX) {
+        ok = patch_int(x, 1.0, (double)GRO_STAR_TABLE_N, &n); /* the ROM catalogue's length */
+        cm.ncamax = (uint32_t)n;
+    } else if (id == GRO_OBC_PATCH_TFMOD) {
+        ca.tfmod = x;
+    } else if (id >= GRO_OBC_PATCH_MAXFOV && id < GRO_OBC_PATCH_MAXFOV + 2) {
+        ok = patch_int(x, 1.0, (double)GRO_ATTMEAS_NFOV, &n);
+        cm.maxfov[id - GRO_OBC_PATCH_MAXFOV] = (uint8_t)n;
+        ca.maxfov[id - GRO_OBC_PATCH_MAXFOV] = (uint8_t)n;
+    } else if (id >= GRO_OBC_PATCH_NFOVO && id < GRO_OBC_PATCH_NFOVO + 2) {
+        ok = patch_int(x, 1.0, (double)GRO_ATTMEAS_NFOV, &n);
+        cm.nfovo[id - GRO_OBC_PATCH_NFOVO] = (uint8_t)n;
+        ca.nfovo[id - GRO_OBC_PATCH_NFOVO] = (uint8_t)n;
+    } else if (id >= GRO_OBC_PATCH_OVRFOV && id < GRO_OBC_PATCH_OVRFOV + 2) {
+        ok = patch_int(x, 0.0, 1.0, &n);
+        cm.ovrfov[id - GRO_OBC_PATCH_OVRFOV] = (uint8_t)n;
+    } else if (id >= GRO_OBC_PATCH_TFSCAN && id < GRO_OBC_PATCH_TFSCAN + 2) {
+        ok = patch_int(x, 0.0, 1.0, &n);
+        cm.tfscan[id - GRO_OBC_PATCH_TFSCAN] = (uint8_t)n;
+    } else if (id >= GRO_OBC_PATCH_HRFOV && id < GRO_OBC_PATCH_HRFOV + 2 * GRO_ATTMEAS_NFOV) {
+        const int32_t k = id - GRO_OBC_PATCH_HRFOV;
+        ok = patch_int(x, -(double)GRO_ATTMEAS_MAX_RFOV, (double)GRO_ATTMEAS_MAX_RFOV, &n);
+        cm.hrfov[k / GRO_ATTMEAS_NFOV][k % GRO_ATTMEAS_NFOV] = (int16_t)n;
+    } else if (id >= GRO_OBC_PATCH_VRFOV && id < GRO_OBC_PATCH_VRFOV + 2 * GRO_ATTMEAS_NFOV) {
+        const int32_t k = id - GRO_OBC_PATCH_VRFOV;
+        ok = patch_int(x, -(double)GRO_ATTMEAS_MAX_RFOV, (double)GRO_ATTMEAS_MAX_RFOV, &n);
+        cm.vrfov[k / GRO_ATTMEAS_NFOV][k % GRO_ATTMEAS_NFOV] = (int16_t)n;
+    } else {
+        obc->err.dbc_patch_unknown++;
+        return;
+    }
+    if (!ok) {
+        obc->err.att_load_rejected++;
+        return;
+    }
+    load_attest_cfg(obc, &ca, &cm);
+}
+
 /* Push command variables that changed since the last cycle into the functions. Each push goes
  * through the function's own validated setter; a refused push is counted there. */
 static void apply_variables(gro_obc_t *obc)
@@ -389,6 +463,9 @@ static void apply_variables(gro_obc_t *obc)
         c.b0 = v->b0;
         c.m0 = v->m0;
         (void)gro_magproc_load_config(&obc->mag, &c);
+    }
+    if (v->dbc_patch_pend) {
+        apply_dbc_patch(obc);
     }
     if (v->eph_load_pend) {
         /* EPHLOAD: commit the staged element set (D-059); gro_ephem_load validates it */

@@ -55,6 +55,22 @@ extern "C" {
 #define GRO_OBC_TXQ_LEN 64u
 #define GRO_OBC_ATT_RL 5.876107630e-10 /* (5 arcsec)^2 [rad^2], FHST average near the FOV centre (D-069) */
 #define GRO_OBC_ATT_RU 1.322124217e-9  /* (7.5 arcsec)^2 [rad^2], outer zone (D-069) */
+
+/* Generic DBC patch item ids (DBCSEL) owned by ATTEST (D-070); DBCPATCH carries the value in the item's unit. */
+#define GRO_OBC_PATCH_CI 601      /* CI = 1/c [s/km] */
+#define GRO_OBC_PATCH_RSN 602     /* RSN = 1 / mean Earth-Sun distance [1/km] */
+#define GRO_OBC_PATCH_XPC_LO 603  /* FSS tan alpha limits [-] */
+#define GRO_OBC_PATCH_XPC_HI 604
+#define GRO_OBC_PATCH_YPC_LO 605  /* FSS tan beta limits [-] */
+#define GRO_OBC_PATCH_YPC_HI 606
+#define GRO_OBC_PATCH_NCAMAX 607  /* catalogue entries used, 1..GRO_STAR_TABLE_N */
+#define GRO_OBC_PATCH_TFMOD 608   /* OBC clock modulus [s], 0 = no wrap */
+#define GRO_OBC_PATCH_MAXFOV 611  /* 611, 612: MAXFOV_1,2 (1..5) */
+#define GRO_OBC_PATCH_NFOVO 613   /* 613, 614: NFOVO_1,2 (1..MAXFOV) */
+#define GRO_OBC_PATCH_OVRFOV 615  /* 615, 616: OVRFOV_1,2 (0/1) */
+#define GRO_OBC_PATCH_TFSCAN 617  /* 617, 618: TFSCAN_1,2 (0/1) */
+#define GRO_OBC_PATCH_HRFOV 621   /* 621..630: HRFOV(i, j), id = 621 + 5 (i - 1) + (j - 1), KST counts */
+#define GRO_OBC_PATCH_VRFOV 631   /* 631..640: VRFOV(i, j) */
 #define GRO_STEP_FLAG_STOP 0x01u
 
 /* Bus and executive error counters (telemetry OBC_TLM_ERR1). */
@@ -67,7 +83,8 @@ typedef struct {
     uint32_t bad_flags;    /* sensor frame with a flag outside 0/1 */
     uint32_t sclk_invalid; /* SCLK frames with SCLK_VALID = 0 */
     uint32_t eph_load_rejected; /* element sets refused by gro_ephem_load */
-    uint32_t att_load_rejected; /* ATTEST DBC loads refused (ATTLOAD, VG/VR, AEOFF, ST) */
+    uint32_t att_load_rejected; /* ATTEST DBC loads refused (ATTLOAD, VG/VR, AEOFF, ST, DBC patches) */
+    uint32_t dbc_patch_unknown; /* DBCPATCH for an item id no module owns */
 } gro_obc_err_t;
 
 typedef struct {
