@@ -824,18 +824,21 @@ static void tlm_attest(gro_obc_t *obc)
     struct gro_icd_obc_tlm_thetb_t t;
     struct gro_icd_obc_tlm_ares_t r;
     const int ran = obc->att_ran;
+    /* the filter's view: VSD = a measurement was processed (gro_attest_update took it), UPDATE = it was
+     * applied (IENUPD = 1 and P stayed positive definite) and waits for the next KININT */
+    const int used = ran && at->vsd && mo->vsd;
 
     e.ae_cycles = (uint16_t)(at->n_cycles & 0xFFFFu);
     e.ae_updates = (uint16_t)(at->n_updates & 0xFFFFu);
-    e.ae_sensor = (uint8_t)((ran && mo->vsd && mo->sensor < 3u) ? mo->sensor : 3u);
-    e.ae_vsd = (ran && mo->vsd) ? 1u : 0u;
-    e.ae_update = (ran && mo->vsd && at->ienupd) ? 1u : 0u;
+    e.ae_sensor = (uint8_t)((used && mo->sensor < 3u) ? mo->sensor : 3u);
+    e.ae_vsd = used ? 1u : 0u;
+    e.ae_update = (used && at->update) ? 1u : 0u;
     e.ae_init = obc->att_init ? 1u : 0u;
     e.ae_tries = (uint8_t)(ran ? (mo->tries & 3u) : 0u);
     e.ae_aeoff = at->cfg.aeoff ? 1u : 0u;
     e.ae_reason1 = (uint8_t)(ran ? (mo->reason[0] & 15u) : 0u);
     e.ae_reason2 = (uint8_t)(ran ? (mo->reason[1] & 15u) : 0u);
-    e.ae_hr = (uint16_t)((ran && mo->vsd && mo->sensor < 2u && mo->hr < 16384u) ? mo->hr : 0u);
+    e.ae_hr = (uint16_t)((used && mo->sensor < 2u && mo->hr < 16384u) ? mo->hr : 0u);
     e.ae_fhst_next = obc->attm.fhst ? 1u : 0u;
     e.ae_run = (uint8_t)(ran ? 1u : 0u);
     tx_push(obc, GRO_ICD_OBC_TLM_AEST_FRAME_ID, buf, gro_icd_obc_tlm_aest_pack(buf, &e, sizeof(buf)));
@@ -860,9 +863,9 @@ static void tlm_attest(gro_obc_t *obc)
     obc->thetb_updated = 0u;
     tx_push(obc, GRO_ICD_OBC_TLM_THETB_FRAME_ID, buf, gro_icd_obc_tlm_thetb_pack(buf, &t, sizeof(buf)));
 
-    r.ae_z1 = (int16_t)to_sbits((ran && mo->vsd) ? mo->z[0] * as : 0.0, 0.01, 16);
-    r.ae_z2 = (int16_t)to_sbits((ran && mo->vsd) ? mo->z[1] * as : 0.0, 0.01, 16);
-    r.ae_sig_r = (uint16_t)to_ubits((ran && mo->vsd) ? sqrt_pos(mo->r[0]) * as : 0.0, 0.01, 16);
+    r.ae_z1 = (int16_t)to_sbits(used ? mo->z[0] * as : 0.0, 0.01, 16);
+    r.ae_z2 = (int16_t)to_sbits(used ? mo->z[1] * as : 0.0, 0.01, 16);
+    r.ae_sig_r = (uint16_t)to_ubits(used ? sqrt_pos(mo->r[0]) * as : 0.0, 0.01, 16);
     r.ae_n_badmeas = (uint8_t)((at->n_bad_meas + at->n_not_pd) & 0xFFu);
     r.ae_n_loadrej = (uint8_t)(obc->err.att_load_rejected & 0xFFu);
     tx_push(obc, GRO_ICD_OBC_TLM_ARES_FRAME_ID, buf, gro_icd_obc_tlm_ares_pack(buf, &r, sizeof(buf)));
