@@ -28,7 +28,8 @@ INPROC_SCENARIOS = ["hessi-acquisition", "hessi-acquisition-4dps", "hessi-comman
                     "hessi-reboot", "hessi-reboot-spec", "hessi-launch", "hessi-spin-up", "hessi-idle-trip-beta",
                     "hessi-idle-trip-rate", "hessi-eclipse", "hessi-bad-commands", "hessi-balance", "hessi-spin-hold",
                     "hessi-prec-albedo-045", "gro-sim-openloop", "gro-sim-orbit", "gro-obc-sensing",
-                    "gro-obc-commands", "gro-attdet-hold", "gro-attdet-slew", "gro-attdet-faults"]
+                    "gro-obc-commands", "gro-attdet-hold", "gro-attdet-slew", "gro-attdet-faults",
+                    "gro-attdet-fss"]
 # the sanitizer tier runs every in-process scenario except two long ones whose code paths others cover
 # there: hessi-bad-commands (hessi-launch + commands; the command handlers' bad input runs on the
 # sanitizer build in the node unit tests) and hessi-spin-hold (2 days of Normal; Normal spin control
