@@ -977,18 +977,11 @@ def gro_obc_attitude_error(ctx, c):
     """Angle between the OBC's attitude estimate EPA (OBC_TLM_ATT: GCI -> body, Q1..Q3 vector, Q4 >= 0 scalar,
     Wertz A(q)) and truth (q_ib, body -> GCI) (arcsec), inside [from_s, until_s]. With `per_s`, the error
     divided by the time since from_s (default 0) is returned instead (a drift rate, arcsec/s)."""
-    tl, tr = ctx["telemetry"], ctx["truth"]
-    cols = ["OBC_TLM_ATT.EPA1", "OBC_TLM_ATT.EPA2", "OBC_TLM_ATT.EPA3", "OBC_TLM_ATT.EPA_VALID"]
-    m, j = _gro_align(ctx, cols)
-    t = _col(tl, "t_s")[m]
-    ok = (_col(tl, cols[3])[m] > 0.5) & _time_window(c, t)
-    v = np.stack([_col(tl, cc)[m] for cc in cols[:3]], axis=1)
-    w = np.sqrt(np.maximum(0.0, 1.0 - np.sum(v * v, axis=1)))
-    q = _truth_vec(tr, ["qw", "qx", "qy", "qz"], j)
-    q = q / np.linalg.norm(q, axis=1)[:, None]
-    # EPA = (x, y, z, w) of the estimated q_ib (D-059); error angle = 2 acos(|<q_est, q_true>|)
-    d = np.abs(w * q[:, 0] + np.sum(v * q[:, 1:], axis=1))
-    ang = 2.0 * np.arccos(np.clip(d, -1.0, 1.0)) / ARCSEC
+    t, e, valid = _gro_att_body_error(ctx)
+    ok = valid & _time_window(c, t)
+    # the body error vector is 2 vec(dq) = 2 sin(angle / 2) axis
+    half = np.clip(np.linalg.norm(e, axis=1) * ARCSEC / 2.0, 0.0, 1.0)
+    ang = 2.0 * np.arcsin(half) / ARCSEC
     if c.get("per_s"):
         dt = t - c.get("from_s", 0.0)
         keep = ok & (dt > c.get("min_dt_s", 60.0))
