@@ -7,18 +7,22 @@ add_library(fsw_icd STATIC ${ICD_SOURCES})
 target_include_directories(fsw_icd PUBLIC ${FSW_DIR}/icd/gen)
 target_compile_options(fsw_icd PRIVATE ${FSW_C_WARNINGS})
 
+# Helpers shared by every flight node (header-only: vectors, saturation, the counts encoder).
+add_library(fsw_lib INTERFACE)
+target_include_directories(fsw_lib INTERFACE ${FSW_DIR}/lib)
+
 # HESSI ACS (HESSI spec Sec 4-7): no OS, no heap, no stdio.
 file(GLOB HESSI_SOURCES CONFIGURE_DEPENDS ${FSW_DIR}/hessi/*.c)
 add_library(fsw_hessi STATIC ${HESSI_SOURCES})
 target_include_directories(fsw_hessi PUBLIC ${FSW_DIR}/hessi ${FSW_DIR}/hal/include)
-target_link_libraries(fsw_hessi PUBLIC fsw_icd m)
+target_link_libraries(fsw_hessi PUBLIC fsw_icd fsw_lib m)
 target_compile_options(fsw_hessi PRIVATE ${FSW_C_WARNINGS})
 
 # GRO OBC (GRO seed Sec 5.1-5.2, App. C, App. D): no OS, no heap, no stdio.
 file(GLOB GRO_OBC_SOURCES CONFIGURE_DEPENDS ${FSW_DIR}/gro/obc/*.c)
 add_library(fsw_gro_obc STATIC ${GRO_OBC_SOURCES})
 target_include_directories(fsw_gro_obc PUBLIC ${FSW_DIR}/gro/obc ${FSW_DIR}/hal/include)
-target_link_libraries(fsw_gro_obc PUBLIC fsw_icd m)
+target_link_libraries(fsw_gro_obc PUBLIC fsw_icd fsw_lib m)
 target_compile_options(fsw_gro_obc PRIVATE ${FSW_C_WARNINGS})
 
 # HAL: the only flight code that touches the OS (SocketCAN, process main loop).
