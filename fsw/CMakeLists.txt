@@ -19,9 +19,18 @@ target_link_libraries(fsw_hessi PUBLIC fsw_icd fsw_lib m)
 target_compile_options(fsw_hessi PRIVATE ${FSW_C_WARNINGS})
 
 # GRO OBC (GRO seed Sec 5.1-5.2, App. C, App. D): no OS, no heap, no stdio.
-file(GLOB GRO_OBC_SOURCES CONFIGURE_DEPENDS ${FSW_DIR}/gro/obc/*.c)
+# One folder per seed section (docs/architecture.md): exec 5.1 and Table 5-5, sense 5.2.1, support 5.2.2
+# and App. C, attdet 5.2.3, control 5.2.4-5.2.5, cmd App. D; gen holds the generated tables.
+set(GRO_OBC_DIRS exec sense support attdet control cmd gen)
+set(GRO_OBC_SOURCES)
+set(GRO_OBC_INCLUDES)
+foreach(d ${GRO_OBC_DIRS})
+  file(GLOB s CONFIGURE_DEPENDS ${FSW_DIR}/gro/obc/${d}/*.c)
+  list(APPEND GRO_OBC_SOURCES ${s})
+  list(APPEND GRO_OBC_INCLUDES ${FSW_DIR}/gro/obc/${d})
+endforeach()
 add_library(fsw_gro_obc STATIC ${GRO_OBC_SOURCES})
-target_include_directories(fsw_gro_obc PUBLIC ${FSW_DIR}/gro/obc ${FSW_DIR}/hal/include)
+target_include_directories(fsw_gro_obc PUBLIC ${GRO_OBC_INCLUDES} ${FSW_DIR}/hal/include)
 target_link_libraries(fsw_gro_obc PUBLIC fsw_icd fsw_lib m)
 target_compile_options(fsw_gro_obc PRIVATE ${FSW_C_WARNINGS})
 

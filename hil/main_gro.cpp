@@ -97,7 +97,7 @@ void usage(std::FILE* f) {
                "           mode: none|stuck|dead|biased|noisy|intermittent|high_friction (RW), bias, sigma,\n"
                "           probability, axis (TAM)}]\n"
                "  ground: [{t_s, frames: [{id, data: [bytes]}], what}] - ./pil encodes {t_s, cmd: MNEMONIC, value}\n"
-               "          (fsw/gro/obc/gro_cmd_dict.tsv) and {t_s, uplink_ephemeris: true} into these frames\n"
+               "          (fsw/gro/obc/cmd/gro_cmd_dict.tsv) and {t_s, uplink_ephemeris: true} into these frames\n"
                "  nodes: [] or [\"OBC\"]\n"
                "  dds: {truth_rate_hz: 10, domain: 0}\n");
 }
@@ -224,7 +224,7 @@ int main(int argc, char** argv) {
         const std::string where = "ground[" + std::to_string(ng++) + "]";
         if (!g.is_object() || !g.contains("frames"))
           throw std::runtime_error("scenario: " + where + " has no frames (run through ./pil, which encodes the "
-                                   "App. D mnemonics of fsw/gro/obc/gro_cmd_dict.tsv)");
+                                   "App. D mnemonics of fsw/gro/obc/cmd/gro_cmd_dict.tsv)");
         const uint64_t t_us = uint64_t(std::llround(num(g, "t_s", 0.0, where) * 1e6));
         for (const auto& fr : g["frames"]) {
           fsw_can_frame_t f{};

@@ -1,6 +1,6 @@
 #!/usr/bin/env python3
-"""Generates fsw/gro/obc/gro_cmd_table.[ch] from the GRO OBC ground-command dictionary
-fsw/gro/obc/gro_cmd_dict.tsv (issue 5; seed App. D, digest F sec 5 / 5.1, GRO-D-R1..R7).
+"""Generates fsw/gro/obc/gen/gro_cmd_table.[ch] from the GRO OBC ground-command dictionary
+fsw/gro/obc/cmd/gro_cmd_dict.tsv (issue 5; seed App. D, digest F sec 5 / 5.1, GRO-D-R1..R7).
 
 The TSV is the single source: one row per App. D command D001-D187 plus the project additions
 A001... (digest F sec 5.1 "Variables other sections need"). The generated code holds
@@ -21,9 +21,9 @@ import sys
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 OBC = os.path.join(ROOT, "fsw", "gro", "obc")
-TSV = os.path.join(OBC, "gro_cmd_dict.tsv")
-OUT_H = os.path.join(OBC, "gro_cmd_table.h")
-OUT_C = os.path.join(OBC, "gro_cmd_table.c")
+TSV = os.path.join(OBC, "cmd", "gro_cmd_dict.tsv")
+OUT_H = os.path.join(OBC, "gen", "gro_cmd_table.h")
+OUT_C = os.path.join(OBC, "gen", "gro_cmd_table.c")
 COLUMNS = ["id", "mnemonic", "var", "elem", "type", "ctype", "kind", "value", "min", "max", "allowed", "units",
            "default", "group", "side_effects", "consumer", "notes"]
 WIRE = {"Byte": "GRO_WT_BYTE", "L1": "GRO_WT_L1", "I4": "GRO_WT_I4", "R4": "GRO_WT_R4", "R8": "GRO_WT_R8"}

@@ -43,7 +43,7 @@ import struct
 import sys
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
-TSV = os.path.join(ROOT, "fsw", "gro", "obc", "gro_cmd_dict.tsv")
+TSV = os.path.join(ROOT, "fsw", "gro", "obc", "cmd", "gro_cmd_dict.tsv")
 DBC = os.path.join(ROOT, "fsw", "icd", "gro.dbc")
 BASE = os.path.join(ROOT, "hil", "scenarios", "gro-obc-sensing.json")
 OUT = os.path.join(ROOT, "hil", "scenarios", "gro-obc-commands.json")

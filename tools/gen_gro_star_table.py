@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""Generates the GRO OBC onboard star catalogue fsw/gro/obc/gro_star_table.[ch] from data/stars/bsc5_v6.csv
+"""Generates the GRO OBC onboard star catalogue fsw/gro/obc/gen/gro_star_table.[ch] from data/stars/bsc5_v6.csv
 (issue 6; seed Sec 5.2.3.4 star identification, digest D sec 2.4.10: NCAMAX, ISL_n, ISU_n, LSI_n).
 
 Selection (decision, recorded in the header): every star of the BSC5 extract with V <= 5.70, the FHST's faint
@@ -22,8 +22,8 @@ import sys
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 CSV = os.path.join(ROOT, "data", "stars", "bsc5_v6.csv")
 OBC = os.path.join(ROOT, "fsw", "gro", "obc")
-OUT_H = os.path.join(OBC, "gro_star_table.h")
-OUT_C = os.path.join(OBC, "gro_star_table.c")
+OUT_H = os.path.join(OBC, "gen", "gro_star_table.h")
+OUT_C = os.path.join(OBC, "gen", "gro_star_table.c")
 MAG_LIMIT = 5.70
 BAND_CMAG = 50  # +- 0.50 mag in 0.01-mag counts
 

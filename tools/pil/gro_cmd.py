@@ -1,4 +1,4 @@
-"""GRO ground commands as the ground tools see them: the App. D dictionary (fsw/gro/obc/gro_cmd_dict.tsv)
+"""GRO ground commands as the ground tools see them: the App. D dictionary (fsw/gro/obc/cmd/gro_cmd_dict.tsv)
 encoded into GND_CMD frames (fsw/icd/gro.dbc, D-059 and the H4 decision in docs/decisions.md).
 
 GND_CMD (0x050, 8 bytes, little-endian): CMD_OPCODE u16 (App. D row Dnnn -> nnn, addition Annn -> 200+nnn),
@@ -26,7 +26,7 @@ import struct
 
 from . import icd
 
-DICT_PATH = os.path.join(icd.ROOT, "fsw", "gro", "obc", "gro_cmd_dict.tsv")
+DICT_PATH = os.path.join(icd.ROOT, "fsw", "gro", "obc", "cmd", "gro_cmd_dict.tsv")
 GND_CMD_ID = 0x050
 WIRE = {"Byte": 1, "L1": 2, "I4": 3, "R4": 4, "R8": 5}
 R8_LO = 6

@@ -1,4 +1,4 @@
-"""fsw/gro/obc/gro_cmd_table.[ch] are what tools/gen_gro_cmds.py makes from gro_cmd_dict.tsv, and the TSV
+"""fsw/gro/obc/gen/gro_cmd_table.[ch] are what tools/gen_gro_cmds.py makes from gro_cmd_dict.tsv, and the TSV
 holds exactly the 187 App. D commands of spec digest F sec 5 (parsed here from the digest markdown, the
 independent source) plus the project additions A001.. (digest F sec 5.1). GRO-D-R1..R6."""
 import os
@@ -125,7 +125,7 @@ def test_generator_rejects_bad_dictionaries(tsv):
 
 
 def test_status_codes_match_the_dbc():  # GRO-D-R7: ack status names in gro.dbc = gro_cmd_status_t
-    with open(os.path.join(ROOT, "fsw", "gro", "obc", "gro_cmd.h"), encoding="utf-8") as f:
+    with open(os.path.join(ROOT, "fsw", "gro", "obc", "cmd", "gro_cmd.h"), encoding="utf-8") as f:
         enum = dict((m.group(1), int(m.group(2))) for m in re.finditer(r"GRO_CMD_ST_([A-Z_]+) = (\d+)", f.read()))
     enum.pop("COUNT")
     with open(os.path.join(ROOT, "fsw", "icd", "gro.dbc"), encoding="utf-8") as f:

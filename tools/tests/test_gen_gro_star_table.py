@@ -1,4 +1,4 @@
-"""fsw/gro/obc/gro_star_table.[ch] are what tools/gen_gro_star_table.py makes from data/stars/bsc5_v6.csv, and the
+"""fsw/gro/obc/gen/gro_star_table.[ch] are what tools/gen_gro_star_table.py makes from data/stars/bsc5_v6.csv, and the
 table holds exactly the V <= 5.70 stars of the CSV with the right unit vectors and magnitude bands (issue 6, seed
 Sec 5.2.3.4 star identification, GRO-5.2.3.4-R22). The C table is parsed here independently of the generator."""
 import math
@@ -9,8 +9,8 @@ import sys
 
 ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 CSV = os.path.join(ROOT, "data", "stars", "bsc5_v6.csv")
-TABLE_C = os.path.join(ROOT, "fsw", "gro", "obc", "gro_star_table.c")
-TABLE_H = os.path.join(ROOT, "fsw", "gro", "obc", "gro_star_table.h")
+TABLE_C = os.path.join(ROOT, "fsw", "gro", "obc", "gen", "gro_star_table.c")
+TABLE_H = os.path.join(ROOT, "fsw", "gro", "obc", "gen", "gro_star_table.h")
 ROW = re.compile(r"\{\{([^,]+), ([^,]+), ([^}]+)\}, (-?\d+), (-?\d+), (\d+)u\},")
 
 

@@ -8,7 +8,7 @@
 #include <memory>
 #include <vector>
 
-#include "gro_obc_test_node.hpp"
+#include "fsw/gro/obc/gro_obc_test_node.hpp"
 
 extern "C" {
 #include "gro_icd.h"

@@ -16,7 +16,7 @@
 #include <string>
 #include <vector>
 
-#include "gro_obc_test_node.hpp"
+#include "fsw/gro/obc/gro_obc_test_node.hpp"
 
 extern "C" {
 #include "gro_attest.h"
