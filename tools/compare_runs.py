@@ -54,11 +54,12 @@ def cmd_run(a):
     out = os.path.abspath(a.out)
     os.makedirs(out, exist_ok=True)
     names = a.scenarios.split(",") if a.scenarios else scenarios_of(checkout)
-    # build once, serially, before the parallel runs (each ./pil run checks its build)
-    subprocess.run([os.path.join(checkout, "pil"), "build"], cwd=checkout, check=True)
+    # each ./pil run brings its release build up to date first: the first run goes alone, so that the
+    # parallel ones find nothing left to build
     rows = []
+    first = [run_one(checkout, names[0], out)] if names else []
     with cf.ThreadPoolExecutor(max_workers=a.jobs) as ex:
-        for name, seed, rc, wall in ex.map(lambda n: run_one(checkout, n, out), names):
+        for name, seed, rc, wall in first + list(ex.map(lambda n: run_one(checkout, n, out), names[1:])):
             print(f"compare_runs: {name} seed {seed}: exit {rc}, {wall:.0f} s", file=sys.stderr, flush=True)
             rows.append({"scenario": name, "seed": seed, "exit": rc, "wall_s": round(wall, 1)})
     head = subprocess.run(["git", "-C", checkout, "rev-parse", "HEAD"], capture_output=True, text=True).stdout.strip()
