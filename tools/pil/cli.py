@@ -37,6 +37,8 @@ def _common_run_args(p):
     p.add_argument("--no-plots", action="store_true", help="skip the PNG plots")
     p.add_argument("--no-candump", action="store_true", help="socketcan: do not record with the real candump")
     p.add_argument("--sanitize", action="store_true", help="use the ASan+UBSan build (build-san/)")
+    p.add_argument("--wall-limit", type=float, metavar="S",
+                   help="stop the run and fail after S seconds of wall time (default: no limit)")
 
 
 SWEEP_HELP = """Monte Carlo sweep: run one scenario once per seed, in-process (--bus inproc, no plots), J cases

@@ -129,13 +129,76 @@ def run(args):
         cmd += ["--tick-timeout-ms", str(args.tick_timeout_ms)]
     cd = start_candump(bus.split(":", 1)[1], out_dir) if bus.startswith("socketcan:") and not args.no_candump else None
     t0 = time.time()
+    limit = getattr(args, "wall_limit", None)
     try:
-        r = subprocess.run(cmd)
+        rc = run_limited(cmd, limit)
     finally:
         candump_log = stop_candump(cd, out_dir)
-    if r.returncode != 0:
-        raise SystemExit(f"pil: lockstep run failed (exit {r.returncode}); see output above")
+    if rc is None:
+        raise SystemExit(f"pil: {name} exceeded its wall-time limit of {limit:.0f} s and was stopped "
+                         f"(a hang, or a much slower machine: see {out_dir}; --wall-limit raises it)")
+    if rc != 0:
+        raise SystemExit(f"pil: lockstep run failed (exit {rc}); see output above")
     return post_process(out_dir, sc, args, time.time() - t0, candump_log)
+
+
+def run_logged(args, log_path):
+    """run(args) with every line of output, this process's and the lockstep binary's, going to log_path
+    (for worker processes: sweep cases, test-tier scenarios). Returns (summary or None, error text or
+    None, wall seconds); a failure of the run is returned, not raised."""
+    import traceback
+    os.makedirs(os.path.dirname(os.path.abspath(log_path)), exist_ok=True)
+    sys.stdout.flush()
+    sys.stderr.flush()
+    saved = os.dup(1), os.dup(2)
+    fd = os.open(log_path, os.O_WRONLY | os.O_CREAT | os.O_TRUNC, 0o644)
+    os.dup2(fd, 1)
+    os.dup2(fd, 2)
+    os.close(fd)
+    t0 = time.time()
+    summary, err = None, None
+    try:
+        summary = run(args)
+    except SystemExit as e:
+        err = str(e.code) if e.code not in (None, 0) else None
+        if err:
+            print(err, file=sys.stderr)
+    except Exception as e:  # one broken case is a failed case, not the end of its caller
+        traceback.print_exc()
+        err = f"{type(e).__name__}: {e}"
+    finally:
+        sys.stdout.flush()
+        sys.stderr.flush()
+        os.dup2(saved[0], 1)
+        os.dup2(saved[1], 2)
+        os.close(saved[0])
+        os.close(saved[1])
+    return summary, err, time.time() - t0
+
+
+def run_limited(cmd, limit_s=None):
+    """Runs the lockstep binary; returns its exit status, or None when it outlived limit_s of wall time.
+    With a limit the runner gets a process group of its own, so that on expiry it and the flight
+    processes it started (and nothing else) are killed."""
+    if not limit_s:
+        return subprocess.run(cmd).returncode
+    p = subprocess.Popen(cmd, start_new_session=True)
+    try:
+        return p.wait(timeout=limit_s)
+    except subprocess.TimeoutExpired:
+        try:
+            os.killpg(p.pid, signal.SIGKILL)  # this run's own group: the runner and its flight processes
+        except ProcessLookupError:
+            pass
+        p.wait()
+        return None
+    except BaseException:
+        try:
+            os.killpg(p.pid, signal.SIGKILL)
+        except ProcessLookupError:
+            pass
+        p.wait()
+        raise
 
 
 def post_process(out_dir, sc, args, wall_total, candump_log=None):

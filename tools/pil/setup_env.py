@@ -28,9 +28,14 @@ DEBIAN_PACKAGES = [
 ]
 
 BUILDS = {
-    "release": ("build", ["-DCMAKE_BUILD_TYPE=RelWithDebInfo"]),
-    # optimised (-O2 -g) so that long in-process scenarios stay affordable under ASan + UBSan
-    "san": ("build-san", ["-DCMAKE_BUILD_TYPE=RelWithDebInfo", "-DPIL_SANITIZE=ON"]),
+    "release": ("build", ["-DCMAKE_BUILD_TYPE=RelWithDebInfo"], []),
+    # ASan + UBSan at -O1 with line tables (-g1): what the sanitizers' own documentation advises, quicker to
+    # compile than -O2 -g and fast enough for the sanitizer tier's short scenarios. Only what that tier runs
+    # is built (the unit tests and the two runners, without DDS, which the tier does not use).
+    "san": ("build-san", ["-DCMAKE_BUILD_TYPE=RelWithDebInfo", "-DPIL_SANITIZE=ON", "-DPIL_DDS=OFF",
+                          "-DCMAKE_C_FLAGS_RELWITHDEBINFO=-O1 -g1 -DNDEBUG",
+                          "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O1 -g1 -DNDEBUG"],
+            ["unit_tests", "pil_hessi", "pil_gro"]),
 }
 
 
@@ -147,7 +152,7 @@ def ensure_venv():
 
 def build(kind="release", quiet=True):
     """Configure once, then let ninja decide what is out of date."""
-    sub, flags = BUILDS[kind]
+    sub, flags, targets = BUILDS[kind]
     bdir = os.path.join(ROOT, sub)
     args = [f"-DPIL_PYTHON={VENV_PY}"] + flags
     stamp = os.path.join(bdir, ".pil-configure-args")
@@ -158,7 +163,8 @@ def build(kind="release", quiet=True):
                        stdout=subprocess.DEVNULL if quiet else None)
         with open(stamp, "w") as f:
             f.write(" ".join(args))
-    r = subprocess.run(["cmake", "--build", bdir], capture_output=True, text=True)
+    r = subprocess.run(["cmake", "--build", bdir] + (["--target"] + targets if targets else []),
+                       capture_output=True, text=True)
     if r.returncode != 0:
         sys.stdout.write(r.stdout[-20000:])
         sys.stderr.write(r.stderr[-20000:])

@@ -22,7 +22,6 @@ import math
 import os
 import sys
 import time
-import traceback
 
 # standard library only at import: ./pil parses --seeds (parse_seeds) under the system python3,
 # before it re-executes itself in .venv; numpy, matplotlib and the runner are imported where used
@@ -254,32 +253,8 @@ def _run_case(scenario, seed, case_dir, build_dir):
     ns = argparse.Namespace(scenario=scenario, bus="inproc", seed=seed, speed=0.0, out=case_dir, duration=None,
                             kill_fsw_at=None, dead_ticks=None, tick_timeout_ms=None, no_plots=True,
                             no_candump=True, build_dir=build_dir)
-    sys.stdout.flush()
-    sys.stderr.flush()
-    saved = os.dup(1), os.dup(2)
-    fd = os.open(os.path.join(case_dir, "run.txt"), os.O_WRONLY | os.O_CREAT | os.O_TRUNC, 0o644)
-    os.dup2(fd, 1)
-    os.dup2(fd, 2)
-    os.close(fd)
-    t0 = time.time()
-    err = None
-    try:
-        runmod.run(ns)
-    except SystemExit as e:
-        err = str(e.code) if e.code not in (None, 0) else None
-        if err:
-            print(err, file=sys.stderr)
-    except Exception as e:  # one broken case is a failed case, not the end of the sweep
-        traceback.print_exc()
-        err = f"{type(e).__name__}: {e}"
-    finally:
-        sys.stdout.flush()
-        sys.stderr.flush()
-        os.dup2(saved[0], 1)
-        os.dup2(saved[1], 2)
-        os.close(saved[0])
-        os.close(saved[1])
-    return seed, err, time.time() - t0
+    _, err, wall = runmod.run_logged(ns, os.path.join(case_dir, "run.txt"))
+    return seed, err, wall
 
 
 # ----------------------------------------------------------------------------- aggregation

@@ -1,15 +1,24 @@
-"""./pil test: every test tier, in order; each prints what it checks and a PASS/FAIL line.
+"""./pil test: every test tier, in order; each prints what it checks and a PASS/FAIL line, and the
+run ends with the time each tier took against its budget (README "Test tiers").
 
   unit       ctest on build/: the GoogleTest executable, the ICD drift check, the flight-code
-             symbol-rule self-test, the Python tool tests
-  sanitizer  ctest on build-san/ (ASan + UBSan) and the in-process scenarios on the sanitizer build
-  scenarios  every scenario in-process, and determinism (same seed -> byte-identical bus.log)
+             symbol-rule self-test, the Python tool tests (each of these runs once, here only)
+  sanitizer  the GoogleTest executable of build-san/ (ASan + UBSan), and one short representative
+             scenario per spacecraft area in-process on the sanitizer build
+  scenarios  every scenario of hil/scenarios in-process (two at a time), a launch-sweep sample, the
+             balance procedure, determinism (same seed -> byte-identical bus.log)
   vm         SocketCAN in the qemu VM: a scenario over vcan0 with real candump, equality of its frames
              with the in-process run, live ./pil cmd + ./pil monitor, dead-node detection
+
+Every scenario run has a wall-time limit (WALL_LIMIT_S), so that a hang fails at once with a message
+instead of stalling the suite. Long campaigns are not here: `./pil sweep` (seed sweeps; the tier runs a
+sample of two seeds) and `./pil bench`.
 """
 import argparse
+import concurrent.futures as cf
 import filecmp
 import json
+import multiprocessing as mp
 import os
 import shutil
 import subprocess
@@ -23,6 +32,7 @@ from . import run as runmod
 ROOT = icd.ROOT
 PIL = os.path.join(ROOT, "pil")
 TEST_RUNS = os.path.join(ROOT, "runs", "test")
+JOBS = 2  # scenarios at a time (this machine class has two cores)
 
 INPROC_SCENARIOS = ["hessi-acquisition", "hessi-acquisition-4dps", "hessi-commands", "hessi-fss-failure",
                     "hessi-reboot", "hessi-reboot-spec", "hessi-launch", "hessi-spin-up", "hessi-idle-trip-beta",
@@ -30,20 +40,26 @@ INPROC_SCENARIOS = ["hessi-acquisition", "hessi-acquisition-4dps", "hessi-comman
                     "hessi-prec-albedo-045", "gro-sim-openloop", "gro-sim-orbit", "gro-obc-sensing",
                     "gro-obc-commands", "gro-attdet-hold", "gro-attdet-slew", "gro-attdet-faults",
                     "gro-attdet-fss"]
-# the sanitizer tier runs every in-process scenario except two long ones whose code paths others cover
-# there: hessi-bad-commands (hessi-launch + commands; the command handlers' bad input runs on the
-# sanitizer build in the node unit tests) and hessi-spin-hold (2 days of Normal; Normal spin control
-# runs in hessi-launch and hessi-fss-failure). Together they took 3.5 min under ASan. gro-sim-orbit
-# (dynamics mode) runs the same GroSim code as gro-sim-openloop, which stays; gro-attdet-hold (three orbits
-# of the ATTEST loop) runs the code of gro-attdet-slew and gro-attdet-faults, which stay.
-SANITIZER_SCENARIOS = [s for s in INPROC_SCENARIOS
-                       if s not in ("hessi-bad-commands", "hessi-spin-hold", "gro-sim-orbit", "gro-attdet-hold")]
+# The sanitizer tier runs the unit tests and a short representative scenario per area on the ASan+UBSan
+# build: HESSI's command handlers with bad input and mode changes (hessi-commands), its sensing and
+# acquisition with a failed FSS (hessi-fss-failure); the GRO OBC with every ground command, malformed ones
+# included (gro-obc-commands), and ATTEST with device faults (gro-attdet-faults). The other scenarios run
+# the same code on the release build in the scenarios tier.
+SANITIZER_SCENARIOS = ["hessi-commands", "hessi-fss-failure", "gro-obc-commands", "gro-attdet-faults"]
 # plots are drawn (and so exercised) for these; the others skip them to keep the tier short
 PLOT_SCENARIOS = ("hessi-acquisition", "hessi-launch", "gro-sim-openloop", "gro-obc-sensing", "gro-attdet-hold")
 # the launch sweep's sample in the tier (seed 1 runs above; `./pil sweep` runs the full 50)
-LAUNCH_SAMPLE_SEEDS = [2, 3, 4, 5]
+LAUNCH_SAMPLE_SEEDS = [2, 3]
 # extra seeds run in the scenarios tier (sunlit and eclipse reboot starts; the spec case starts in eclipse)
 SCENARIO_SEEDS = {"hessi-reboot": [1, 2, 3, 4, 5], "hessi-reboot-spec": [2]}
+# Wall-time limit of one scenario run [s]: a hang fails fast with a clear message. Generous (several times
+# what a run takes here on a loaded machine), so that a slow machine does not fail; the sanitizer build runs
+# SANITIZER_SLOWDOWN times longer.
+WALL_LIMIT_S = 600.0
+SANITIZER_SLOWDOWN = 3.0
+# Per-tier budget [s] on this 2-core machine (README "Test tiers"); exceeding it is reported, not failed:
+# timing is no pass/fail criterion on a shared machine.
+TIER_BUDGET_S = {"unit": 60, "sanitizer": 240, "scenarios": 420, "vm": 360}
 # hessi-launch (separation to science, ~44 h simulated) passes with the D-042 Spin-mode gate.
 VM_DURATION_S = 60.0      # socketcan run in the VM (TCG is slow; the inproc twin is compared frame by frame)
 VM_GRO_DURATION_S = 40.96  # 320 ticks: the GRO OBC node over socketcan in the VM, compared with its inproc twin
@@ -59,7 +75,7 @@ def log(msg):
 def _ns(scenario, out, **kw):
     d = dict(scenario=scenario, bus="inproc", seed=1, speed=0.0, out=out, duration=None, kill_fsw_at=None,
              dead_ticks=None, tick_timeout_ms=None, no_plots=False, no_candump=False,
-             build_dir=os.path.join(ROOT, "build"))
+             build_dir=os.path.join(ROOT, "build"), wall_limit=WALL_LIMIT_S)
     d.update(kw)
     return argparse.Namespace(**d)
 
@@ -74,6 +90,42 @@ class Tally:
         return ok
 
 
+def _case(ns):
+    """Worker process: one scenario run, its output into <out>/run.txt. Returns (summary or None, error)."""
+    summary, err, _ = runmod.run_logged(ns, os.path.join(ns.out, "run.txt"))
+    if summary:
+        summary = {k: summary[k] for k in ("pass", "sim_seconds", "wall_seconds", "criteria", "dead_nodes",
+                                           "transport")}
+    return summary, err
+
+
+def run_cases(t, cases, jobs=JOBS, require_pass=True):
+    """Runs (label, namespace) cases `jobs` at a time in worker processes and checks each: the run
+    finished, it used the in-process transport, no node was declared dead, and (require_pass) every
+    criterion passed. Returns {label: summary} of the runs that finished."""
+    done = {}
+    ctx = mp.get_context("fork")  # the workers need nothing re-imported; the parent has no threads here
+    with cf.ProcessPoolExecutor(max_workers=jobs, mp_context=ctx) as pool:
+        futs = {pool.submit(_case, ns): (label, ns) for label, ns in cases}
+        for fut in cf.as_completed(futs):
+            label, ns = futs[fut]
+            try:
+                s, err = fut.result()
+            except Exception as e:  # the worker itself died
+                s, err = None, f"worker failed: {type(e).__name__}: {e}"
+            if s is None:
+                t.check(label, False, f"{err or 'no summary'} (log: {os.path.join(ns.out, 'run.txt')})")
+                continue
+            failed = [c["id"] for c in s["criteria"] if c["pass"] is False]
+            ok = (s["pass"] or not require_pass) and s["transport"] == "inproc" and not s["dead_nodes"]
+            t.check(label, ok, f"{s['sim_seconds']:.0f} sim s in {s['wall_seconds']:.1f} s"
+                    + (f"; failed: {', '.join(failed)}" if failed else "")
+                    + (f"; dead nodes {s['dead_nodes']}" if s["dead_nodes"] else "")
+                    + ("" if s["transport"] == "inproc" else f"; transport {s['transport']}, not inproc"))
+            done[label] = s
+    return done
+
+
 def _ctest(build, label, t):
     r = subprocess.run(["ctest", "--test-dir", os.path.join(ROOT, build), "--output-on-failure", "-j2"])
     t.check(f"{label}: ctest in {build}/", r.returncode == 0, f"exit {r.returncode}")
@@ -84,25 +136,35 @@ def tier_unit(t):
 
 
 def tier_sanitizer(t):
-    _ctest("build-san", "sanitizer", t)
-    for sc in SANITIZER_SCENARIOS:
-        out = os.path.join(TEST_RUNS, f"san-{sc}")
-        seed = SCENARIO_SEEDS.get(sc, [1])[0]
-        s = runmod.run(_ns(sc, out, no_plots=True, seed=seed, build_dir=os.path.join(ROOT, "build-san")))
-        t.check(f"sanitizer: {sc} in-process on the ASan+UBSan build", s["pass"],
-                f"{s['sim_seconds']:.0f} sim s in {s['wall_seconds']:.1f} s")
+    # the GoogleTest executable once, as one process (ctest would start it once per test: 600 ASan start-ups);
+    # the build checks and the Python tests do not depend on the build type and ran in the unit tier
+    exe = os.path.join(ROOT, "build-san", "unit_tests", "unit_tests")
+    r = subprocess.run([exe, "--gtest_brief=1"])
+    t.check("sanitizer: the GoogleTest executable on the ASan+UBSan build (build-san/)", r.returncode == 0,
+            f"exit {r.returncode}")
+    cases = [(f"sanitizer: {sc} in-process on the ASan+UBSan build",
+              _ns(sc, os.path.join(TEST_RUNS, f"san-{sc}"), no_plots=True, seed=SCENARIO_SEEDS.get(sc, [1])[0],
+                  build_dir=os.path.join(ROOT, "build-san"), wall_limit=WALL_LIMIT_S * SANITIZER_SLOWDOWN))
+             for sc in SANITIZER_SCENARIOS]
+    run_cases(t, cases)
 
 
 def tier_scenarios(t):
+    cases = []
     for sc in INPROC_SCENARIOS:
         for seed in SCENARIO_SEEDS.get(sc, [1]):
             out = os.path.join(TEST_RUNS, sc if seed == 1 else f"{sc}-seed{seed}")
-            s = runmod.run(_ns(sc, out, seed=seed, no_plots=sc not in PLOT_SCENARIOS or seed != 1))
-            t.check(f"scenario {sc} seed {seed} (inproc)", s["pass"])
+            cases.append((f"scenario {sc} seed {seed} (inproc)",
+                          _ns(sc, out, seed=seed, no_plots=sc not in PLOT_SCENARIOS or seed != 1)))
+    # the longest first, so that the two workers finish together
+    order = {n: i for i, n in enumerate(["hessi-bad-commands", "hessi-launch", "gro-attdet-hold", "hessi-spin-hold",
+                                         "gro-sim-openloop", "gro-obc-sensing"])}
+    cases.sort(key=lambda c: order.get(c[1].scenario, len(order)))
+    run_cases(t, cases)
     # "from any orientation": a sample of the launch sweep, in parallel
     from . import sweep
     out = os.path.join(TEST_RUNS, "launch-sweep-sample")
-    cases = sweep.run_sweep("hessi-launch", LAUNCH_SAMPLE_SEEDS, 2, out, os.path.join(ROOT, "build"),
+    cases = sweep.run_sweep("hessi-launch", LAUNCH_SAMPLE_SEEDS, JOBS, out, os.path.join(ROOT, "build"),
                             progress=False, prune_logs=True)
     t.check(f"HESSI-3.2-R7 launch sweep sample: seeds {LAUNCH_SAMPLE_SEEDS} all reach Normal and meet every criterion",
             sweep.sweep_ok(cases), "; ".join(f"seed {c['seed']}: {'PASS' if c.get('pass') else 'FAIL'}"
@@ -129,17 +191,19 @@ def tier_scenarios(t):
             r.returncode == 0 and "TLM_A(" in r.stdout and "SPIN_RATE_EST:" in r.stdout and "rad/s" in r.stdout,
             f"{r.stdout.count('::')} frames decoded")
     # determinism: same seed, same build -> the same bus log, byte for byte (3000 s of hessi-acquisition,
-    # every frame logged)
+    # every frame logged); the repeat runs in parallel with the other seed, as the first did with the tier
     out_a = os.path.join(TEST_RUNS, "determinism-a")
     out_b = os.path.join(TEST_RUNS, "determinism-repeat")
     out_c = os.path.join(TEST_RUNS, "determinism-other-seed")
-    for out, seed in ((out_a, 1), (out_b, 1), (out_c, 2)):
-        runmod.run(_ns("hessi-acquisition", out, no_plots=True, seed=seed, duration=3000.0))
+    done = run_cases(t, [(f"determinism run {os.path.basename(out)} (hessi-acquisition seed {seed}, 3000 s)",
+                          _ns("hessi-acquisition", out, no_plots=True, seed=seed, duration=3000.0))
+                         for out, seed in ((out_a, 1), (out_b, 1), (out_c, 2))], require_pass=False)
     a, b = os.path.join(out_a, "bus.log"), os.path.join(out_b, "bus.log")
+    have = len(done) == 3 and all(os.path.exists(p) for p in (a, b, os.path.join(out_c, "bus.log")))
     t.check("determinism: hessi-acquisition seed 1 twice gives a byte-identical bus.log",
-            filecmp.cmp(a, b, shallow=False), f"{os.path.getsize(a)} bytes")
+            have and filecmp.cmp(a, b, shallow=False), f"{os.path.getsize(a)} bytes" if have else "a run is missing")
     t.check("determinism: a different seed gives a different bus.log",
-            not filecmp.cmp(a, os.path.join(out_c, "bus.log"), shallow=False))
+            have and not filecmp.cmp(a, os.path.join(out_c, "bus.log"), shallow=False))
 
 
 def _frames(path, skip_ids=(0x012, 0x013)):
@@ -304,6 +368,7 @@ TIERS = [("unit", tier_unit), ("sanitizer", tier_sanitizer), ("scenarios", tier_
 def run_tiers(selected=None):
     t = Tally()
     t0 = time.time()
+    took = []
     for name, fn in TIERS:
         if selected and name not in selected:
             continue
@@ -315,8 +380,13 @@ def run_tiers(selected=None):
             t.check(f"{name}: tier ran to completion", False, str(e))
         except Exception as e:  # a crash in one tier is a failure, not the end of the report
             t.check(f"{name}: tier ran to completion", False, repr(e))
-        log(f"--- tier {name}: {time.time() - ts:.0f} s ---")
+        took.append((name, time.time() - ts))
+        log(f"--- tier {name}: {took[-1][1]:.0f} s ---")
     print(f"\npil test: {len(t.passed) + len(t.failed)} checks in {time.time() - t0:.0f} s")
+    print(f"  {'tier':<10} {'seconds':>8} {'budget':>7}")
+    for name, secs in took:
+        b = TIER_BUDGET_S.get(name)
+        print(f"  {name:<10} {secs:>8.0f} {b:>7}" + ("  OVER BUDGET" if b is not None and secs > b else ""))
     for n in t.failed:
         print(f"  FAILED: {n}")
     print(f"{len(t.passed)} passed, {len(t.failed)} failed")
