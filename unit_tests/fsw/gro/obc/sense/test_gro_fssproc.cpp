@@ -62,7 +62,7 @@ gro_fss_cfg_t LinearCfg(double af11, double af12)
 }  // namespace
 
 // GRO-5.2.1.2-R1: 32.768 s = 256 bus ticks of 128 ms (D-048) = 32 * 1.024 s; the constant is in ms.
-TEST(GroObcFss, PeriodIs32768ms_R1)
+TEST(GroFssproc, PeriodIs32768ms_R1)
 {
     // Verifies: GRO-5.2.1.2-R1
     EXPECT_EQ(GRO_FSSPROC_PERIOD_MS, 32768u);
@@ -73,7 +73,7 @@ TEST(GroObcFss, PeriodIs32768ms_R1)
 // GRO-5.2.1.2-R4, -R5, -R6: the default coefficients invert the bus's tan-linear counts. For each angle the
 // count is encoded by the DBC formula; TA must be tan(alpha) within half an LSB, and equal the DBC decoding
 // -0.62487 + 7.628e-5 N to rounding.
-TEST(GroObcFss, DefaultCalibrationInvertsBusCounts_R4_R5)
+TEST(GroFssproc, DefaultCalibrationInvertsBusCounts_R4_R5)
 {
     // Verifies: GRO-5.2.1.2-R4 GRO-5.2.1.2-R5 GRO-5.2.1.2-R6
     gro_fss_state_t s;
@@ -103,7 +103,7 @@ TEST(GroObcFss, DefaultCalibrationInvertsBusCounts_R4_R5)
 
 // T-FSS-1, GRO-5.2.1.2-R2: SUNPRS = 0 -> no further processing: TA, TB hold, SUNPRS output 0, and no
 // divide is attempted (the config would make 1 - AF19 X = 0 if it were).
-TEST(GroObcFss, SunAbsentSkipsProcessing_R2)
+TEST(GroFssproc, SunAbsentSkipsProcessing_R2)
 {
     // Verifies: GRO-5.2.1.2-R2
     gro_fss_state_t s;
@@ -128,7 +128,7 @@ TEST(GroObcFss, SunAbsentSkipsProcessing_R2)
 
 // T-FSS-2, GRO-5.2.1.2-R3: B_CONV = 0, A_CONV = 1e-4 rad/count, FSSA = 0.2 rad -> C = 0.2/1e-4 = 2000;
 // with AF12 = 1e-4 (others 0): X = 1e-4 * 2000 = 0.2 = TA. B_CONV = 0.01: C = 0.19/1e-4 = 1900.
-TEST(GroObcFss, RadianToCountConversion_R3)
+TEST(GroFssproc, RadianToCountConversion_R3)
 {
     // Verifies: GRO-5.2.1.2-R3
     gro_fss_cfg_t c = LinearCfg(0.0, 1e-4);
@@ -151,7 +151,7 @@ TEST(GroObcFss, RadianToCountConversion_R3)
 
 // T-FSS-3, GRO-5.2.1.2-R5: AF19 = 0.1, X = 0.2 -> TA = 0.3/0.98 = 0.306122449; AF29 = -0.2, Y = 0.1 ->
 // TB = -0.1/1.02 = -0.0980392157. With AF19 = tan 5 deg and X = tan 20 deg, TA = tan 25 deg (tan addition).
-TEST(GroObcFss, AlignmentRotation_R5)
+TEST(GroFssproc, AlignmentRotation_R5)
 {
     // Verifies: GRO-5.2.1.2-R5
     gro_fss_state_t s;
@@ -183,7 +183,7 @@ TEST(GroObcFss, AlignmentRotation_R5)
 // T-FSS-4, GRO-5.2.1.2-R4: the two sine terms, with arguments chosen to give known sines at C = 1000:
 // AF14 = (pi/2)/1000, AF15 = 0 -> sin = 1, X gains AF13 = 0.01; AF17 = (pi/6)/1000, AF18 = 0 -> sin = 1/2,
 // X gains AF16/2 = 0.0015 for AF16 = 0.003. Phase only: AF17 = 0, AF18 = pi/2 -> AF16 * 1; AF18 = pi -> 0.
-TEST(GroObcFss, SineCalibrationTerms_R4)
+TEST(GroFssproc, SineCalibrationTerms_R4)
 {
     // Verifies: GRO-5.2.1.2-R4
     gro_fss_cfg_t c = LinearCfg(0.05, 1e-4);  // linear part at C = 1000: 0.05 + 0.1 = 0.15
@@ -230,7 +230,7 @@ TEST(GroObcFss, SineCalibrationTerms_R4)
 // T-FSS-5, GRO-5.2.1.2-R4, -R6: HN selects the coefficient set k = HN + 1 and that head's counts and
 // presence bit; HN is echoed. Head 1: AF11 = 0.1, head 2: AF11 = -0.3 (AF12 = 1e-4 both).
 // HN = 0 with counts 1000 -> 0.1 + 0.1 = 0.2; HN = 1 with counts 3000 -> -0.3 + 0.3 = 0.0.
-TEST(GroObcFss, HeadSelectsCoefficientSetAndCounts_R4_R6)
+TEST(GroFssproc, HeadSelectsCoefficientSetAndCounts_R4_R6)
 {
     // Verifies: GRO-5.2.1.2-R4 GRO-5.2.1.2-R6
     gro_fss_state_t s;
@@ -259,7 +259,7 @@ TEST(GroObcFss, HeadSelectsCoefficientSetAndCounts_R4_R6)
 }
 
 // Bad input: HN not 0/1, counts above 14 bits, NULL pointers -> counted, outputs held, SUNPRS 0.
-TEST(GroObcFss, BadInputsCountedAndSurvived)
+TEST(GroFssproc, BadInputsCountedAndSurvived)
 {
     // Verifies: GRO-5.2.1.2-R2 GRO-5.2.1.2-R6
     gro_fss_state_t s;
@@ -296,7 +296,7 @@ TEST(GroObcFss, BadInputsCountedAndSurvived)
 }
 
 // Validated load: NaN/Inf coefficients, |AF19| > 1, A_CONV = 0 are refused and the active set is unchanged.
-TEST(GroObcFss, ConfigLoadValidated)
+TEST(GroFssproc, ConfigLoadValidated)
 {
     // Verifies: GRO-5.2.1.2-R4 GRO-5.2.1.2-R5
     gro_fss_state_t s;
@@ -326,7 +326,7 @@ TEST(GroObcFss, ConfigLoadValidated)
 }
 
 // 1 - AF19 X = 0 (AF19 = 1, X = 1) and an overflowing calibration (X = Inf) -> n_singular, held, no NaN.
-TEST(GroObcFss, SingularOrOverflowHeld)
+TEST(GroFssproc, SingularOrOverflowHeld)
 {
     // Verifies: GRO-5.2.1.2-R5
     gro_fss_state_t s;
@@ -358,7 +358,7 @@ TEST(GroObcFss, SingularOrOverflowHeld)
 // with the generated ICD code -> FSSPROC. The Sun is placed at alpha = 10 deg, beta = -5 deg in head 1
 // axes using the App. A.9.1 mounting written out here (rows X = +Y_B, Y = (-sin60, 0, cos60),
 // Z = (cos60, 0, sin60)); expected TA = tan 10 deg, TB = tan(-5 deg) within half an LSB.
-TEST(GroObcFss, EndToEndThroughSimulatorAndBus)
+TEST(GroFssproc, EndToEndThroughSimulatorAndBus)
 {
     // Verifies: GRO-5.2.1.2-R2 GRO-5.2.1.2-R4 GRO-5.2.1.2-R5 GRO-5.2.1.2-R6
     sim::GroFssConfig cfg;

@@ -67,7 +67,7 @@ double CascadeH(int n, double a, double gpbs)
 // ---------------------------------------------------------------- configuration
 
 // GRO-5.2.1.1-R2: two first-order stages, 0.1 Hz, below the 0.36 Hz bending mode, above 0.013 Hz.
-TEST(GroObcGyroConfig, DefaultTableIsValidAndMatchesSpec)
+TEST(GroGyro, DefaultTableIsValidAndMatchesSpec)
 {
     const gro_gyro_config_t &c = GRO_GYRO_CONFIG_DEFAULT;
     EXPECT_EQ(gro_gyro_config_check(&c), GRO_GYRO_OK);
@@ -98,7 +98,7 @@ TEST(GroObcGyroConfig, DefaultTableIsValidAndMatchesSpec)
     EXPECT_LT(mag(0.36), 0.08);         // first bending mode attenuated
 }
 
-TEST(GroObcGyroConfig, LoadRejectsBadTablesWhole)
+TEST(GroGyro, LoadRejectsBadTablesWhole)
 {
     gro_gyro_state_t s;
     gro_gyro_init(&s);
@@ -140,7 +140,7 @@ TEST(GroObcGyroConfig, LoadRejectsBadTablesWhole)
     EXPECT_EQ(s.cfg.gsfh[0][0], 3.9e-6);
 }
 
-TEST(GroObcGyroConfig, SettersValidate)
+TEST(GroGyro, SettersValidate)
 {
     gro_gyro_state_t s;
     gro_gyro_init(&s);
@@ -176,7 +176,7 @@ TEST(GroObcGyroConfig, SettersValidate)
 // ---------------------------------------------------------------- GYROD
 
 // T-GYROD-1; GRO-5.2.1.1.1-R3.
-TEST(GroObcGyroD, GyrinitZeroesAndSeedsPng)
+TEST(GroGyro, GyrinitZeroesAndSeedsPng)
 {
     gro_gyro_state_t s = Fresh(1u);
     EXPECT_EQ(s.gyrinit, 1u);
@@ -213,7 +213,7 @@ TEST(GroObcGyroD, GyrinitZeroesAndSeedsPng)
 // T-GYROD-2; GRO-5.2.1.1.1-R1, -R2, -R5, -R7; GRO-5.2.1.1-R3: 2 sets per 256 ms (128-ms bus) and
 // 4 sets per 256 ms (64-ms feed: the 4 current sets + the last of the previous cycle = 5 sets) give the
 // same TNG: 50 + 60 + 70 + 80 = 260.
-TEST(GroObcGyroD, NoWrapTwoAndFourSetsPerCycle)
+TEST(GroGyro, NoWrapTwoAndFourSetsPerCycle)
 {
     for (int per_cycle : {2, 4}) {
         gro_gyro_state_t s = Fresh(1u);
@@ -242,7 +242,7 @@ TEST(GroObcGyroD, NoWrapTwoAndFourSetsPerCycle)
 }
 
 // T-GYROD-3, -4, -5; GRO-5.2.1.1.1-R6.
-TEST(GroObcGyroD, WrapCorrectionBothDirections)
+TEST(GroGyro, WrapCorrectionBothDirections)
 {
     gro_gyro_state_t s = Fresh(1u);
     gro_iru_sample_t a = Sample(65500, 30, 32760, 0, 0, 0);
@@ -262,7 +262,7 @@ TEST(GroObcGyroD, WrapCorrectionBothDirections)
 
 // T-GYROD-6; GRO-5.2.1.1.1-R6: the test is strict (|DNG| > NGLC). |DNG| = NGLC is not corrected, NGLC + 1 is.
 // Both are then beyond dng_max (implausible) and not accumulated.
-TEST(GroObcGyroD, WrapBoundaryStrictAndImplausibleRejected)
+TEST(GroGyro, WrapBoundaryStrictAndImplausibleRejected)
 {
     gro_gyro_state_t s = Fresh(1u);
     gro_iru_sample_t a = Uniform(0);
@@ -292,7 +292,7 @@ TEST(GroObcGyroD, WrapBoundaryStrictAndImplausibleRejected)
 
 // T-GYROD-7; GRO-5.2.1.1.1-R7, -R8, -R11: all six TNG accumulate whatever IGY is; with IGY_X = -1 the X
 // prefilter states and NGF are untouched.
-TEST(GroObcGyroD, BadAxisSkipsPrefilterButAccumulates)
+TEST(GroGyro, BadAxisSkipsPrefilterButAccumulates)
 {
     gro_gyro_state_t s = Fresh(1u);
     gro_iru_sample_t a = Uniform(1000);
@@ -320,7 +320,7 @@ TEST(GroObcGyroD, BadAxisSkipsPrefilterButAccumulates)
 }
 
 // T-GYROD-10; GRO-5.2.1.1.1-R10: bypass is bit exact, states preconditioned.
-TEST(GroObcGyroD, BypassIsExactAndPreconditions)
+TEST(GroGyro, BypassIsExactAndPreconditions)
 {
     gro_gyro_state_t s = Fresh(0u);
     gro_iru_sample_t a = Uniform(0);
@@ -338,7 +338,7 @@ TEST(GroObcGyroD, BypassIsExactAndPreconditions)
 }
 
 // T-GYROD-8; GRO-5.2.1.1.1-R9, -R10: bypass once at TNG = 1000, then filter with TNG held: no transient.
-TEST(GroObcGyroD, PreconditionedFilterHasNoTransient)
+TEST(GroGyro, PreconditionedFilterHasNoTransient)
 {
     gro_gyro_state_t s = Fresh(0u);
     gro_iru_sample_t a = Uniform(0);
@@ -359,7 +359,7 @@ TEST(GroObcGyroD, PreconditionedFilterHasNoTransient)
 
 // T-GYROD-9; GRO-5.2.1.1-R2, GRO-5.2.1.1.1-R9: ramp TNG = 10 n from zero states against the closed-form
 // cascade impulse response convolved with the ramp; steady lag = 10 * 2 (1/2 + a/(1-a)) = 124.34 counts.
-TEST(GroObcGyroD, RampResponseMatchesClosedFormCascade)
+TEST(GroGyro, RampResponseMatchesClosedFormCascade)
 {
     gro_gyro_state_t s = Fresh(1u);
     const double a = GRO_GYRO_CONFIG_DEFAULT.gpa;
@@ -392,7 +392,7 @@ TEST(GroObcGyroD, RampResponseMatchesClosedFormCascade)
 
 // GRO-5.2.1.1.1-R10 (FLTINIT one-shot): preconditioning at TNG = T0, then a step r: the filter restarts from
 // the steady state of T0, so NGF = T0 + r h[0] = T0 + r GPBS exactly.
-TEST(GroObcGyroD, FltinitPreconditionsOnce)
+TEST(GroGyro, FltinitPreconditionsOnce)
 {
     gro_gyro_state_t s = Fresh(1u);
     gro_iru_sample_t smp = Uniform(0);
@@ -417,7 +417,7 @@ TEST(GroObcGyroD, FltinitPreconditionsOnce)
 }
 
 // T-GYROD-11; GRO-5.2.1.1.1-R9: IGY = 1 filters channel B.
-TEST(GroObcGyroD, IgyOneReadsChannelB)
+TEST(GroGyro, IgyOneReadsChannelB)
 {
     gro_gyro_state_t s = Fresh(0u);
     ASSERT_EQ(gro_gyro_set_channel(&s, 1, GRO_IGY_B), GRO_GYRO_OK);
@@ -433,7 +433,7 @@ TEST(GroObcGyroD, IgyOneReadsChannelB)
 }
 
 // Bad input: flags not 0/1, unpowered gyros, IRU_VALID = 0, more sets than the buffer, empty cycles.
-TEST(GroObcGyroD, BadSamplesAreCountedAndSurvived)
+TEST(GroGyro, BadSamplesAreCountedAndSurvived)
 {
     gro_gyro_state_t s = Fresh(0u);
     gro_iru_sample_t a = Uniform(500);
@@ -502,7 +502,7 @@ void Cycle(gro_gyro_state_t &s, const gro_iru_sample_t &smp, uint32_t acsint)
 }  // namespace
 
 // T-GYROCOMP-1, -2, -3; GRO-5.2.1.1.2-R1..R3, R6, R7.
-TEST(GroObcGyroComp, LowRateScaleBiasAndAcsintUnits)
+TEST(GroGyro, LowRateScaleBiasAndAcsintUnits)
 {
     gro_gyro_state_t s = Fresh(0u);
     gro_iru_sample_t smp = Uniform(0);
@@ -532,7 +532,7 @@ TEST(GroObcGyroComp, LowRateScaleBiasAndAcsintUnits)
 }
 
 // GRO-5.2.1.1.2-R1: ACSINT other than 256 / 512 ms rejected, outputs and PNGF held.
-TEST(GroObcGyroComp, BadAcsintRejected)
+TEST(GroGyro, BadAcsintRejected)
 {
     gro_gyro_state_t s = Fresh(0u);
     gro_iru_sample_t smp = Uniform(0);
@@ -549,7 +549,7 @@ TEST(GroObcGyroComp, BadAcsintRejected)
 }
 
 // T-GYROCOMP-4; GRO-5.2.1.1.2-R5: WG = GC THETC, checked against the permutation by hand and a general GC by Eigen.
-TEST(GroObcGyroComp, AlignmentMatrix)
+TEST(GroGyro, AlignmentMatrix)
 {
     gro_gyro_config_t c = GRO_GYRO_CONFIG_DEFAULT;
     c.fltron = 0u;  // bypass: CNF is exactly the counts of the cycle
@@ -582,7 +582,7 @@ TEST(GroObcGyroComp, AlignmentMatrix)
 }
 
 // T-GYROCOMP-5; GRO-5.2.1.1.2-R2, -R8: a bad axis keeps PNGF, gives THETC = 0 and is flagged.
-TEST(GroObcGyroComp, BadAxisHoldsPngfAndFlags)
+TEST(GroGyro, BadAxisHoldsPngfAndFlags)
 {
     gro_gyro_state_t s = Fresh(0u);
     gro_iru_sample_t smp = Uniform(0);
@@ -608,7 +608,7 @@ TEST(GroObcGyroComp, BadAxisHoldsPngfAndFlags)
 
 // T-GYROCOMP-6; GRO-5.2.1.1.2-R3, -R4: mixed rate modes. SENSTA is per gyro; the axis uses the gyro of its
 // prime channel (Table 5-1): X = XA (gyro 1), Y = YA (gyro 2), Z = ZA (gyro 1) or ZB (gyro 2).
-TEST(GroObcGyroComp, MixedRateModesPerAxis)
+TEST(GroGyro, MixedRateModesPerAxis)
 {
     gro_gyro_state_t s = Fresh(0u);
     gro_iru_sample_t smp = Uniform(0);
@@ -640,7 +640,7 @@ TEST(GroObcGyroComp, MixedRateModesPerAxis)
 // GRO-5.2.1.1.1-R9 + GRO-5.2.1.1.2-R2: switching the prime channel between two good channels with the filter
 // running is transient-free (DC re-reference). Channel B had a one-off +5000-count offset long ago; both then
 // ramp at the same rate. W after the switch must equal the reference run that stays on A.
-TEST(GroObcGyroComp, ChannelSwitchIsTransientFree)
+TEST(GroGyro, ChannelSwitchIsTransientFree)
 {
     gro_gyro_state_t sw = Fresh(1u);
     gro_gyro_state_t ref = Fresh(1u);
@@ -671,7 +671,7 @@ TEST(GroObcGyroComp, ChannelSwitchIsTransientFree)
 // T-GYRO-E2E; GRO-5.2.1.1-R1, -R3; GRO-5.2.1.1.1-R1, -R6: the simulator's IRU (noise off) at a constant rate,
 // counters started near the wrap, one sample per 128-ms tick, GYROD every 256 ms, GYROCOMP every 512 ms.
 // After the filter settles, |W - w| <= 2 GSF / ACSINT on every cycle, wrap events included.
-TEST(GroObcGyroE2E, SimulatorIruConstantRate)
+TEST(GroGyro, SimulatorIruConstantRate)
 {
     sim::GroIruConfig cfg;
     cfg.angle_noise_rad_sqrt_s = 0.0;

@@ -37,7 +37,7 @@ gro_mag_input_t In(int16_t x1, int16_t y1, int16_t z1, int16_t x2, int16_t y2, i
 
 }  // namespace
 
-TEST(GroObcMag, DefaultTableAndRejects)
+TEST(GroMagproc, DefaultTableAndRejects)
 {
     const gro_magproc_config_t &d = GRO_MAGPROC_CONFIG_DEFAULT;
     EXPECT_EQ(gro_magproc_config_check(&d), GRO_MAGPROC_OK);
@@ -82,7 +82,7 @@ TEST(GroObcMag, DefaultTableAndRejects)
 }
 
 // T-MAG-1; GRO-5.2.1.5-R2, -R3, -R5, -R6: B = TTOG * (LSB * count), LSB = -3.315e-8 T.
-TEST(GroObcMag, CountsToGauss)
+TEST(GroMagproc, CountsToGauss)
 {
     gro_magproc_state_t s;
     gro_magproc_init(&s);
@@ -98,7 +98,7 @@ TEST(GroObcMag, CountsToGauss)
 
 // T-MAG-2, T-MAG-3; GRO-5.2.1.5-R3: B0 = 10 counts -> B0_G = 10 * -3.315e-4 = -3.315e-3 G, subtracted
 // -> +3.315e-3 G on each axis. Calling twice gives the same BE: B0 is not compounded (in-place OCR error).
-TEST(GroObcMag, ZeroOffsetNotCompounded)
+TEST(GroMagproc, ZeroOffsetNotCompounded)
 {
     gro_magproc_state_t s;
     gro_magproc_init(&s);
@@ -118,7 +118,7 @@ TEST(GroObcMag, ZeroOffsetNotCompounded)
 
 // T-MAG-4; GRO-5.2.1.5-R4, -R5: DPM_A = (100, 0, 0) counts = 97.8206 A m^2 -> MD_X = 1.02228 * 97.8206 = 100
 // counts; the KB column X times 100: (-5.662e-3, 0, +1.656e-3) G. With M0 = 5: MD = (95, -5, -5).
-TEST(GroObcMag, TorquerCompensation)
+TEST(GroMagproc, TorquerCompensation)
 {
     gro_magproc_state_t s;
     gro_magproc_init(&s);
@@ -150,7 +150,7 @@ TEST(GroObcMag, TorquerCompensation)
 
 // T-MAG-5; GRO-5.2.1.5-R2, -R4: SELMAG = 2 reads TAM2; MAGFIG = B uses the side-B dipoles. A frame from side A
 // while MAGFIG = B leaves the held side-B dipoles in use (counted as stale).
-TEST(GroObcMag, SelmagAndMagfigSelect)
+TEST(GroMagproc, SelmagAndMagfigSelect)
 {
     gro_magproc_state_t s;
     gro_magproc_init(&s);
@@ -182,7 +182,7 @@ TEST(GroObcMag, SelmagAndMagfigSelect)
 // T-MAG-6; GRO-5.2.1.5-R3..R5 closed loop: the simulator's TAM (noise off) with its default coupling from the
 // Table 5-2 KB (C = -KB sign convention) and a residual bias; BB = -bias. BE recovers the true field to within
 // the count quantisation (half an LSB = 1.66e-4 G per axis).
-TEST(GroObcMag, ClosedLoopWithSimulatorTam)
+TEST(GroMagproc, ClosedLoopWithSimulatorTam)
 {
     sim::GroTamConfig cfg;
     const Eigen::Vector3d bias_T(3e-7, -2e-7, 1e-7);
@@ -218,7 +218,7 @@ TEST(GroObcMag, ClosedLoopWithSimulatorTam)
 }
 
 // Bad input: the selected TAM stale, off, saturated, out of range, bad flags; bad DPM frames.
-TEST(GroObcMag, BadInputHoldsBe)
+TEST(GroMagproc, BadInputHoldsBe)
 {
     gro_magproc_state_t s;
     gro_magproc_init(&s);

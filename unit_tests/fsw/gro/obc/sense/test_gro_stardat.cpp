@@ -1,6 +1,6 @@
-// Unit tests: GRO OBC star tracker processing - STARDAT (seed Sec 5.2.1.3) and STARAVG (seed Sec 5.2.1.6);
-// digest C sec 2.4, 2.7, sec 5 T-STARDAT-1..6, T-FHST-E2E, T-STARAVG-1..8.
-// Requirements: GRO-5.2.1.3-R1..R11, GRO-5.2.1.6-R1..R9.
+// Unit tests: GRO OBC star tracker data processing STARDAT (seed Sec 5.2.1.3); digest C sec 2.4, sec 5
+// T-STARDAT-1..6, T-FHST-E2E (STARAVG -> STARDAT). STARAVG's own tests: test_gro_staravg.cpp.
+// Requirements: GRO-5.2.1.3-R1..R11 (and GRO-5.2.1.6-R2..R4, R9 in the end-to-end case).
 // Expected values: hand calculations written out in the comments, closed forms (exact tangent, normalised
 // LOS), the App. A.8 mountings written out here, and the simulator's encoder for the end-to-end case.
 #include <gtest/gtest.h>
@@ -67,20 +67,10 @@ gro_staravg_input_t Frame(int16_t h, int16_t v, uint8_t star, int16_t mag = 250,
     return f;
 }
 
-// Runs one STARAVG cycle with `f` on FHST 1 and an absent star on FHST 2.
-void Step1(gro_staravg_state_t &s, const gro_staravg_input_t &f, uint32_t cycle)
-{
-    const gro_staravg_input_t in[2] = {f, Frame(0, 0, 0)};
-    gro_staravg_step(&s, in, cycle);
-}
-
 }  // namespace
 
-// ===================================================================================================
-// STARDAT
-
 // GRO-5.2.1.3-R1: executes every 32.768 s (ATTEST cycle) = 256 bus ticks of 128 ms.
-TEST(GroObcStar, StardatPeriod_R1)
+TEST(GroStardat, StardatPeriod_R1)
 {
     // Verifies: GRO-5.2.1.3-R1
     EXPECT_EQ(GRO_STARDAT_PERIOD_MS, 32768u);
@@ -90,7 +80,7 @@ TEST(GroObcStar, StardatPeriod_R1)
 // T-STARDAT-2, GRO-5.2.1.3-R3: coefficient vector e_n at (H, V, X) = (2, 3, 5) gives the n-th monomial:
 // 1, V=3, H=2, X=5, V2=9, VH=6, VX=15, H2=4, HX=10, X2=25, V3=27, V2H=18, V2X=45, VH2=12, VHX=30, VX2=75,
 // H3=8, H2X=20, HX2=50. Argument order: 1st = H slot (c3), 2nd = V slot (c2).
-TEST(GroObcStar, PolynomialMonomials_R3)
+TEST(GroStardat, PolynomialMonomials_R3)
 {
     // Verifies: GRO-5.2.1.3-R3
     const double expect[19] = {1, 3, 2, 5, 9, 6, 15, 4, 10, 25, 27, 18, 45, 12, 30, 75, 8, 20, 50};
@@ -112,7 +102,7 @@ TEST(GroObcStar, PolynomialMonomials_R3)
 
 // T-STARDAT-1, GRO-5.2.1.3-R10: defaults = BASD zero except the self coefficients A3*, B2*, C3*, D2*, EB3*,
 // FB2*, EH3*, FH2*, EV3*, FV2* = 1; the used coefficients are then all 0, HHM3 = H, VVM3 = V, PHIM = KST H.
-TEST(GroObcStar, IdentityDefaults_R10)
+TEST(GroStardat, IdentityDefaults_R10)
 {
     // Verifies: GRO-5.2.1.3-R10
     gro_stardat_state_t s;
@@ -147,7 +137,7 @@ TEST(GroObcStar, IdentityDefaults_R10)
 // GRO-5.2.1.3-R10 and R4..R8: each polynomial set is applied in its own step with the "BASD - 1.0"
 // convention. With the other nine sets at identity, a self coefficient of 1.5 in an H set gives
 // HHM3 = 1.5 H (V untouched), in a V set VVM3 = 1.5 V; the used coefficient is 0.5, the stored BASD 1.5.
-TEST(GroObcStar, SelfCoefficientMinusOneEverySet_R10_R4_R8)
+TEST(GroStardat, SelfCoefficientMinusOneEverySet_R10_R4_R8)
 {
     // Verifies: GRO-5.2.1.3-R10 GRO-5.2.1.3-R4 GRO-5.2.1.3-R5 GRO-5.2.1.3-R6 GRO-5.2.1.3-R7 GRO-5.2.1.3-R8
     const double H = 200.0, V = -120.0;
@@ -194,7 +184,7 @@ TEST(GroObcStar, SelfCoefficientMinusOneEverySet_R10_R4_R8)
 //    FH2* = 1.002, FH9* = -0.01 (H X):  VVM2 = VVM1 + 0.002 VVM1 - 0.01 HHM1 BHT
 //  5 EV19* = 1e-3 (H X^2):              HHM3 = HHM2 + 1e-3 HHM2 BVT^2
 //    FV4* = -20, FV16* = 2 (V X^2):     VVM3 = VVM2 - 20 BVT + 2 VVM2 BVT^2
-TEST(GroObcStar, HandCalculatedCalibrationChain_R4_R8)
+TEST(GroStardat, HandCalculatedCalibrationChain_R4_R8)
 {
     // Verifies: GRO-5.2.1.3-R2 GRO-5.2.1.3-R4 GRO-5.2.1.3-R5 GRO-5.2.1.3-R6 GRO-5.2.1.3-R7 GRO-5.2.1.3-R8 GRO-5.2.1.3-R9 GRO-5.2.1.3-R10 GRO-5.2.1.3-R11
     gro_stardat_state_t s;
@@ -293,7 +283,7 @@ TEST(GroObcStar, HandCalculatedCalibrationChain_R4_R8)
 // KF_XX = 1e-3, MDS = (100, 0, 0) -> BHT = 0.4 -> HHM2 = HHM1 + 0.4.
 // BES = (0.1, 0.2, 0.3): EB4* = 1 adds BBT = 0.3 in step 3, EV4* = 10 adds 10 BVT = 2 in step 5,
 // FH4* = -1 subtracts BHT = 0.1 from V in step 4.
-TEST(GroObcStar, FieldComponentsPerStep_R6_R7_R8)
+TEST(GroStardat, FieldComponentsPerStep_R6_R7_R8)
 {
     // Verifies: GRO-5.2.1.3-R6 GRO-5.2.1.3-R7 GRO-5.2.1.3-R8
     gro_stardat_state_t s;
@@ -346,7 +336,7 @@ TEST(GroObcStar, FieldComponentsPerStep_R6_R7_R8)
 
 // T-STARDAT-3, GRO-5.2.1.3-R9: THETAM = 0.05, PHIM = -0.03 -> XSC = -0.0499567364, YSC = -0.0299580473,
 // ZSC = 0.9983019783 (digest values); |LOS| - 1 = -3.7e-11; vs the exact normalised LOS < 1e-9.
-TEST(GroObcStar, LosSeries_R9)
+TEST(GroStardat, LosSeries_R9)
 {
     // Verifies: GRO-5.2.1.3-R9
     gro_stardat_state_t s;
@@ -371,7 +361,7 @@ TEST(GroObcStar, LosSeries_R9)
 
 // T-STARDAT-4, GRO-5.2.1.3-R9: tangent series at 0.07 rad (TFOV edge): TPHI - tan(0.07) = -17/315 0.07^7
 // = -4.45e-10 (first omitted term).
-TEST(GroObcStar, TangentSeriesErrorAtFieldEdge_R9)
+TEST(GroStardat, TangentSeriesErrorAtFieldEdge_R9)
 {
     // Verifies: GRO-5.2.1.3-R9
     gro_stardat_state_t s;
@@ -390,7 +380,7 @@ TEST(GroObcStar, TangentSeriesErrorAtFieldEdge_R9)
 // tracker axes by the App. A.8 mounting -> H = atan2(y, z)/KST, V = atan2(-x, z)/KST (D-054 / K17 count
 // definition) -> STARDAT -> LOS rotated back with the output XT, YT, ZT = the body direction to the series
 // error (<= 1e-8 inside the 4 deg field). Both trackers, centre, edges, corners.
-TEST(GroObcStar, IdentityRoundTripBodyDirection_R9_R11)
+TEST(GroStardat, IdentityRoundTripBodyDirection_R9_R11)
 {
     // Verifies: GRO-5.2.1.3-R2 GRO-5.2.1.3-R9 GRO-5.2.1.3-R11
     gro_stardat_state_t s;
@@ -414,7 +404,7 @@ TEST(GroObcStar, IdentityRoundTripBodyDirection_R9_R11)
 }
 
 // GRO-5.2.1.3-R2, R11: the default axes equal the simulator's App. A mountings (the two must not drift).
-TEST(GroObcStar, DefaultAxesMatchSimulatorMountings_R11)
+TEST(GroStardat, DefaultAxesMatchSimulatorMountings_R11)
 {
     // Verifies: GRO-5.2.1.3-R2 GRO-5.2.1.3-R11
     gro_stardat_cfg_t c;
@@ -432,7 +422,7 @@ TEST(GroObcStar, DefaultAxesMatchSimulatorMountings_R11)
 
 // T-STARDAT-6, GRO-5.2.1.3-R2, R11: m selects H, V, TS, IS, the coefficient column and the axes.
 // FHST 1: A1* = 5 -> HHM3 = H1 + 5; FHST 2: A1* = -7 -> HHM3 = H2 - 7; A4* = 0.5 on FHST 2 only -> + 0.5 TS2.
-TEST(GroObcStar, FhstSelection_R2)
+TEST(GroStardat, FhstSelection_R2)
 {
     // Verifies: GRO-5.2.1.3-R2 GRO-5.2.1.3-R11
     gro_stardat_state_t s;
@@ -465,7 +455,7 @@ TEST(GroObcStar, FhstSelection_R2)
 
 // Bad input: m > 1, NaN/Inf inputs, overflowing calibration, angle beyond the limit -> counted, outputs held,
 // valid = 0, never NaN.
-TEST(GroObcStar, StardatBadInputsCountedAndHeld)
+TEST(GroStardat, StardatBadInputsCountedAndHeld)
 {
     // Verifies: GRO-5.2.1.3-R2 GRO-5.2.1.3-R9
     gro_stardat_state_t s;
@@ -526,7 +516,7 @@ TEST(GroObcStar, StardatBadInputsCountedAndHeld)
 
 // Validated load: NaN coefficient, KST out of (0, 1e-3], non-unit / non-orthogonal / left-handed axes are
 // refused and the previous set stays in use.
-TEST(GroObcStar, StardatConfigLoadValidated)
+TEST(GroStardat, StardatConfigLoadValidated)
 {
     // Verifies: GRO-5.2.1.3-R10
     gro_stardat_state_t s;
@@ -574,330 +564,12 @@ TEST(GroObcStar, StardatConfigLoadValidated)
     EXPECT_EQ(s.cfg.kst, kKst);
 }
 
-// ===================================================================================================
-// STARAVG
-
-// GRO-5.2.1.6-R1: every 256 ms = 2 bus ticks of 128 ms.
-TEST(GroObcStar, StaravgPeriod_R1)
-{
-    // Verifies: GRO-5.2.1.6-R1
-    EXPECT_EQ(GRO_STARAVG_PERIOD_MS, 256u);
-    EXPECT_EQ(GRO_STARAVG_PERIOD_MS / 128u, 2u);
-}
-
-// T-STARAVG-1, GRO-5.2.1.6-R2, R3, R4: first call with STRAVG = 0, PRS = 1, (H, V) = (100, 200): history
-// seeded -> FHHA = 100, FHVA = 200, IVASD = 1, STRAVG = 1; FHT, FHM captured.
-TEST(GroObcStar, FirstCallSeedsHistory_R2_R3)
-{
-    // Verifies: GRO-5.2.1.6-R2 GRO-5.2.1.6-R3 GRO-5.2.1.6-R4
-    gro_staravg_state_t s;
-    gro_staravg_init(&s);
-    EXPECT_EQ(s.u[0].stravg, 0u);
-    Step1(s, Frame(100, 200, 1, 345, -5), 0);
-    const gro_staravg_unit_t &u = s.u[0];
-    EXPECT_EQ(u.stravg, 1u);
-    EXPECT_EQ(u.fhha, 100.0);
-    EXPECT_EQ(u.fhva, 200.0);
-    EXPECT_EQ(u.ivasd, 1u);
-    EXPECT_EQ(u.fhm, 345);
-    EXPECT_EQ(u.fht, -5);
-    for (int j = 0; j < 3; ++j) {
-        EXPECT_EQ(u.tsh[j], 100);
-        EXPECT_EQ(u.tsv[j], 200);
-        EXPECT_EQ(u.tsprs[j], 1u);
-    }
-}
-
-// T-STARAVG-2, GRO-5.2.1.6-R4, R5, R6: H = 100, 101, 102, 103 (V = 50). Seeded [100,100,100]:
-// call 2: (101 + 300)/4 = 100.25; call 3: (102 + 101 + 200)/4 = 100.75; call 4: (103+102+101+100)/4 = 101.5.
-// At call 4 the largest |FHHA - sample| = 1.5: STLIM = 1 -> IVASD = 0, STLIM = 2 -> IVASD = 1.
-TEST(GroObcStar, FourSampleAverageAndStlim_R4_R5_R6)
-{
-    // Verifies: GRO-5.2.1.6-R4 GRO-5.2.1.6-R5 GRO-5.2.1.6-R6
-    for (double stlim : {1.0, 2.0}) {
-        gro_staravg_state_t s;
-        gro_staravg_init(&s);
-        gro_staravg_cfg_t c = {stlim, 48u};
-        ASSERT_EQ(gro_staravg_load(&s, &c), GRO_STARAVG_CFG_OK);
-        const double expect[4] = {100.0, 100.25, 100.75, 101.5};
-        for (int k = 0; k < 4; ++k) {
-            Step1(s, Frame(static_cast<int16_t>(100 + k), 50, 1), static_cast<uint32_t>(k));
-            EXPECT_EQ(s.u[0].fhha, expect[k]) << k;
-            EXPECT_EQ(s.u[0].fhva, 50.0);
-        }
-        // calls 1-3: max deviation 0, 0.75, 1.25 (call 3: |100.75 - 102|)
-        EXPECT_EQ(s.u[0].ivasd, stlim == 2.0 ? 1u : 0u) << stlim;
-        // R6: history after call 4 = [103, 102, 101], j = 3 oldest
-        EXPECT_EQ(s.u[0].tsh[0], 103);
-        EXPECT_EQ(s.u[0].tsh[1], 102);
-        EXPECT_EQ(s.u[0].tsh[2], 101);
-        EXPECT_EQ(s.u[0].n_stlim, stlim == 1.0 ? 2u : 0u);  // STLIM 1: calls 3 (1.25) and 4 (1.5)
-    }
-}
-
-// T-STARAVG-3 (OCR catcher), GRO-5.2.1.6-R4: H = 100 constant, V = 200, 204, 208, 212 -> FHVA = (212 + 208 +
-// 204 + 200)/4 = 206. The printed formula with TSH_i3 would give (212 + 208 + 204 + 100)/4 = 181.
-TEST(GroObcStar, FhvaUsesVerticalHistory_OCR_R4)
-{
-    // Verifies: GRO-5.2.1.6-R4
-    gro_staravg_state_t s;
-    gro_staravg_init(&s);
-    gro_staravg_cfg_t c = {100.0, 48u};
-    ASSERT_EQ(gro_staravg_load(&s, &c), GRO_STARAVG_CFG_OK);
-    for (int k = 0; k < 4; ++k) {
-        Step1(s, Frame(100, static_cast<int16_t>(200 + 4 * k), 1), static_cast<uint32_t>(k));
-    }
-    EXPECT_EQ(s.u[0].fhva, 206.0);
-    EXPECT_NE(s.u[0].fhva, 181.0);
-    EXPECT_EQ(s.u[0].fhha, 100.0);
-    EXPECT_EQ(s.u[0].ivasd, 1u);
-}
-
-// T-STARAVG-4, GRO-5.2.1.6-R4, R6: a presence drop at call k -> IVASD = 0 for calls k .. k+3 (the dropped
-// flag stays in the 4-sample window), valid again at k+4; FHHA/FHVA hold while invalid.
-TEST(GroObcStar, PresenceDropInvalidatesFourCycles_R4)
-{
-    // Verifies: GRO-5.2.1.6-R4 GRO-5.2.1.6-R6
-    gro_staravg_state_t s;
-    gro_staravg_init(&s);
-    uint32_t cyc = 0;
-    for (int k = 0; k < 5; ++k) {
-        Step1(s, Frame(10, 20, 1), cyc++);
-        ASSERT_EQ(s.u[0].ivasd, 1u);
-    }
-    Step1(s, Frame(-999, 999, 0), cyc++);  // call k: no star (search-mode garbage)
-    EXPECT_EQ(s.u[0].ivasd, 0u);
-    for (int k = 1; k <= 3; ++k) {
-        Step1(s, Frame(10, 20, 1), cyc++);
-        EXPECT_EQ(s.u[0].ivasd, 0u) << k;
-        EXPECT_EQ(s.u[0].fhha, 10.0);
-        EXPECT_EQ(s.u[0].fhva, 20.0);
-    }
-    Step1(s, Frame(10, 20, 1), cyc++);  // k + 4
-    EXPECT_EQ(s.u[0].ivasd, 1u);
-    EXPECT_EQ(s.u[0].fhha, 10.0);
-}
-
-// T-STARAVG-7, GRO-5.2.1.6-R5: deviation exactly STLIM is still valid (strict >). H = 100 seeded, then 100,
-// 100, 104 -> FHHA = 404/4 = 101, largest deviation |101 - 104| = 3: STLIM = 3 valid, 2.999 invalid.
-// A V-only deviation also trips it (V = 50, 50, 50, 58 -> FHVA = 52, deviation 6 > 3).
-TEST(GroObcStar, StlimIsStrict_R5)
-{
-    // Verifies: GRO-5.2.1.6-R5
-    for (double stlim : {3.0, 2.999}) {
-        gro_staravg_state_t s;
-        gro_staravg_init(&s);
-        gro_staravg_cfg_t c = {stlim, 48u};
-        ASSERT_EQ(gro_staravg_load(&s, &c), GRO_STARAVG_CFG_OK);
-        const int16_t h[4] = {100, 100, 100, 104};
-        for (int k = 0; k < 4; ++k) {
-            Step1(s, Frame(h[k], 0, 1), static_cast<uint32_t>(k));
-        }
-        EXPECT_EQ(s.u[0].fhha, 101.0);
-        EXPECT_EQ(s.u[0].ivasd, stlim == 3.0 ? 1u : 0u) << stlim;
-    }
-    gro_staravg_state_t s;
-    gro_staravg_init(&s);
-    gro_staravg_cfg_t c = {3.0, 48u};
-    ASSERT_EQ(gro_staravg_load(&s, &c), GRO_STARAVG_CFG_OK);
-    const int16_t v[4] = {50, 50, 50, 58};
-    for (int k = 0; k < 4; ++k) {
-        Step1(s, Frame(0, v[k], 1), static_cast<uint32_t>(k));
-    }
-    EXPECT_EQ(s.u[0].fhva, 52.0);
-    EXPECT_EQ(s.u[0].ivasd, 0u);
-}
-
-// T-STARAVG-5, GRO-5.2.1.6-R7, R8: TFSCAN = 1, IBKTK = 5 -> ISTCNT 1, 2, 3, 4, 0, 1, ...; CBT at calls 5 and
-// 10 only (one-cycle pulse); IVASD = 0 and STRAVG = 0 on every call.
-TEST(GroObcStar, TfovScanBreakTrackPeriod_R7_R8)
-{
-    // Verifies: GRO-5.2.1.6-R7 GRO-5.2.1.6-R8 GRO-5.2.1.6-R9
-    gro_staravg_state_t s;
-    gro_staravg_init(&s);
-    gro_staravg_cfg_t c = {10.0, 5u};
-    ASSERT_EQ(gro_staravg_load(&s, &c), GRO_STARAVG_CFG_OK);
-    Step1(s, Frame(1, 2, 1), 0);  // averaging first: STRAVG = 1, IVASD = 1
-    ASSERT_EQ(s.u[0].ivasd, 1u);
-    ASSERT_EQ(gro_staravg_set_tfscan(&s, 0, 1), 0);
-    for (uint32_t call = 1; call <= 12; ++call) {
-        Step1(s, Frame(1, 2, 1), call);
-        EXPECT_EQ(s.u[0].istcnt, call % 5u) << call;
-        EXPECT_EQ(s.u[0].cbt, (call % 5u == 0u) ? 1u : 0u) << call;
-        EXPECT_EQ(s.u[0].ivasd, 0u);
-        EXPECT_EQ(s.u[0].stravg, 0u);
-        EXPECT_EQ(s.u[1].cbt, 0u);  // FHST 2 not scanning
-    }
-    EXPECT_EQ(s.u[0].n_break_track, 2u);
-}
-
-// Decision (>= IBKTK): IBKTK reloaded below the running ISTCNT fires on the next call instead of counting on
-// towards a wrap. IBKTK 10, 7 calls -> ISTCNT 7; load IBKTK 3 -> next call ISTCNT 8 >= 3 -> CBT, ISTCNT 0.
-TEST(GroObcStar, IbktkReloadBelowCountFiresNextCycle_R7)
-{
-    // Verifies: GRO-5.2.1.6-R7
-    gro_staravg_state_t s;
-    gro_staravg_init(&s);
-    gro_staravg_cfg_t c = {10.0, 10u};
-    ASSERT_EQ(gro_staravg_load(&s, &c), GRO_STARAVG_CFG_OK);
-    ASSERT_EQ(gro_staravg_set_tfscan(&s, 1, 1), 0);
-    for (uint32_t k = 0; k < 7; ++k) {
-        Step1(s, Frame(0, 0, 0), k);
-    }
-    EXPECT_EQ(s.u[1].istcnt, 7u);
-    c.ibktk = 3u;
-    ASSERT_EQ(gro_staravg_load(&s, &c), GRO_STARAVG_CFG_OK);
-    Step1(s, Frame(0, 0, 0), 7);
-    EXPECT_EQ(s.u[1].cbt, 1u);
-    EXPECT_EQ(s.u[1].istcnt, 0u);
-}
-
-// T-STARAVG-6, GRO-5.2.1.6-R3, R8: TFSCAN 1 -> 0 re-seeds the history from the first new sample: a history of
-// H = 500 before the scan does not leak into the average after it (FHHA = 40 on the first call back).
-TEST(GroObcStar, ScanExitReseedsHistory_R3_R8)
-{
-    // Verifies: GRO-5.2.1.6-R3 GRO-5.2.1.6-R8
-    gro_staravg_state_t s;
-    gro_staravg_init(&s);
-    uint32_t cyc = 0;
-    for (int k = 0; k < 4; ++k) {
-        Step1(s, Frame(500, -500, 1), cyc++);
-    }
-    ASSERT_EQ(gro_staravg_set_tfscan(&s, 0, 1), 0);
-    Step1(s, Frame(500, -500, 1), cyc++);
-    Step1(s, Frame(500, -500, 1), cyc++);
-    ASSERT_EQ(gro_staravg_set_tfscan(&s, 0, 0), 0);
-    Step1(s, Frame(40, 30, 1), cyc++);
-    EXPECT_EQ(s.u[0].stravg, 1u);
-    EXPECT_EQ(s.u[0].fhha, 40.0);
-    EXPECT_EQ(s.u[0].fhva, 30.0);
-    EXPECT_EQ(s.u[0].ivasd, 1u);
-    EXPECT_EQ(s.u[0].tsh[2], 40);
-}
-
-// T-STARAVG-8, GRO-5.2.1.6-R1, R9: FHST 1 and 2 are independent - FHST 1 scans while FHST 2 averages its own
-// data; no value crosses over.
-TEST(GroObcStar, TrackersIndependent_R1_R9)
-{
-    // Verifies: GRO-5.2.1.6-R1 GRO-5.2.1.6-R9
-    gro_staravg_state_t s;
-    gro_staravg_init(&s);
-    gro_staravg_cfg_t c = {10.0, 2u};
-    ASSERT_EQ(gro_staravg_load(&s, &c), GRO_STARAVG_CFG_OK);
-    ASSERT_EQ(gro_staravg_set_tfscan(&s, 0, 1), 0);
-    for (uint32_t k = 0; k < 4; ++k) {
-        const gro_staravg_input_t in[2] = {Frame(111, 222, 1, 100, 1),
-                                           Frame(static_cast<int16_t>(-10 - static_cast<int>(k)), 7, 1, 400, 30)};
-        gro_staravg_step(&s, in, k);
-        EXPECT_EQ(s.u[0].cbt, (k % 2u == 1u) ? 1u : 0u);
-        EXPECT_EQ(s.u[1].cbt, 0u);
-    }
-    EXPECT_EQ(s.u[0].ivasd, 0u);
-    EXPECT_EQ(s.u[0].fhha, 0.0);  // never averaged
-    EXPECT_EQ(s.u[0].fhm, 0);
-    EXPECT_EQ(s.u[1].ivasd, 1u);
-    EXPECT_EQ(s.u[1].fhha, (-10.0 - 11.0 - 12.0 - 13.0) / 4.0);
-    EXPECT_EQ(s.u[1].fhva, 7.0);
-    EXPECT_EQ(s.u[1].fhm, 400);
-    EXPECT_EQ(s.u[1].fht, 30);
-    EXPECT_EQ(s.u[1].istcnt, 0u);
-}
-
-// Mode entry (App. D Table 5-6) clears ISTCNT and STRAVG; a cycle-number gap clears STRAVG so the history
-// is re-seeded (decision, digest C sec 2.7 [REC]): 4 calls of H = 10, skip cycle 4, H = 90 at cycle 5 ->
-// FHHA = 90 (not (90 + 30)/4 = 30).
-TEST(GroObcStar, ModeEntryAndCycleGapReseed_R3)
-{
-    // Verifies: GRO-5.2.1.6-R3 GRO-5.2.1.6-R7
-    gro_staravg_state_t s;
-    gro_staravg_init(&s);
-    for (uint32_t k = 0; k < 4; ++k) {
-        Step1(s, Frame(10, 0, 1), k);
-    }
-    Step1(s, Frame(90, 0, 1), 5);
-    EXPECT_EQ(s.u[0].n_gaps, 1u);
-    EXPECT_EQ(s.u[0].fhha, 90.0);
-    EXPECT_EQ(s.u[0].ivasd, 1u);
-    Step1(s, Frame(90, 0, 1), 5);  // a repeated cycle number is a gap too
-    EXPECT_EQ(s.u[0].n_gaps, 2u);
-    Step1(s, Frame(94, 0, 1), 6);  // consecutive: averaged with the history [90, 90, 90]
-    EXPECT_EQ(s.u[0].fhha, 91.0);
-    EXPECT_EQ(s.u[0].n_gaps, 2u);
-    // wrap of the cycle counter is consecutive
-    gro_staravg_state_t w;
-    gro_staravg_init(&w);
-    Step1(w, Frame(10, 0, 1), 0xFFFFFFFFu);
-    Step1(w, Frame(14, 0, 1), 0u);
-    EXPECT_EQ(w.u[0].n_gaps, 0u);
-    EXPECT_EQ(w.u[0].fhha, 11.0);
-
-    ASSERT_EQ(gro_staravg_set_tfscan(&s, 1, 1), 0);
-    Step1(s, Frame(0, 0, 0), 7);
-    Step1(s, Frame(0, 0, 0), 8);
-    ASSERT_EQ(s.u[1].istcnt, 2u);
-    gro_staravg_mode_entry(&s);
-    EXPECT_EQ(s.u[1].istcnt, 0u);
-    EXPECT_EQ(s.u[0].stravg, 0u);
-    EXPECT_EQ(s.u[1].stravg, 0u);
-    gro_staravg_mode_entry(nullptr);
-}
-
-// Bad input: |H| or |V| > 2047 -> stored as not present (never averaged, counted); bad setter arguments;
-// NULL input (counted, history re-seeded); invalid configurations refused.
-TEST(GroObcStar, StaravgBadInputsCountedAndSurvived)
-{
-    // Verifies: GRO-5.2.1.6-R2 GRO-5.2.1.6-R4
-    gro_staravg_state_t s;
-    gro_staravg_init(&s);
-    uint32_t cyc = 0;
-    for (int k = 0; k < 4; ++k) {
-        Step1(s, Frame(5, 5, 1), cyc++);
-    }
-    Step1(s, Frame(3000, 5, 1), cyc++);
-    EXPECT_EQ(s.u[0].n_bad_input, 1u);
-    EXPECT_EQ(s.u[0].ivasd, 0u);
-    EXPECT_EQ(s.u[0].tsprs[0], 0u);
-    EXPECT_EQ(s.u[0].fhha, 5.0);
-    Step1(s, Frame(5, -32768, 1), cyc++);
-    Step1(s, Frame(-2048, 5, 1), cyc++);
-    EXPECT_EQ(s.u[0].n_bad_input, 3u);
-    Step1(s, Frame(2047, -2047, 1), cyc++);  // the register limits are legal
-    EXPECT_EQ(s.u[0].n_bad_input, 3u);
-    EXPECT_EQ(s.u[0].tsprs[0], 1u);
-
-    EXPECT_EQ(gro_staravg_set_tfscan(&s, 2, 1), -1);
-    EXPECT_EQ(gro_staravg_set_tfscan(&s, 0, 2), -1);
-    EXPECT_EQ(gro_staravg_set_tfscan(nullptr, 0, 1), -1);
-    EXPECT_EQ(s.n_bad_input, 2u);
-    EXPECT_EQ(s.u[0].tfscan, 0u);
-    gro_staravg_step(&s, nullptr, cyc++);
-    EXPECT_EQ(s.n_bad_input, 3u);
-    EXPECT_EQ(s.u[0].stravg, 0u);
-    EXPECT_EQ(s.u[0].ivasd, 0u);
-    gro_staravg_step(nullptr, nullptr, 0);
-    gro_staravg_init(nullptr);
-
-    const gro_staravg_cfg_t bad[] = {{kNaN, 48u}, {-1.0, 48u}, {5000.0, 48u},
-                                     {std::numeric_limits<double>::infinity(), 48u}, {10.0, 0u}, {10.0, 70000u}};
-    for (const auto &b : bad) {
-        EXPECT_NE(gro_staravg_load(&s, &b), GRO_STARAVG_CFG_OK);
-    }
-    EXPECT_EQ(gro_staravg_load(&s, nullptr), GRO_STARAVG_CFG_NULL);
-    EXPECT_EQ(s.n_load_rejected, 7u);
-    EXPECT_EQ(s.cfg.stlim, GRO_STARAVG_STLIM_DEFAULT);
-    EXPECT_EQ(s.cfg.ibktk, GRO_STARAVG_IBKTK_DEFAULT);
-    const gro_staravg_cfg_t edge[] = {{0.0, 1u}, {4094.0, 65535u}};
-    for (const auto &e : edge) {
-        EXPECT_EQ(gro_staravg_load(&s, &e), GRO_STARAVG_CFG_OK);
-    }
-}
-
 // T-FHST-E2E, GRO-5.2.1.6-R2..R4, GRO-5.2.1.3-R2, R9, R11: a star at a known body direction -> the simulator's
 // tracker encoding (sim::fhst::tracker_angles / angle_counts, FHSTn frame through the generated ICD code)
 // -> STARAVG (4 cycles) -> STARDAT with the averaged counts -> LOS rotated to body by XT, YT, ZT. With the
 // identity calibration the body direction is reproduced to the count quantisation: each axis within half
 // a count, so the angle error <= sqrt(2)/2 KST = 2.4e-5 rad.
-TEST(GroObcStar, EndToEndSimulatorBusStaravgStardat)
+TEST(GroStardat, EndToEndSimulatorBusStaravgStardat)
 {
     // Verifies: GRO-5.2.1.6-R2 GRO-5.2.1.6-R3 GRO-5.2.1.6-R4 GRO-5.2.1.6-R9 GRO-5.2.1.3-R2 GRO-5.2.1.3-R9 GRO-5.2.1.3-R11
     const double dirs[][2] = {{1.0, -2.0}, {-3.5, 3.0}, {0.0, 0.0}};

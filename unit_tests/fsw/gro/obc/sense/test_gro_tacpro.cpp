@@ -39,7 +39,7 @@ gro_tach_input_t In(uint16_t a, uint16_t b, uint16_t c, uint16_t d)
 
 // GRO-5.2.1.4-R3 as a consistency condition (the rad->counts step is in the simulator): CONRW = KWS 0.256/I_rw
 // must equal 2 pi/60 rad per count. T-TACH-8: 393 ft lbf s / (6000 rpm = 628.3185 rad/s) = 0.6254789 slug ft^2.
-TEST(GroObcTach, DefaultKwsMatchesWheelInertiaAndTach)
+TEST(GroTacpro, DefaultKwsMatchesWheelInertiaAndTach)
 {
     const gro_tacpro_config_t &c = GRO_TACPRO_CONFIG_DEFAULT;
     EXPECT_EQ(gro_tacpro_config_check(&c), GRO_TACPRO_OK);
@@ -56,7 +56,7 @@ TEST(GroObcTach, DefaultKwsMatchesWheelInertiaAndTach)
     EXPECT_NEAR(GRO_FTLBFS_TO_NMS, kFtLbfS, 1e-15);
 }
 
-TEST(GroObcTach, ConfigRejects)
+TEST(GroTacpro, ConfigRejects)
 {
     gro_tacpro_state_t s;
     gro_tacpro_init(&s);
@@ -88,7 +88,7 @@ TEST(GroObcTach, ConfigRejects)
 }
 
 // T-TACH-1, T-TACH-2; GRO-5.2.1.4-R2, R4, R6, R7, R8.
-TEST(GroObcTach, MinitThenDifference)
+TEST(GroTacpro, MinitThenDifference)
 {
     gro_tacpro_state_t s;
     gro_tacpro_init(&s);
@@ -119,7 +119,7 @@ TEST(GroObcTach, MinitThenDifference)
 }
 
 // T-TACH-3, -4, -5, -6; GRO-5.2.1.4-R5: sign(NW), not the printed sign(WHL).
-TEST(GroObcTach, RolloverUsesSignOfNw)
+TEST(GroTacpro, RolloverUsesSignOfNw)
 {
     // Unsigned register 4000 -> 100: raw -3900, |.| > 2047 -> -3900 + 4096 = +196.
     EXPECT_EQ(gro_tach_nw(100, 4000), 196);
@@ -154,7 +154,7 @@ TEST(GroObcTach, RolloverUsesSignOfNw)
 // T-TACH-7; GRO-5.2.1.4-R1, R4..R7: the simulator's tach at constant wheel speeds (including 6000 rpm and
 // reversed wheels, with many register wraps), TACPRO every 256 ms: HW = I_rw w within one count of KWS on
 // every cycle, and exactly on average (the count carry telescopes).
-TEST(GroObcTach, SimulatorTachMomentum)
+TEST(GroTacpro, SimulatorTachMomentum)
 {
     sim::GroTachConfig cfg;
     cfg.initial_counts = {4000, 10, 2048, 0};
@@ -188,7 +188,7 @@ TEST(GroObcTach, SimulatorTachMomentum)
 }
 
 // Bad input: counts above 4095, stale frames, implausible jumps, flags.
-TEST(GroObcTach, BadInputCountedAndSurvived)
+TEST(GroTacpro, BadInputCountedAndSurvived)
 {
     gro_tacpro_state_t s;
     gro_tacpro_init(&s);
