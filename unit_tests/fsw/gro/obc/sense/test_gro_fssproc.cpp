@@ -2,15 +2,17 @@
 // T-FSS-1..5). Requirements: GRO-5.2.1.2-R1..R6.
 // Expected values: hand calculations written out in the comments, closed forms (tan addition), and the
 // bus encoding of ACE Table 6-3 / D-048 K16 (count = round((tan a + 0.62487)/7.628e-5)) written here
-// from the DBC comment, independent of the flight code.
+// from the DBC, with offset, LSB and width read from fsw/icd/gen/gro_icd_scales.h, independent of the
+// flight code and of the simulator (the simulator's FSS model meets FSSPROC only in
+// unit_tests/hil/test_gro_sensor_chain.cpp).
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <cstdint>
 #include <limits>
 
-#include "devices/gro_fss.hpp"
 #include "gro_icd.h"
+#include "gro_icd_scales.h"
 
 extern "C" {
 #include "gro_fssproc.h"
@@ -20,8 +22,18 @@ namespace {
 
 constexpr double kPi = 3.14159265358979323846;
 constexpr double kDeg = kPi / 180.0;
-constexpr double kTanOffset = -0.62487;  // gro.dbc FSS_Hn_ALPHA offset (ACE Table 6-3 AF11)
-constexpr double kTanLsb = 7.628e-5;     // gro.dbc FSS_Hn_ALPHA factor (AF12)
+constexpr double kTanOffset = GRO_ICD_FSS_FSS_H1_ALPHA_OFFSET;  // -0.62487 tan (ACE Table 6-3 AF11)
+constexpr double kTanLsb = GRO_ICD_FSS_FSS_H1_ALPHA_SCALE;      // 7.628e-5 tan per count (AF12)
+constexpr unsigned kCountMax = (1u << GRO_ICD_FSS_FSS_H1_ALPHA_BITS) - 1u;  // 14 bits: 16383
+// The hand calculations below use one offset, LSB and width for both heads and both axes (gro.dbc BO_ 264).
+static_assert(GRO_ICD_FSS_FSS_H1_BETA_OFFSET == kTanOffset && GRO_ICD_FSS_FSS_H2_ALPHA_OFFSET == kTanOffset &&
+                  GRO_ICD_FSS_FSS_H2_BETA_OFFSET == kTanOffset, "FSS offsets differ");
+static_assert(GRO_ICD_FSS_FSS_H1_BETA_SCALE == kTanLsb && GRO_ICD_FSS_FSS_H2_ALPHA_SCALE == kTanLsb &&
+                  GRO_ICD_FSS_FSS_H2_BETA_SCALE == kTanLsb, "FSS LSBs differ");
+static_assert(GRO_ICD_FSS_FSS_H1_BETA_BITS == GRO_ICD_FSS_FSS_H1_ALPHA_BITS &&
+                  GRO_ICD_FSS_FSS_H2_ALPHA_BITS == GRO_ICD_FSS_FSS_H1_ALPHA_BITS &&
+                  GRO_ICD_FSS_FSS_H2_BETA_BITS == GRO_ICD_FSS_FSS_H1_ALPHA_BITS, "FSS widths differ");
+static_assert(kCountMax == 16383u, "the hand calculations assume a 14-bit register");
 
 // Bus encoding of a tangent (gro.dbc CM_ BO_ 264): round half away from zero, 14 bits.
 uint16_t TanToCount(double t)
@@ -273,14 +285,14 @@ TEST(GroFssproc, BadInputsCountedAndSurvived)
     EXPECT_EQ(s.n_bad_input, 2u);
     EXPECT_EQ(s.sunprs, 0u);
     EXPECT_EQ(s.hn, 0u);  // last valid selection kept
-    in = Input(16384, 8192, 1, 8192, 65535, 1);
+    in = Input(static_cast<uint16_t>(kCountMax + 1u), 8192, 1, 8192, 65535, 1);
     gro_fss_step(&s, &in, 0);
     gro_fss_step(&s, &in, 1);
     EXPECT_EQ(s.n_bad_input, 4u);
     EXPECT_EQ(s.sunprs, 0u);
     EXPECT_EQ(s.ta, ta0);
     EXPECT_EQ(s.tb, tb0);
-    in = Input(16383, 0, 1, 0, 0, 0);  // both ends of the register are legal
+    in = Input(static_cast<uint16_t>(kCountMax), 0, 1, 0, 0, 0);  // both ends of the register are legal
     gro_fss_step(&s, &in, 0);
     EXPECT_EQ(s.sunprs, 1u);
     EXPECT_NEAR(s.ta, kTanOffset + kTanLsb * 16383.0, 1e-12);
@@ -354,50 +366,61 @@ TEST(GroFssproc, SingularOrOverflowHeld)
     EXPECT_EQ(s.tb, tb0);
 }
 
-// End to end (GRO-5.2.1.2-R2, -R4..R6): simulator FSS device (noise 0) -> FSS frame packed and unpacked
-// with the generated ICD code -> FSSPROC. The Sun is placed at alpha = 10 deg, beta = -5 deg in head 1
-// axes using the App. A.9.1 mounting written out here (rows X = +Y_B, Y = (-sin60, 0, cos60),
-// Z = (cos60, 0, sin60)); expected TA = tan 10 deg, TB = tan(-5 deg) within half an LSB.
-TEST(GroFssproc, EndToEndThroughSimulatorAndBus)
+// End to end over the bus (GRO-5.2.1.2-R2, -R4..R6) with counts made by hand: the Sun at alpha = 10 deg,
+// beta = -5 deg in head 1 axes, encoded by the K16 rule N = round((tan a - AF11)/AF12):
+//   tan 10 deg = 0.1763269807  -> (0.1763269807 + 0.62487)/7.628e-5 = 10503.37 -> N_alpha = 10503
+//   tan -5 deg = -0.0874886635 -> (0.62487 - 0.0874886635)/7.628e-5 = 7044.85  -> N_beta  = 7045
+// Head 2 sees no Sun: counts 0, presence 0 (gro.dbc CM_ BO_ 264). The FSS frame is packed and unpacked with the
+// generated ICD code, then FSSPROC with HN = 0:
+//   TA = -0.62487 + 7.628e-5 * 10503 = 0.17629884  (tan 10 deg - 2.81e-5, inside half an LSB = 3.814e-5)
+//   TB = -0.62487 + 7.628e-5 * 7045  = -0.0874774  (tan -5 deg + 1.13e-5)
+// HN = 1 follows head 2's own presence bit: absent -> SUNPRS = 0 and TA, TB held; present at the null count
+// 8192 -> TA = TB = -0.62487 + 7.628e-5 * 8192 = 1.576e-5.
+// (The simulator's FSS model through the same path: GroSensorChain.FssSimulatorBusFssproc.)
+TEST(GroFssproc, EndToEndThroughBus)
 {
     // Verifies: GRO-5.2.1.2-R2 GRO-5.2.1.2-R4 GRO-5.2.1.2-R5 GRO-5.2.1.2-R6
-    sim::GroFssConfig cfg;
-    for (auto &h : cfg.heads) {
-        h.noise_sigma_alpha_rad = 0.0;
-        h.noise_sigma_beta_rad = 0.0;
-    }
-    sim::GroFss dev(cfg, sim::Rng::stream(7, "gro.fss"));
-    const double c60 = 0.5, s60 = std::sqrt(3.0) / 2.0;
     const double ta = std::tan(10.0 * kDeg), tb = std::tan(-5.0 * kDeg);
-    // s_head = (ta, tb, 1)/|.|; s_body = M^T s_head
-    const double n = std::sqrt(ta * ta + tb * tb + 1.0);
-    const double sh[3] = {ta / n, tb / n, 1.0 / n};
-    const Eigen::Vector3d sb(-s60 * sh[1] + c60 * sh[2], sh[0], c60 * sh[1] + s60 * sh[2]);
-    const sim::GroFssSample smp = dev.sample(sb, false);
-    ASSERT_EQ(smp.heads[0].present, 1u);
+    EXPECT_NEAR(ta, 0.1763269807, 1e-10);
+    EXPECT_NEAR(tb, -0.0874886635, 1e-10);
+    ASSERT_EQ(TanToCount(ta), 10503u);
+    ASSERT_EQ(TanToCount(tb), 7045u);
 
     gro_icd_fss_t m{};
-    m.fss_h1_alpha = smp.heads[0].alpha_counts;
-    m.fss_h1_beta = smp.heads[0].beta_counts;
-    m.fss_h1_prs = smp.heads[0].present;
-    m.fss_h2_alpha = smp.heads[1].alpha_counts;
-    m.fss_h2_beta = smp.heads[1].beta_counts;
-    m.fss_h2_prs = smp.heads[1].present;
-    m.fss_on = smp.on;
+    m.fss_h1_alpha = 10503u;
+    m.fss_h1_beta = 7045u;
+    m.fss_h1_prs = 1u;
+    m.fss_h2_alpha = 0u;
+    m.fss_h2_beta = 0u;
+    m.fss_h2_prs = 0u;
+    m.fss_on = 1u;
     uint8_t buf[8] = {0};
     ASSERT_EQ(gro_icd_fss_pack(buf, &m, sizeof buf), 8);
     gro_icd_fss_t r{};
     ASSERT_EQ(gro_icd_fss_unpack(&r, buf, sizeof buf), 0);
+    EXPECT_EQ(r.fss_h1_alpha, 10503u);
+    EXPECT_EQ(r.fss_h1_beta, 7045u);
+    EXPECT_EQ(r.fss_h1_prs, 1u);
+    EXPECT_EQ(r.fss_h2_prs, 0u);
 
     gro_fss_state_t s;
     gro_fss_init(&s);
-    const gro_fss_input_t in = Input(r.fss_h1_alpha, r.fss_h1_beta, r.fss_h1_prs, r.fss_h2_alpha,
-                                     r.fss_h2_beta, r.fss_h2_prs);
+    gro_fss_input_t in = Input(r.fss_h1_alpha, r.fss_h1_beta, r.fss_h1_prs, r.fss_h2_alpha, r.fss_h2_beta,
+                               r.fss_h2_prs);
     gro_fss_step(&s, &in, 0);
     ASSERT_EQ(s.sunprs, 1u);
     EXPECT_NEAR(s.ta, ta, 0.5 * kTanLsb + 1e-12);
     EXPECT_NEAR(s.tb, tb, 0.5 * kTanLsb + 1e-12);
-    // HN = 1 follows head 2's own presence bit, whatever it is for this geometry.
+    EXPECT_NEAR(s.ta, 0.17629884, 1e-12);
+    EXPECT_NEAR(s.tb, -0.0874774, 1e-12);
+    // HN = 1: head 2 absent -> SUNPRS 0, outputs held.
     gro_fss_step(&s, &in, 1);
-    EXPECT_EQ(s.sunprs, r.fss_h2_prs);
+    EXPECT_EQ(s.sunprs, 0u);
+    EXPECT_NEAR(s.ta, 0.17629884, 1e-12);
+    // HN = 1: head 2 present at the null count -> its own counts are decoded.
+    in = Input(r.fss_h1_alpha, r.fss_h1_beta, r.fss_h1_prs, 8192u, 8192u, 1u);
+    gro_fss_step(&s, &in, 1);
+    EXPECT_EQ(s.sunprs, 1u);
+    EXPECT_NEAR(s.ta, 1.576e-5, 1e-12);
+    EXPECT_NEAR(s.tb, 1.576e-5, 1e-12);
 }
