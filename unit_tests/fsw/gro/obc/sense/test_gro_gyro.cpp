@@ -1,8 +1,9 @@
 // Unit tests: GRO OBC IRU processing GYROD + GYROCOMP (seed Sec 5.2.1.1; digest C sec 2.1, 2.2, 5).
 // Requirements: GRO-5.2.1.1-R1..R3, GRO-5.2.1.1.1-R1..R11, GRO-5.2.1.1.2-R1..R8.
 // Expected values: hand calculations in the comments, the digest's sec 5 figures, the closed-form impulse
-// response of the first-order cascade, Eigen, or the simulator's IRU model (sim/devices/gro_iru) as the
-// independent source of counts.
+// response of the first-order cascade, Eigen, and counter values written in closed form from the bus
+// definition (digest I sec 1.1: 0.8"/0.05" per count, width from fsw/icd/gen/gro_icd_scales.h). The
+// simulator's IRU model meets GYROD/GYROCOMP only in unit_tests/hil/test_gro_sensor_chain.cpp.
 #include <gtest/gtest.h>
 
 #include <Eigen/Dense>
@@ -12,8 +13,7 @@
 #include <limits>
 #include <vector>
 
-#include "core/rng.hpp"
-#include "devices/gro_iru.hpp"
+#include "gro_icd_scales.h"
 
 extern "C" {
 #include "gro_gyro.h"
@@ -24,6 +24,15 @@ namespace {
 constexpr double kPi = 3.14159265358979323846;
 constexpr double kGsfh = 0.8 * kPi / 648000.0;   // 0.8" per count (Sec 1.2.1.2)
 constexpr double kGsfl = 0.05 * kPi / 648000.0;  // 0.05" per count
+// IRU counter modulus: the six IRU_CHn registers are GRO_ICD_IRU_*_BITS = 16 bits wide (gro.dbc BO_ 256/257).
+constexpr int32_t kNgs = int32_t{1} << GRO_ICD_IRU_A_IRU_CH1_BITS;
+static_assert(GRO_ICD_IRU_A_IRU_CH2_BITS == GRO_ICD_IRU_A_IRU_CH1_BITS &&
+                  GRO_ICD_IRU_A_IRU_CH3_BITS == GRO_ICD_IRU_A_IRU_CH1_BITS &&
+                  GRO_ICD_IRU_A_IRU_CH4_BITS == GRO_ICD_IRU_A_IRU_CH1_BITS &&
+                  GRO_ICD_IRU_B_IRU_CH5_BITS == GRO_ICD_IRU_A_IRU_CH1_BITS &&
+                  GRO_ICD_IRU_B_IRU_CH6_BITS == GRO_ICD_IRU_A_IRU_CH1_BITS,
+              "IRU channel widths differ");
+static_assert(kNgs == 65536, "the hand calculations assume 16-bit counters");
 const double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 gro_iru_sample_t Sample(uint16_t xa, uint16_t xb, uint16_t ya, uint16_t yb, uint16_t za, uint16_t zb)
@@ -84,7 +93,7 @@ TEST(GroGyro, DefaultTableIsValidAndMatchesSpec)
     EXPECT_NEAR(c.gpb, x / (1.0 + x), 1e-15);
     EXPECT_NEAR(c.gpbs, c.gpb * c.gpb, 1e-17);
     EXPECT_NEAR(c.gpa, 0.85112379, 1e-8);  // digest C sec 5 test DBC
-    EXPECT_EQ(c.ngs, 65536);
+    EXPECT_EQ(c.ngs, kNgs);  // 2^16
     EXPECT_EQ(c.nglc, 32768);
     // Frequency response of the cascade, evaluated independently with complex arithmetic.
     auto mag = [&](double f) {
@@ -372,7 +381,7 @@ TEST(GroGyro, RampResponseMatchesClosedFormCascade)
     for (int k = 0; k <= N; ++k) h[k] = CascadeH(k, a, gpbs);
     double prev = 0.0;
     for (int n = 1; n <= N; ++n) {
-        smp = Uniform(static_cast<uint16_t>((60000 + 10 * n) % 65536));
+        smp = Uniform(static_cast<uint16_t>((60000 + 10 * n) % kNgs));
         gro_gyro_sample(&s, &smp);
         gro_gyrod(&s);
         ASSERT_EQ(s.tng[0][0], 10 * n);
@@ -668,40 +677,71 @@ TEST(GroGyro, ChannelSwitchIsTransientFree)
     EXPECT_NEAR(ref.w[0], 74.0 * kGsfh / 0.512, 1e-12);  // 37 counts per 256 ms
 }
 
-// T-GYRO-E2E; GRO-5.2.1.1-R1, -R3; GRO-5.2.1.1.1-R1, -R6: the simulator's IRU (noise off) at a constant rate,
-// counters started near the wrap, one sample per 128-ms tick, GYROD every 256 ms, GYROCOMP every 512 ms.
-// After the filter settles, |W - w| <= 2 GSF / ACSINT on every cycle, wrap events included.
-TEST(GroGyro, SimulatorIruConstantRate)
+// T-GYRO-E2E; GRO-5.2.1.1-R1, -R3; GRO-5.2.1.1.1-R1, -R6, -R7: a constant body rate w and the six counters written
+// in closed form from the bus definition (digest I sec 1.1, D-048: IRU input axes = body axes, a positive count is
+// a positive rotation about the channel's axis, the fraction is kept, modulo 2^16), with the LSB of the range of
+// each channel's gyro (Table 5-1: XA 1, XB 3, YA 2, YB 3, ZA 1, ZB 2; gyro 2 in low range):
+//   N_c(t) = (N0_c + floor(w_axis(c) t / LSB_c)) mod 65536, t = 0.128 s (tick + 1).
+// Counters start near the wrap, one sample per 128-ms tick, GYROD every 256 ms, GYROCOMP every 512 ms. After the
+// filter settles, |W - w| <= 2 GSF / ACSINT on every cycle, wrap events included. Per channel over 400 ticks
+// (t = 0.128 .. 51.2 s), by hand: w t / LSB per tick = 33.0024 (XA, XB: 1e-3 * 0.128 / 3.8785e-6), -105.608
+// (YA: -2e-4 * 0.128 / 2.4241e-7), -6.6005 (YB), 16.501 (ZA), 264.019 (ZB: 5e-4 * 0.128 / 2.4241e-7); so
+// XA, XB 65000 + 33 -> 65000 + 13200 wrap once, YA 500 - 106 -> 500 - 42244 once, YB 500 - 7 -> 500 - 2641 once,
+// ZA 65000 + 16 -> 65000 + 6600 once, ZB 65000 + 264 -> 65000 + 105607 = 170607 twice: 7 corrections. TNG_c is the
+// count since the first (seeding) sample: N(51.2 s) - N(0.128 s) without the modulus, exactly.
+// (The simulator's IRU through the IRU_A/IRU_B frames: GroSensorChain.IruSimulatorGyrodGyrocomp.)
+TEST(GroGyro, ClosedFormCountersConstantRate)
 {
-    sim::GroIruConfig cfg;
-    cfg.angle_noise_rad_sqrt_s = 0.0;
-    cfg.rate_random_walk_rad_s15 = 0.0;
-    cfg.initial_counts = {65000, 65000, 500, 500, 65000, 65000};  // X, Z count up, Y down: all six wrap
-    cfg.initial_low_range = {false, true, false};  // gyro 2 low: Y axis low rate, X/Z high
-    sim::GroIru iru(cfg, sim::Rng::stream(7, "gro.iru"));
-    const Eigen::Vector3d w_true(1e-3, -2e-4, 5e-4);
+    // Verifies: GRO-5.2.1.1-R1 GRO-5.2.1.1-R3 GRO-5.2.1.1.1-R1 GRO-5.2.1.1.1-R6 GRO-5.2.1.1.1-R7
+    const double w_true[3] = {1e-3, -2e-4, 5e-4};                 // rad/s, body = IRU axes
+    const int gyro_of[6] = {0, 2, 1, 2, 0, 1};                      // Table 5-1, channel XA..ZB -> gyro 1..3
+    const double lsb_of_gyro[3] = {kGsfh, kGsfl, kGsfh};            // gyro 2 in low range
+    const uint8_t low_of_gyro[3] = {GRO_SENSTA_HIGH, GRO_SENSTA_LOW, GRO_SENSTA_HIGH};
+    const int64_t n0[6] = {65000, 65000, 500, 500, 65000, 65000};  // X, Z count up, Y down: all six wrap
+    // counts accumulated by channel c up to the end of tick k (not reduced)
+    auto counted = [&](int c, int k) {
+        return static_cast<int64_t>(std::floor(w_true[c / 2] * (0.128 * (k + 1)) / lsb_of_gyro[gyro_of[c]]));
+    };
+    auto reg = [&](int c, int k) {
+        const int64_t n = n0[c] + counted(c, k);
+        return static_cast<uint16_t>(((n % kNgs) + kNgs) % kNgs);
+    };
+    auto wraps = [&](int c, int k) {  // register wraps between tick k - 1 and tick k
+        auto fl = [](int64_t a) { return (a >= 0) ? a / kNgs : -((-a + kNgs - 1) / kNgs); };
+        const int64_t d = fl(n0[c] + counted(c, k)) - fl(n0[c] + counted(c, k - 1));
+        return static_cast<uint32_t>(d < 0 ? -d : d);
+    };
     gro_gyro_state_t s = Fresh(1u);
     const double tol[3] = {2.0 * kGsfh / 0.512, 2.0 * kGsfl / 0.512, 2.0 * kGsfh / 0.512};
-    uint32_t wraps_seen = 0;
-    for (int tick = 0; tick < 400; ++tick) {
-        const sim::GroIruSample o = iru.sample(w_true, 0.128);
+    uint32_t wraps_expected = 0;
+    const int ticks = 400;
+    for (int tick = 0; tick < ticks; ++tick) {
         gro_iru_sample_t smp{};
-        for (int c = 0; c < 6; ++c) smp.ng[c / 2][c % 2] = o.counts[c];
-        for (int k = 0; k < 3; ++k) {
-            smp.low_range[k] = o.low_range[k];
-            smp.power[k] = o.power[k];
+        for (int c = 0; c < 6; ++c) {
+            smp.ng[c / 2][c % 2] = reg(c, tick);
+            if (tick > 0) wraps_expected += wraps(c, tick);
         }
-        smp.valid = o.valid;
+        for (int k = 0; k < 3; ++k) {
+            smp.low_range[k] = low_of_gyro[k];
+            smp.power[k] = 1u;
+        }
+        smp.valid = 1u;
         gro_gyro_sample(&s, &smp);
         if (tick % 2 == 1) gro_gyrod(&s);
         if (tick % 4 == 3) {
             gro_gyrocomp(&s, 512u);
             if (tick > 4 * 60) {
-                for (int i = 0; i < 3; ++i) ASSERT_NEAR(s.w[i], w_true(i), tol[i]) << "tick " << tick;
+                for (int i = 0; i < 3; ++i) ASSERT_NEAR(s.w[i], w_true[i], tol[i]) << "tick " << tick;
             }
         }
-        wraps_seen = s.n_wraps;
     }
-    EXPECT_GE(wraps_seen, 6u);  // every channel wrapped at least once (ZB, 264 counts/tick, twice)
+    EXPECT_EQ(wraps_expected, 7u);  // the hand count above
+    EXPECT_EQ(s.n_wraps, wraps_expected);
+    EXPECT_GE(s.n_wraps, 6u);  // every channel wrapped at least once (ZB, 264 counts/tick, twice)
     EXPECT_EQ(s.n_dng_implausible, 0u);
+    const int64_t tng_hand[6] = {13200 - 33, 13200 - 33, -42244 + 106, -2641 + 7, 6600 - 16, 105607 - 264};
+    for (int c = 0; c < 6; ++c) {
+        EXPECT_EQ(counted(c, ticks - 1) - counted(c, 0), tng_hand[c]) << "channel " << c;
+        EXPECT_EQ(s.tng[c / 2][c % 2], tng_hand[c]) << "channel " << c;
+    }
 }
