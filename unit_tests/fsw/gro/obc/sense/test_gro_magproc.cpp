@@ -1,6 +1,8 @@
 // Unit tests: GRO OBC magnetometer processing MAGPROC (seed Sec 5.2.1.5, Table 5-2; digest C sec 2.6, 5 T-MAG-*).
-// Requirements: GRO-5.2.1.5-R1..R6. Expected values: hand calculations in the comments, Eigen, and the
-// simulator's TAM model (sim/devices/gro_tam) for the closed loop.
+// Requirements: GRO-5.2.1.5-R1..R6. Expected values: hand calculations in the comments, Eigen, Table 5-2 written
+// out here, and for the closed loop TAM counts made in closed form from the seed's Sec 4.2.4.6 sensor equation
+// and the bus LSB (fsw/icd/gen/gro_icd_scales.h). The simulator's TAM model meets MAGPROC only in
+// unit_tests/hil/test_gro_sensor_chain.cpp.
 #include <gtest/gtest.h>
 
 #include <Eigen/Dense>
@@ -8,8 +10,7 @@
 #include <cstdint>
 #include <limits>
 
-#include "core/rng.hpp"
-#include "devices/gro_tam.hpp"
+#include "gro_icd_scales.h"
 
 extern "C" {
 #include "gro_magproc.h"
@@ -18,6 +19,14 @@ extern "C" {
 namespace {
 
 const double kNaN = std::numeric_limits<double>::quiet_NaN();
+constexpr double kTamLsbT = GRO_ICD_TAM1_TAM1_X_SCALE;       // -3.315e-8 T per count (K11: CMS = -3.315e-4 G)
+constexpr double kTamMaxCount = GRO_ICD_TAM1_TAM1_X_MAX / -kTamLsbT;  // 4095: the 13-bit signed register
+constexpr double kDpmLsbDbc = GRO_ICD_MTA_DPM_DPM_X_SCALE;   // 0.97821 A m^2 per count, as printed in gro.dbc
+constexpr double kTtog = 1.0e4;                              // Table 5-2 TTOG [G/T]
+constexpr double kXtde = 1.02228;                            // Table 5-2 XTDE [count/(A m^2)]
+// Table 5-2 KB [G/count], rows = field axis X, Y, Z, columns = MD_X, MD_Y, MD_Z (seed lines 3146-3150).
+constexpr double kKbTable[3][3] = {
+    {-5.662e-5, -4.426e-6, -3.901e-6}, {0.0, 1.923e-5, -1.835e-5}, {1.656e-5, 2.184e-5, 2.083e-5}};
 
 gro_mag_input_t In(int16_t x1, int16_t y1, int16_t z1, int16_t x2, int16_t y2, int16_t z2)
 {
@@ -45,7 +54,18 @@ TEST(GroMagproc, DefaultTableAndRejects)
     EXPECT_EQ(d.kb[0][0], -5.662e-5);  // Table 5-2
     EXPECT_EQ(d.kb[2][2], 2.083e-5);
     EXPECT_EQ(d.xtde[1], 1.02228);
-    EXPECT_NEAR(d.dpm_lsb_am2, 0.97821, 5e-6);  // gro.dbc MTA_DPM scale
+    EXPECT_NEAR(d.dpm_lsb_am2, kDpmLsbDbc, 5e-6);  // gro.dbc MTA_DPM scale (printed to 5 digits)
+    EXPECT_NEAR(d.dpm_lsb_am2, 1.0 / kXtde, 1e-15);  // exact: a DPM count is XTDE A m^2 (Table 5-2)
+    // The bus LSB of both TAMs is the DBC's, and KMS = TTOG * LSB (K11).
+    EXPECT_EQ(d.tam_lsb_t, kTamLsbT);
+    EXPECT_EQ(GRO_ICD_TAM2_TAM2_X_SCALE, kTamLsbT);
+    EXPECT_NEAR(d.kms, kTtog * kTamLsbT, 1e-18);
+    EXPECT_NEAR(kTamMaxCount, 4095.0, 1e-9);
+    EXPECT_EQ(d.ttog, kTtog);
+    for (int i = 0; i < 3; ++i) {
+        EXPECT_EQ(d.xtde[i], kXtde);
+        for (int j = 0; j < 3; ++j) EXPECT_EQ(d.kb[i][j], kKbTable[i][j]) << i << " " << j;  // Table 5-2
+    }
     gro_magproc_state_t s;
     gro_magproc_init(&s);
     int n = 0;
@@ -81,7 +101,7 @@ TEST(GroMagproc, DefaultTableAndRejects)
     EXPECT_EQ(s.be_valid, 0u);
 }
 
-// T-MAG-1; GRO-5.2.1.5-R2, -R3, -R5, -R6: B = TTOG * (LSB * count), LSB = -3.315e-8 T.
+// T-MAG-1; GRO-5.2.1.5-R2, -R3, -R5, -R6: B = TTOG * (LSB * count), LSB = GRO_ICD_TAM1_TAM1_X_SCALE = -3.315e-8 T.
 TEST(GroMagproc, CountsToGauss)
 {
     gro_magproc_state_t s;
@@ -179,42 +199,62 @@ TEST(GroMagproc, SelmagAndMagfigSelect)
     EXPECT_NEAR(s.b[0], 0.1989, 1e-12);
 }
 
-// T-MAG-6; GRO-5.2.1.5-R3..R5 closed loop: the simulator's TAM (noise off) with its default coupling from the
-// Table 5-2 KB (C = -KB sign convention) and a residual bias; BB = -bias. BE recovers the true field to within
-// the count quantisation (half an LSB = 1.66e-4 G per axis).
-TEST(GroMagproc, ClosedLoopWithSimulatorTam)
+// T-MAG-6; GRO-5.2.1.5-R3..R5 closed loop with counts made in closed form. The seed's TAM model (Sec 4.2.4.6:
+// H = B_mag + B_bias + [ETQCPL] m) with the coupling that Table 5-2's KB describes under the printed "+" sum (digest
+// C sec 2.6: the true coupling is -KB, in G per MD count, MD = XTDE m):
+//   H_T = B_T + bias_T - 1e-4 KB MD;  TAM count = round(H_T / LSB), LSB = -3.315e-8 T;  DPM count = MD.
+// With BB = -bias (G), BE recovers the true field to within the count quantisation (half an LSB = 1.6575e-4 G).
+// By hand, B_T = (2.1, -1.3, 3.4)e-5, bias_T = (3, -2, 1)e-7, MD = (1500, -800, 2000):
+//   KB MD = (-5.662e-5*1500 - 4.426e-6*(-800) - 3.901e-6*2000, 1.923e-5*(-800) - 1.835e-5*2000,
+//            1.656e-5*1500 + 2.184e-5*(-800) + 2.083e-5*2000) = (-0.0891912, -0.052084, 0.049028) G
+//   H_T = (3.021912e-5, -7.9916e-6, 2.91972e-5) T -> H/LSB = (-911.587, 241.074, -880.760) -> (-912, 241, -881)
+//   B = TTOG LSB count = (0.302328, -0.0798915, 0.2920515) G
+//   BE = B + KB MD - 1e4 bias = (0.2101368, -0.1299755, 0.3400795) G = 1e4 B_T + (1.368, 0.245, 0.795)e-4 G
+// (The simulator's TAM model through the TAM1 / MTA_DPM frames: GroSensorChain.TamSimulatorMagproc.)
+TEST(GroMagproc, ClosedLoopWithHandEncodedTam)
 {
-    sim::GroTamConfig cfg;
+    // Verifies: GRO-5.2.1.5-R3 GRO-5.2.1.5-R4 GRO-5.2.1.5-R5
     const Eigen::Vector3d bias_T(3e-7, -2e-7, 1e-7);
-    for (auto &u : cfg.units) {
-        u.noise_sigma_T = 0.0;
-        u.bias_T = bias_T;
-    }
-    sim::GroTam tam(cfg, sim::Rng::stream(11, "gro.tam"));
     gro_magproc_state_t s;
     gro_magproc_init(&s);
     gro_magproc_config_t c = GRO_MAGPROC_CONFIG_DEFAULT;
-    for (int i = 0; i < 3; ++i) c.bb[i] = -bias_T(i) * 1e4;
+    for (int i = 0; i < 3; ++i) c.bb[i] = -bias_T(i) * kTtog;
     ASSERT_EQ(gro_magproc_load_config(&s, &c), GRO_MAGPROC_OK);
     const Eigen::Vector3d B_T(2.1e-5, -1.3e-5, 3.4e-5);
-    const Eigen::Vector3d dipole_counts(1500.0, -800.0, 2000.0);
-    const Eigen::Vector3d dipole_Am2 = dipole_counts / 1.02228;
-    const sim::GroTamSample o = tam.sample(B_T, dipole_Am2);
+    const Eigen::Vector3d md(1500.0, -800.0, 2000.0);  // DPM counts = XTDE * dipole [A m^2]
+    Eigen::Matrix3d kb;
+    for (int i = 0; i < 3; ++i)
+        for (int j = 0; j < 3; ++j) kb(i, j) = kKbTable[i][j];
+    const Eigen::Vector3d kbmd = kb * md;
+    EXPECT_NEAR(kbmd(0), -0.0891912, 1e-15);
+    EXPECT_NEAR(kbmd(1), -0.052084, 1e-15);
+    EXPECT_NEAR(kbmd(2), 0.049028, 1e-15);
+    const Eigen::Vector3d h_T = B_T + bias_T - 1e-4 * kbmd;
     gro_mag_input_t in{};
+    const int16_t hand[3] = {-912, 241, -881};
     for (int i = 0; i < 3; ++i) {
-        in.tam[0][i] = o.units[0].counts[i];
-        in.tam_sat[0][i] = o.units[0].saturated[i];
-        in.dpm[i] = static_cast<int16_t>(dipole_counts(i));
+        const double cnt = std::round(h_T(i) / kTamLsbT);
+        ASSERT_LE(std::fabs(cnt), kTamMaxCount);  // not saturated
+        in.tam[0][i] = static_cast<int16_t>(cnt);
+        EXPECT_EQ(in.tam[0][i], hand[i]) << "axis " << i;
+        in.tam_sat[0][i] = 0u;
+        in.dpm[i] = static_cast<int16_t>(md(i));
     }
-    in.tam_on[0] = o.units[0].on;
+    in.tam_on[0] = 1u;
     in.tam_fresh[0] = 1u;
+    in.dpm_side = GRO_MAGFIG_A;
     in.dpm_fresh = 1u;
     gro_magproc(&s, &in);
     ASSERT_EQ(s.be_valid, 1u);
+    for (int i = 0; i < 3; ++i) EXPECT_NEAR(s.md[i], md(i), 1e-9);
     // Without compensation the torquer field is large: check the test would fail uncompensated.
     const Eigen::Vector3d raw = Eigen::Vector3d(s.b[0], s.b[1], s.b[2]);
-    EXPECT_GT((raw - B_T * 1e4).norm(), 0.05);
-    for (int i = 0; i < 3; ++i) EXPECT_NEAR(s.be[i], B_T(i) * 1e4, 0.5 * 3.315e-4 + 1e-9) << "axis " << i;
+    EXPECT_GT((raw - B_T * kTtog).norm(), 0.05);
+    const double be_hand[3] = {0.2101368, -0.1299755, 0.3400795};
+    for (int i = 0; i < 3; ++i) {
+        EXPECT_NEAR(s.be[i], B_T(i) * kTtog, 0.5 * -kTamLsbT * kTtog + 1e-9) << "axis " << i;  // 1.6575e-4 G
+        EXPECT_NEAR(s.be[i], be_hand[i], 1e-12) << "axis " << i;
+    }
 }
 
 // Bad input: the selected TAM stale, off, saturated, out of range, bad flags; bad DPM frames.
