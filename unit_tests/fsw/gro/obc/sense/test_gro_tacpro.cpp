@@ -1,16 +1,17 @@
 // Unit tests: GRO OBC wheel tachometer processing TACPRO (seed Sec 5.2.1.4; digest C sec 2.5, 5 T-TACH-*).
-// Requirements: GRO-5.2.1.4-R1..R8. Expected values: hand calculations in the comments, and the simulator's
-// tachometer model (sim/devices/gro_tach) with the wheel inertia 0.848035 kg m^2 (D-049, D-057) as the
-// independent physics.
+// Requirements: GRO-5.2.1.4-R1..R8. Expected values: hand calculations in the comments, and for constant wheel
+// speeds tach registers written in closed form from the bus definition (digest I sec 1.1, K10: 60 counts per
+// wheel revolution, width from fsw/icd/gen/gro_icd_scales.h) with the wheel inertia 0.848035 kg m^2 (seed
+// line 3093 via D-049, D-057) as the independent physics. The simulator's tachometer model meets TACPRO only
+// in unit_tests/hil/test_gro_sensor_chain.cpp.
 #include <gtest/gtest.h>
 
-#include <Eigen/Core>
 #include <cmath>
 #include <cstdint>
+#include <cstdlib>
 #include <limits>
 
-#include "core/rng.hpp"
-#include "devices/gro_tach.hpp"
+#include "gro_icd_scales.h"
 
 extern "C" {
 #include "gro_tacpro.h"
@@ -22,6 +23,13 @@ constexpr double kPi = 3.14159265358979323846;
 constexpr double kIrwSi = 0.848035;                    // kg m^2 (seed line 3093 via D-049)
 constexpr double kFtLbfS = 0.3048 * 4.4482216152605;   // N m s per ft lbf s (exact definitions)
 const double kKwsSi = kIrwSi * (2.0 * kPi / 60.0) / 0.256;  // N m s per count per 256 ms
+// Tach register modulus: TACHn_COUNT is GRO_ICD_TACH_TACHn_COUNT_BITS = 12 bits wide (gro.dbc BO_ 260).
+constexpr int32_t kTachModulus = int32_t{1} << GRO_ICD_TACH_TACH1_COUNT_BITS;
+static_assert(GRO_ICD_TACH_TACH2_COUNT_BITS == GRO_ICD_TACH_TACH1_COUNT_BITS &&
+                  GRO_ICD_TACH_TACH3_COUNT_BITS == GRO_ICD_TACH_TACH1_COUNT_BITS &&
+                  GRO_ICD_TACH_TACH4_COUNT_BITS == GRO_ICD_TACH_TACH1_COUNT_BITS,
+              "tach widths differ");
+static_assert(kTachModulus == 4096, "the hand calculations assume a 12-bit register");
 
 gro_tach_input_t In(uint16_t a, uint16_t b, uint16_t c, uint16_t d)
 {
@@ -54,6 +62,7 @@ TEST(GroTacpro, DefaultKwsMatchesWheelInertiaAndTach)
     EXPECT_NEAR(irw_seed, 0.6254789, 1e-7);
     EXPECT_NEAR(kIrwSi / kFtLbfS, 0.62547892, 1e-6);  // the seed's I_rw is the same wheel
     EXPECT_NEAR(GRO_FTLBFS_TO_NMS, kFtLbfS, 1e-15);
+    EXPECT_EQ(GRO_TACH_MODULUS, kTachModulus);  // "4096 = total range of the tachometer register plus 1"
 }
 
 TEST(GroTacpro, ConfigRejects)
@@ -151,38 +160,66 @@ TEST(GroTacpro, RolloverUsesSignOfNw)
     EXPECT_DOUBLE_EQ(s.hw[0], 196.0 * GRO_TACPRO_CONFIG_DEFAULT.kws[0]);
 }
 
-// T-TACH-7; GRO-5.2.1.4-R1, R4..R7: the simulator's tach at constant wheel speeds (including 6000 rpm and
-// reversed wheels, with many register wraps), TACPRO every 256 ms: HW = I_rw w within one count of KWS on
-// every cycle, and exactly on average (the count carry telescopes).
-TEST(GroTacpro, SimulatorTachMomentum)
+// T-TACH-7; GRO-5.2.1.4-R1, R4..R7: constant wheel speeds (including 6000 rpm and reversed wheels, with many
+// register wraps), registers written in closed form from the bus definition (digest I sec 1.1, K10: 60 counts per
+// revolution, so a wheel at r rpm advances r counts per second; the fraction is kept, modulo 4096):
+//   N_i(t) = (N0_i + floor(r_i t)) mod 4096, t = 0.256 s (k + 1),
+// TACPRO every 256 ms: HW = I_rw w within one count of KWS on every cycle, and exactly on average (the count
+// carry telescopes: the sum of NW over the run is floor(r t_end) - floor(r t_0)). Speeds, by hand:
+//   300 rad/s = 2864.789 rpm -> 733.386 counts per 256 ms; -300 rad/s -> -733.386;
+//   6000 rpm -> 6000 * 0.256 = 1536 counts exactly; -123.4 rad/s = -1178.383 rpm -> -301.666.
+// Over k = 0..500 from N0 = (4000, 10, 2048, 0) the registers wrap 89, 89, 188 (2048 + 1536 * 501 = 771584
+// = 188.4 * 4096) and 36 times: 402 rollover corrections.
+// (The simulator's tach through the TACH frame: GroSensorChain.TachSimulatorTacpro.)
+TEST(GroTacpro, ClosedFormTachMomentum)
 {
-    sim::GroTachConfig cfg;
-    cfg.initial_counts = {4000, 10, 2048, 0};
-    sim::GroTach tach(cfg, sim::Rng::stream(3, "gro.tach"));
-    const Eigen::Vector4d w(300.0, -300.0, 6000.0 * 2.0 * kPi / 60.0, -123.4);  // rad/s
+    // Verifies: GRO-5.2.1.4-R1 GRO-5.2.1.4-R4 GRO-5.2.1.4-R5 GRO-5.2.1.4-R6 GRO-5.2.1.4-R7
+    const double rpm[4] = {300.0 * 60.0 / (2.0 * kPi), -300.0 * 60.0 / (2.0 * kPi), 6000.0,
+                           -123.4 * 60.0 / (2.0 * kPi)};
+    const int64_t n0[4] = {4000, 10, 2048, 0};
+    // counts accumulated up to sample k (not reduced); 256 (k + 1) / 1000 s keeps 6000 rpm exact in binary
+    auto counted = [&](int i, int k) {
+        return static_cast<int64_t>(std::floor(rpm[i] * 256.0 * (k + 1) / 1000.0));
+    };
+    auto fl = [](int64_t a) { return (a >= 0) ? a / kTachModulus : -((-a + kTachModulus - 1) / kTachModulus); };
     gro_tacpro_state_t s;
     gro_tacpro_init(&s);
-    Eigen::Vector4d sum = Eigen::Vector4d::Zero();
+    double sum[4] = {0.0, 0.0, 0.0, 0.0};
+    int64_t sum_nw[4] = {0, 0, 0, 0};
+    uint32_t wraps[4] = {0u, 0u, 0u, 0u};
     const int n = 500;
     for (int k = 0; k <= n; ++k) {
-        const sim::GroTachSample o = tach.sample(w, 0.256);
         gro_tach_input_t in{};
         for (int i = 0; i < 4; ++i) {
-            in.count[i] = o.counts[i];
-            in.rw_on[i] = o.rw_on[i];
+            const int64_t c = n0[i] + counted(i, k);
+            in.count[i] = static_cast<uint16_t>(((c % kTachModulus) + kTachModulus) % kTachModulus);
+            in.rw_on[i] = 1u;
+            if (k > 0) wraps[i] += static_cast<uint32_t>(std::llabs(fl(c) - fl(n0[i] + counted(i, k - 1))));
         }
         in.fresh = 1u;
         gro_tacpro(&s, &in);
         if (k == 0) continue;  // MINIT cycle
         for (int i = 0; i < 4; ++i) {
+            const double w = rpm[i] * 2.0 * kPi / 60.0;  // rad/s
             ASSERT_EQ(s.hw_valid[i], 1u);
-            ASSERT_NEAR(s.hw_nms[i], kIrwSi * w(i), kKwsSi * 1.0000001) << "wheel " << i << " k " << k;
-            sum(i) += s.hw_nms[i];
+            ASSERT_NEAR(s.hw_nms[i], kIrwSi * w, kKwsSi * 1.0000001) << "wheel " << i << " k " << k;
+            sum[i] += s.hw_nms[i];
+            sum_nw[i] += s.nw[i];
         }
     }
-    for (int i = 0; i < 4; ++i) EXPECT_NEAR(sum(i) / n, kIrwSi * w(i), 2.0 * kKwsSi / n);
+    for (int i = 0; i < 4; ++i) {
+        const double w = rpm[i] * 2.0 * kPi / 60.0;
+        EXPECT_NEAR(sum[i] / n, kIrwSi * w, 2.0 * kKwsSi / n);
+        EXPECT_EQ(sum_nw[i], counted(i, n) - counted(i, 0)) << "wheel " << i;
+    }
+    EXPECT_EQ(wraps[0], 89u);
+    EXPECT_EQ(wraps[1], 89u);
+    EXPECT_EQ(wraps[2], 188u);
+    EXPECT_EQ(wraps[3], 36u);
+    EXPECT_EQ(sum_nw[2], 1536 * n);
     // 6000 rpm = 1536 counts per 256 ms: inside the 2047 window and the 1600 plausibility limit.
     EXPECT_EQ(std::abs(s.nw[2]), 1536);
+    EXPECT_EQ(s.n_rollover, wraps[0] + wraps[1] + wraps[2] + wraps[3]);  // 402
     EXPECT_GT(s.n_rollover, 100u);
     EXPECT_EQ(s.n_implausible, 0u);
 }
