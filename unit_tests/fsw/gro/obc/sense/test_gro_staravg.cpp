@@ -1,10 +1,13 @@
 // Unit tests: GRO OBC star data averaging STARAVG (seed Sec 5.2.1.6); digest C sec 2.7, sec 5 T-STARAVG-1..8.
 // Requirements: GRO-5.2.1.6-R1..R9.
-// Expected values: hand calculations written out in the comments (averages, deviations, counter sequences).
+// Expected values: hand calculations written out in the comments (averages, deviations, counter sequences);
+// the H, V register range from fsw/icd/gen/gro_icd_scales.h.
 #include <gtest/gtest.h>
 
 #include <cstdint>
 #include <limits>
+
+#include "gro_icd_scales.h"
 
 extern "C" {
 #include "gro_staravg.h"
@@ -13,6 +16,14 @@ extern "C" {
 namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+// FHSTn_H / _V hold 12-bit signed counts in an int16 (digest I K17): the DBC range is +-2047 LSB
+// (0.069469039 rad / 3.3937e-5 rad = 2047).
+constexpr int16_t kCountLimit = static_cast<int16_t>(GRO_ICD_FHST1_FHST1_H_MAX / GRO_ICD_FHST1_FHST1_H_SCALE + 0.5);
+static_assert(kCountLimit == 2047, "the hand calculations assume +-2047 counts");
+static_assert(GRO_ICD_FHST1_FHST1_V_MAX == GRO_ICD_FHST1_FHST1_H_MAX &&
+                  GRO_ICD_FHST2_FHST2_H_MAX == GRO_ICD_FHST1_FHST1_H_MAX &&
+                  GRO_ICD_FHST2_FHST2_V_MAX == GRO_ICD_FHST1_FHST1_H_MAX,
+              "FHST ranges differ");
 
 gro_staravg_input_t Frame(int16_t h, int16_t v, uint8_t star, int16_t mag = 250, int8_t temp = 20)
 {
@@ -304,6 +315,7 @@ TEST(GroStaravg, ModeEntryAndCycleGapReseed_R3)
 TEST(GroStaravg, StaravgBadInputsCountedAndSurvived)
 {
     // Verifies: GRO-5.2.1.6-R2 GRO-5.2.1.6-R4
+    EXPECT_EQ(GRO_STARAVG_MAX_COUNT, kCountLimit);
     gro_staravg_state_t s;
     gro_staravg_init(&s);
     uint32_t cyc = 0;
@@ -316,9 +328,9 @@ TEST(GroStaravg, StaravgBadInputsCountedAndSurvived)
     EXPECT_EQ(s.u[0].tsprs[0], 0u);
     EXPECT_EQ(s.u[0].fhha, 5.0);
     Step1(s, Frame(5, -32768, 1), cyc++);
-    Step1(s, Frame(-2048, 5, 1), cyc++);
+    Step1(s, Frame(static_cast<int16_t>(-kCountLimit - 1), 5, 1), cyc++);  // -2048
     EXPECT_EQ(s.u[0].n_bad_input, 3u);
-    Step1(s, Frame(2047, -2047, 1), cyc++);  // the register limits are legal
+    Step1(s, Frame(kCountLimit, static_cast<int16_t>(-kCountLimit), 1), cyc++);  // the register limits are legal
     EXPECT_EQ(s.u[0].n_bad_input, 3u);
     EXPECT_EQ(s.u[0].tsprs[0], 1u);
 

@@ -2,7 +2,9 @@
 // T-STARDAT-1..6, T-FHST-E2E (STARAVG -> STARDAT). STARAVG's own tests: test_gro_staravg.cpp.
 // Requirements: GRO-5.2.1.3-R1..R11 (and GRO-5.2.1.6-R2..R4, R9 in the end-to-end case).
 // Expected values: hand calculations written out in the comments, closed forms (exact tangent, normalised
-// LOS), the App. A.8 mountings written out here, and the simulator's encoder for the end-to-end case.
+// LOS), the App. A.8 mountings written out here, and for the end-to-end case tracker counts made by hand from
+// the bus definition (digest I sec 1.1, K17; KST from fsw/icd/gen/gro_icd_scales.h). The simulator's FHST
+// model meets STARAVG/STARDAT only in unit_tests/hil/test_gro_sensor_chain.cpp.
 #include <gtest/gtest.h>
 
 #include <Eigen/Dense>
@@ -10,8 +12,8 @@
 #include <cstdint>
 #include <limits>
 
-#include "devices/gro_fhst.hpp"
 #include "gro_icd.h"
+#include "gro_icd_scales.h"
 
 extern "C" {
 #include "gro_staravg.h"
@@ -22,7 +24,10 @@ namespace {
 
 constexpr double kPi = 3.14159265358979323846;
 constexpr double kDeg = kPi / 180.0;
-constexpr double kKst = 3.3937e-5;  // 7 arcsec, gro.dbc FHSTn_H/V factor
+constexpr double kKst = GRO_ICD_FHST1_FHST1_H_SCALE;  // 3.3937e-5 rad = 7 arcsec, gro.dbc FHSTn_H/V factor
+static_assert(GRO_ICD_FHST1_FHST1_V_SCALE == kKst && GRO_ICD_FHST2_FHST2_H_SCALE == kKst &&
+                  GRO_ICD_FHST2_FHST2_V_SCALE == kKst,
+              "FHST LSBs differ");
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 const double kR = 1.0 / std::sqrt(2.0);
 
@@ -403,15 +408,19 @@ TEST(GroStardat, IdentityRoundTripBodyDirection_R9_R11)
     }
 }
 
-// GRO-5.2.1.3-R2, R11: the default axes equal the simulator's App. A mountings (the two must not drift).
-TEST(GroStardat, DefaultAxesMatchSimulatorMountings_R11)
+// GRO-5.2.1.3-R2, R11: the default axes equal the App. A.8 mountings written out here (FHST 1: ZT in the X-Y
+// plane 45 deg from -X and +Y, YT = +Z_B, XT = YT x ZT = (-1, -1, 0)/r2; FHST 2: ZT 45 deg from -X and -Y,
+// YT = -Z_B, XT = (-1, 1, 0)/r2). The simulator's mountings are held to the same defaults in
+// GroSensorChain.FhstMountingsMatchStardatDefaults.
+TEST(GroStardat, DefaultAxesMatchAppAMountings_R11)
 {
     // Verifies: GRO-5.2.1.3-R2 GRO-5.2.1.3-R11
     gro_stardat_cfg_t c;
     gro_stardat_cfg_default(&c);
     for (int m = 0; m < 2; ++m) {
-        const Eigen::Matrix3d M = sim::fhst::gro_fhst_mounting(m + 1);
-        EXPECT_LT((M - Mount(m)).norm(), 1e-15);
+        const Eigen::Matrix3d M = Mount(m);
+        EXPECT_NEAR(M.determinant(), 1.0, 1e-15);
+        EXPECT_LT((M * M.transpose() - Eigen::Matrix3d::Identity()).norm(), 1e-15);
         for (int i = 0; i < 3; ++i) {
             EXPECT_NEAR(c.xt[m][i], M(0, i), 1e-15);
             EXPECT_NEAR(c.yt[m][i], M(1, i), 1e-15);
@@ -534,7 +543,7 @@ TEST(GroStardat, StardatConfigLoadValidated)
     c = good;
     c.zt[0][0] = kNaN;
     EXPECT_EQ(gro_stardat_load(&s, &c), GRO_STARDAT_CFG_NONFINITE);
-    const double ksts[] = {0.0, -3.3937e-5, 1.1e-3, kNaN};
+    const double ksts[] = {0.0, -kKst, 1.1e-3, kNaN};
     for (double k : ksts) {
         c = good;
         c.kst = k;
@@ -564,39 +573,64 @@ TEST(GroStardat, StardatConfigLoadValidated)
     EXPECT_EQ(s.cfg.kst, kKst);
 }
 
-// T-FHST-E2E, GRO-5.2.1.6-R2..R4, GRO-5.2.1.3-R2, R9, R11: a star at a known body direction -> the simulator's
-// tracker encoding (sim::fhst::tracker_angles / angle_counts, FHSTn frame through the generated ICD code)
-// -> STARAVG (4 cycles) -> STARDAT with the averaged counts -> LOS rotated to body by XT, YT, ZT. With the
-// identity calibration the body direction is reproduced to the count quantisation: each axis within half
-// a count, so the angle error <= sqrt(2)/2 KST = 2.4e-5 rad.
-TEST(GroStardat, EndToEndSimulatorBusStaravgStardat)
+// T-FHST-E2E, GRO-5.2.1.6-R2..R4, GRO-5.2.1.3-R2, R9, R11, with counts made by hand: a star at a known body
+// direction -> tracker axes by the App. A.8 mounting written out here -> the bus count definition (digest I
+// sec 1.1, K17: H = round(atan2(y, z)/KST), V = round(atan2(-x, z)/KST), KST = 3.3937e-5 rad) -> FHSTn frame
+// packed and unpacked with the generated ICD code -> STARAVG (4 cycles) -> STARDAT with the averaged counts ->
+// LOS rotated to body by XT, YT, ZT. The star is placed at tracker angles (H, V) = (phi, theta), so
+// atan2(y, z) = phi and atan2(-x, z) = theta exactly, and by hand:
+//   1 deg = 0.017453293/3.3937e-5 = 514.285 -> 514;   -2 deg = -1028.570 -> -1029;
+//   -3.5 deg = -1799.998 -> -1800;   3 deg = 1542.855 -> 1543;   0 -> 0.
+// With the identity calibration the body direction is reproduced to the count quantisation: each axis within
+// half a count, so the angle error <= sqrt(2)/2 KST = 2.4e-5 rad.
+// (The simulator's tracker encoder through the same path: GroSensorChain.FhstSimulatorBusStaravgStardat.)
+TEST(GroStardat, EndToEndBusStaravgStardat)
 {
     // Verifies: GRO-5.2.1.6-R2 GRO-5.2.1.6-R3 GRO-5.2.1.6-R4 GRO-5.2.1.6-R9 GRO-5.2.1.3-R2 GRO-5.2.1.3-R9 GRO-5.2.1.3-R11
     const double dirs[][2] = {{1.0, -2.0}, {-3.5, 3.0}, {0.0, 0.0}};
+    const int16_t counts[][2] = {{514, -1029}, {-1800, 1543}, {0, 0}};
     for (int unit = 1; unit <= 2; ++unit) {
-        for (const auto &d : dirs) {
+        for (int n = 0; n < 3; ++n) {
+            const double *d = dirs[n];
             const Eigen::Vector3d s_b = Mount(unit - 1).transpose() * ExactLos(d[0] * kDeg, d[1] * kDeg);
-            const Eigen::Vector2d hv = sim::fhst::tracker_angles(sim::fhst::gro_fhst_mounting(unit) * s_b);
-            sim::fhst::FhstSample smp;
-            smp.h = sim::fhst::angle_counts(hv.x());
-            smp.v = sim::fhst::angle_counts(hv.y());
-            smp.mag = 312;
-            smp.star_present = true;
-            smp.track = true;
-            smp.power = true;
-            smp.shutter_open = true;
-            smp.temperature_C = 21;
-            const sim::CanFrame f = sim::fhst::encode_fhst_frame(unit, smp);
+            const Eigen::Vector3d t = Mount(unit - 1) * s_b;  // body -> tracker
+            const double h = std::round(std::atan2(t.y(), t.z()) / kKst);
+            const double v = std::round(std::atan2(-t.x(), t.z()) / kKst);
+            ASSERT_EQ(h, counts[n][0]) << unit << " " << d[0];
+            ASSERT_EQ(v, counts[n][1]) << unit << " " << d[1];
+            uint8_t buf[8] = {0};
             gro_staravg_input_t fr{};
             if (unit == 1) {
+                gro_icd_fhst1_t f{};
+                f.fhst1_h = counts[n][0];
+                f.fhst1_v = counts[n][1];
+                f.fhst1_mag = 312;  // 3.12 mag in 0.01 mag
+                f.fhst1_star = 1u;
+                f.fhst1_track = 1u;
+                f.fhst1_power = 1u;
+                f.fhst1_shutter = 1u;
+                f.fhst1_temp = 21;
+                ASSERT_EQ(gro_icd_fhst1_pack(buf, &f, sizeof buf), 8);
                 gro_icd_fhst1_t r{};
-                ASSERT_EQ(gro_icd_fhst1_unpack(&r, f.data, f.dlc), 0);
+                ASSERT_EQ(gro_icd_fhst1_unpack(&r, buf, sizeof buf), 0);
                 fr = Frame(r.fhst1_h, r.fhst1_v, r.fhst1_star, r.fhst1_mag, r.fhst1_temp);
             } else {
+                gro_icd_fhst2_t f{};
+                f.fhst2_h = counts[n][0];
+                f.fhst2_v = counts[n][1];
+                f.fhst2_mag = 312;
+                f.fhst2_star = 1u;
+                f.fhst2_track = 1u;
+                f.fhst2_power = 1u;
+                f.fhst2_shutter = 1u;
+                f.fhst2_temp = 21;
+                ASSERT_EQ(gro_icd_fhst2_pack(buf, &f, sizeof buf), 8);
                 gro_icd_fhst2_t r{};
-                ASSERT_EQ(gro_icd_fhst2_unpack(&r, f.data, f.dlc), 0);
+                ASSERT_EQ(gro_icd_fhst2_unpack(&r, buf, sizeof buf), 0);
                 fr = Frame(r.fhst2_h, r.fhst2_v, r.fhst2_star, r.fhst2_mag, r.fhst2_temp);
             }
+            EXPECT_EQ(fr.h, counts[n][0]);
+            EXPECT_EQ(fr.v, counts[n][1]);
             gro_staravg_state_t avg;
             gro_staravg_init(&avg);
             for (uint32_t k = 0; k < 4; ++k) {
@@ -606,6 +640,8 @@ TEST(GroStardat, EndToEndSimulatorBusStaravgStardat)
             }
             const gro_staravg_unit_t &u = avg.u[unit - 1];
             ASSERT_EQ(u.ivasd, 1u);
+            EXPECT_EQ(u.fhha, static_cast<double>(counts[n][0]));  // four equal samples
+            EXPECT_EQ(u.fhva, static_cast<double>(counts[n][1]));
             EXPECT_EQ(u.fhm, 312);
             EXPECT_EQ(u.fht, 21);
 
