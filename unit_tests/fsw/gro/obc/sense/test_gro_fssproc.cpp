@@ -13,6 +13,7 @@
 
 #include "gro_icd.h"
 #include "gro_icd_scales.h"
+#include "test_rng.hpp"
 
 extern "C" {
 #include "gro_fssproc.h"
@@ -111,6 +112,32 @@ TEST(GroFssproc, DefaultCalibrationInvertsBusCounts_R4_R5)
         }
     }
     EXPECT_EQ(s.n_computed, 10u);
+}
+
+// GRO-5.2.1.2-R4..R6: random Sun angles over the whole +-32 deg field (|tan| < 0.62487, the register's span) on a
+// random head, counts by the K16 rule N = round((tan a - AF11)/AF12) (the test RNG, SplitMix64): TA, TB within
+// half an LSB of the true tangents and equal to the DBC decoding of the counts; N inside the 14-bit register.
+TEST(GroFssproc, RandomAnglesWithinHalfLsb_R4_R5_R6)
+{
+    // Verifies: GRO-5.2.1.2-R4 GRO-5.2.1.2-R5 GRO-5.2.1.2-R6
+    testutil::Rng rng(0xF55u);
+    gro_fss_state_t s;
+    gro_fss_init(&s);
+    for (int n = 0; n < 2000; ++n) {
+        const double a = rng.U(-31.99, 31.99) * kDeg, b = rng.U(-31.99, 31.99) * kDeg;
+        const unsigned hn = rng.P(0.5) ? 1u : 0u;
+        const double ta = std::tan(a), tb = std::tan(b);
+        const uint16_t na = TanToCount(ta), nb = TanToCount(tb);
+        ASSERT_LE(na, kCountMax);
+        ASSERT_LE(nb, kCountMax);
+        const gro_fss_input_t in = (hn == 0) ? Input(na, nb, 1, 0, 0, 0) : Input(0, 0, 0, na, nb, 1);
+        gro_fss_step(&s, &in, hn);
+        ASSERT_EQ(s.sunprs, 1u);
+        ASSERT_NEAR(s.ta, ta, 0.5 * kTanLsb + 1e-12) << a / kDeg;
+        ASSERT_NEAR(s.tb, tb, 0.5 * kTanLsb + 1e-12) << b / kDeg;
+        ASSERT_NEAR(s.ta, kTanOffset + kTanLsb * na, 1e-12);
+        ASSERT_NEAR(s.tb, kTanOffset + kTanLsb * nb, 1e-12);
+    }
 }
 
 // T-FSS-1, GRO-5.2.1.2-R2: SUNPRS = 0 -> no further processing: TA, TB hold, SUNPRS output 0, and no

@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "gro_icd_scales.h"
+#include "test_rng.hpp"
 
 extern "C" {
 #include "gro_gyro.h"
@@ -677,71 +678,129 @@ TEST(GroGyro, ChannelSwitchIsTransientFree)
     EXPECT_NEAR(ref.w[0], 74.0 * kGsfh / 0.512, 1e-12);  // 37 counts per 256 ms
 }
 
-// T-GYRO-E2E; GRO-5.2.1.1-R1, -R3; GRO-5.2.1.1.1-R1, -R6, -R7: a constant body rate w and the six counters written
-// in closed form from the bus definition (digest I sec 1.1, D-048: IRU input axes = body axes, a positive count is
-// a positive rotation about the channel's axis, the fraction is kept, modulo 2^16), with the LSB of the range of
-// each channel's gyro (Table 5-1: XA 1, XB 3, YA 2, YB 3, ZA 1, ZB 2; gyro 2 in low range):
+namespace {
+// The IRU registers in closed form from the bus definition (digest I sec 1.1, D-048): IRU input axes = body axes,
+// a positive count is a positive rotation about the channel's axis, the fraction is kept, modulo 2^16, the LSB of
+// the range of each channel's gyro (Table 5-1: XA 1, XB 3, YA 2, YB 3, ZA 1, ZB 2):
 //   N_c(t) = (N0_c + floor(w_axis(c) t / LSB_c)) mod 65536, t = 0.128 s (tick + 1).
-// Counters start near the wrap, one sample per 128-ms tick, GYROD every 256 ms, GYROCOMP every 512 ms. After the
-// filter settles, |W - w| <= 2 GSF / ACSINT on every cycle, wrap events included. Per channel over 400 ticks
-// (t = 0.128 .. 51.2 s), by hand: w t / LSB per tick = 33.0024 (XA, XB: 1e-3 * 0.128 / 3.8785e-6), -105.608
-// (YA: -2e-4 * 0.128 / 2.4241e-7), -6.6005 (YB), 16.501 (ZA), 264.019 (ZB: 5e-4 * 0.128 / 2.4241e-7); so
-// XA, XB 65000 + 33 -> 65000 + 13200 wrap once, YA 500 - 106 -> 500 - 42244 once, YB 500 - 7 -> 500 - 2641 once,
-// ZA 65000 + 16 -> 65000 + 6600 once, ZB 65000 + 264 -> 65000 + 105607 = 170607 twice: 7 corrections. TNG_c is the
-// count since the first (seeding) sample: N(51.2 s) - N(0.128 s) without the modulus, exactly.
-// (The simulator's IRU through the IRU_A/IRU_B frames: GroSensorChain.IruSimulatorGyrodGyrocomp.)
-TEST(GroGyro, ClosedFormCountersConstantRate)
-{
-    // Verifies: GRO-5.2.1.1-R1 GRO-5.2.1.1-R3 GRO-5.2.1.1.1-R1 GRO-5.2.1.1.1-R6 GRO-5.2.1.1.1-R7
-    const double w_true[3] = {1e-3, -2e-4, 5e-4};                 // rad/s, body = IRU axes
-    const int gyro_of[6] = {0, 2, 1, 2, 0, 1};                      // Table 5-1, channel XA..ZB -> gyro 1..3
-    const double lsb_of_gyro[3] = {kGsfh, kGsfl, kGsfh};            // gyro 2 in low range
-    const uint8_t low_of_gyro[3] = {GRO_SENSTA_HIGH, GRO_SENSTA_LOW, GRO_SENSTA_HIGH};
-    const int64_t n0[6] = {65000, 65000, 500, 500, 65000, 65000};  // X, Z count up, Y down: all six wrap
+struct ClosedFormIru {
+    double w[3];      // body rate [rad/s]
+    uint8_t low[3];   // SENSTA per gyro
+    int64_t n0[6];    // initial registers XA..ZB
+    static constexpr int kGyroOf[6] = {0, 2, 1, 2, 0, 1};
+    double Lsb(int c) const { return low[kGyroOf[c]] == GRO_SENSTA_LOW ? kGsfl : kGsfh; }
     // counts accumulated by channel c up to the end of tick k (not reduced)
-    auto counted = [&](int c, int k) {
-        return static_cast<int64_t>(std::floor(w_true[c / 2] * (0.128 * (k + 1)) / lsb_of_gyro[gyro_of[c]]));
-    };
-    auto reg = [&](int c, int k) {
-        const int64_t n = n0[c] + counted(c, k);
-        return static_cast<uint16_t>(((n % kNgs) + kNgs) % kNgs);
-    };
-    auto wraps = [&](int c, int k) {  // register wraps between tick k - 1 and tick k
-        auto fl = [](int64_t a) { return (a >= 0) ? a / kNgs : -((-a + kNgs - 1) / kNgs); };
-        const int64_t d = fl(n0[c] + counted(c, k)) - fl(n0[c] + counted(c, k - 1));
+    int64_t Counted(int c, int k) const
+    {
+        return static_cast<int64_t>(std::floor(w[c / 2] * (0.128 * (k + 1)) / Lsb(c)));
+    }
+    static int64_t FloorDiv(int64_t a) { return (a >= 0) ? a / kNgs : -((-a + kNgs - 1) / kNgs); }
+    uint16_t Reg(int c, int k) const
+    {
+        const int64_t n = n0[c] + Counted(c, k);
+        return static_cast<uint16_t>(n - FloorDiv(n) * kNgs);
+    }
+    // register wraps of channel c between tick k - 1 and tick k
+    uint32_t Wraps(int c, int k) const
+    {
+        const int64_t d = FloorDiv(n0[c] + Counted(c, k)) - FloorDiv(n0[c] + Counted(c, k - 1));
         return static_cast<uint32_t>(d < 0 ? -d : d);
-    };
-    gro_gyro_state_t s = Fresh(1u);
-    const double tol[3] = {2.0 * kGsfh / 0.512, 2.0 * kGsfl / 0.512, 2.0 * kGsfh / 0.512};
-    uint32_t wraps_expected = 0;
-    const int ticks = 400;
-    for (int tick = 0; tick < ticks; ++tick) {
+    }
+    gro_iru_sample_t Sample(int k) const
+    {
         gro_iru_sample_t smp{};
-        for (int c = 0; c < 6; ++c) {
-            smp.ng[c / 2][c % 2] = reg(c, tick);
-            if (tick > 0) wraps_expected += wraps(c, tick);
-        }
-        for (int k = 0; k < 3; ++k) {
-            smp.low_range[k] = low_of_gyro[k];
-            smp.power[k] = 1u;
+        for (int c = 0; c < 6; ++c) smp.ng[c / 2][c % 2] = Reg(c, k);
+        for (int g = 0; g < 3; ++g) {
+            smp.low_range[g] = low[g];
+            smp.power[g] = 1u;
         }
         smp.valid = 1u;
+        return smp;
+    }
+};
+constexpr int ClosedFormIru::kGyroOf[6];
+
+// One sample per 128-ms tick, GYROD every 256 ms, GYROCOMP (512 ms) every 4 ticks; after tick 240 every W within
+// 2 GSF / ACSINT of the true rate (the high- or low-rate GSF of the axis's prime channel A). Returns the wraps
+// the closed form predicts.
+uint32_t RunConstantRate(const ClosedFormIru &iru, gro_gyro_state_t &s, int ticks)
+{
+    uint32_t wraps_expected = 0;
+    for (int tick = 0; tick < ticks; ++tick) {
+        for (int c = 0; c < 6; ++c) {
+            if (tick > 0) wraps_expected += iru.Wraps(c, tick);
+        }
+        const gro_iru_sample_t smp = iru.Sample(tick);
         gro_gyro_sample(&s, &smp);
         if (tick % 2 == 1) gro_gyrod(&s);
         if (tick % 4 == 3) {
             gro_gyrocomp(&s, 512u);
             if (tick > 4 * 60) {
-                for (int i = 0; i < 3; ++i) ASSERT_NEAR(s.w[i], w_true[i], tol[i]) << "tick " << tick;
+                for (int i = 0; i < 3; ++i) {
+                    const double tol = 2.0 * iru.Lsb(2 * i) / 0.512;
+                    EXPECT_NEAR(s.w[i], iru.w[i], tol) << "tick " << tick << " axis " << i;
+                }
             }
         }
     }
+    return wraps_expected;
+}
+}  // namespace
+
+// T-GYRO-E2E; GRO-5.2.1.1-R1, -R3; GRO-5.2.1.1.1-R1, -R6, -R7: a constant body rate w and the six counters written
+// in closed form (ClosedFormIru above), gyro 2 in low range. Counters start near the wrap, one sample per 128-ms
+// tick, GYROD every 256 ms, GYROCOMP every 512 ms. After the filter settles, |W - w| <= 2 GSF / ACSINT on every
+// cycle, wrap events included. Per channel over 400 ticks (t = 0.128 .. 51.2 s), by hand: w t / LSB per tick =
+// 33.0024 (XA, XB: 1e-3 * 0.128 / 3.8785e-6), -105.608 (YA: -2e-4 * 0.128 / 2.4241e-7), -6.6005 (YB), 16.501 (ZA),
+// 264.019 (ZB: 5e-4 * 0.128 / 2.4241e-7); so XA, XB 65000 + 33 -> 65000 + 13200 wrap once, YA 500 - 106 ->
+// 500 - 42244 once, YB 500 - 7 -> 500 - 2641 once, ZA 65000 + 16 -> 65000 + 6600 once, ZB 65000 + 264 ->
+// 65000 + 105607 = 170607 twice: 7 corrections. TNG_c is the count since the first (seeding) sample:
+// N(51.2 s) - N(0.128 s) without the modulus, exactly.
+// (The simulator's IRU through the IRU_A/IRU_B frames: GroSensorChain.IruSimulatorGyrodGyrocomp.)
+TEST(GroGyro, ClosedFormCountersConstantRate)
+{
+    // Verifies: GRO-5.2.1.1-R1 GRO-5.2.1.1-R3 GRO-5.2.1.1.1-R1 GRO-5.2.1.1.1-R6 GRO-5.2.1.1.1-R7
+    const ClosedFormIru iru = {{1e-3, -2e-4, 5e-4},                          // rad/s, body = IRU axes
+                               {GRO_SENSTA_HIGH, GRO_SENSTA_LOW, GRO_SENSTA_HIGH},  // gyro 2 low
+                               {65000, 65000, 500, 500, 65000, 65000}};  // X, Z count up, Y down: all six wrap
+    EXPECT_EQ(iru.Lsb(2), kGsfl);  // YA is gyro 2
+    EXPECT_EQ(iru.Lsb(5), kGsfl);  // ZB is gyro 2
+    EXPECT_EQ(iru.Lsb(1), kGsfh);  // XB is gyro 3
+    gro_gyro_state_t s = Fresh(1u);
+    const int ticks = 400;
+    const uint32_t wraps_expected = RunConstantRate(iru, s, ticks);
     EXPECT_EQ(wraps_expected, 7u);  // the hand count above
     EXPECT_EQ(s.n_wraps, wraps_expected);
     EXPECT_GE(s.n_wraps, 6u);  // every channel wrapped at least once (ZB, 264 counts/tick, twice)
     EXPECT_EQ(s.n_dng_implausible, 0u);
     const int64_t tng_hand[6] = {13200 - 33, 13200 - 33, -42244 + 106, -2641 + 7, 6600 - 16, 105607 - 264};
     for (int c = 0; c < 6; ++c) {
-        EXPECT_EQ(counted(c, ticks - 1) - counted(c, 0), tng_hand[c]) << "channel " << c;
+        EXPECT_EQ(iru.Counted(c, ticks - 1) - iru.Counted(c, 0), tng_hand[c]) << "channel " << c;
         EXPECT_EQ(s.tng[c / 2][c % 2], tng_hand[c]) << "channel " << c;
+    }
+}
+
+// GRO-5.2.1.1-R1, -R3; GRO-5.2.1.1.1-R6, -R7; GRO-5.2.1.1.2-R3, -R4: the same closed-form counters for random rates
+// inside both ranges (|w| < 1.9e-3 rad/s < 400"/s), random ranges per gyro and random starting registers (the test
+// RNG, SplitMix64): W within 2 GSF / ACSINT of w after settling, every wrap corrected, TNG exact.
+TEST(GroGyro, ClosedFormCountersRandomRates)
+{
+    // Verifies: GRO-5.2.1.1-R1 GRO-5.2.1.1-R3 GRO-5.2.1.1.1-R6 GRO-5.2.1.1.1-R7 GRO-5.2.1.1.2-R3 GRO-5.2.1.1.2-R4
+    testutil::Rng rng(0x5EED0512u);
+    for (int run = 0; run < 12; ++run) {
+        ClosedFormIru iru{};
+        for (int i = 0; i < 3; ++i) {
+            iru.w[i] = rng.U(-1.9e-3, 1.9e-3);
+            iru.low[i] = rng.P(0.5) ? GRO_SENSTA_LOW : GRO_SENSTA_HIGH;
+        }
+        for (int c = 0; c < 6; ++c) iru.n0[c] = static_cast<int64_t>(rng.Next() % static_cast<uint64_t>(kNgs));
+        gro_gyro_state_t s = Fresh(1u);
+        const int ticks = 320;
+        const uint32_t wraps_expected = RunConstantRate(iru, s, ticks);
+        EXPECT_EQ(s.n_wraps, wraps_expected) << "run " << run;
+        EXPECT_EQ(s.n_dng_implausible, 0u) << "run " << run;
+        for (int c = 0; c < 6; ++c) {
+            EXPECT_EQ(s.tng[c / 2][c % 2], iru.Counted(c, ticks - 1) - iru.Counted(c, 0)) << "run " << run;
+        }
     }
 }

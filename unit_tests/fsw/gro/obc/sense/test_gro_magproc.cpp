@@ -11,6 +11,7 @@
 #include <limits>
 
 #include "gro_icd_scales.h"
+#include "test_rng.hpp"
 
 extern "C" {
 #include "gro_magproc.h"
@@ -254,6 +255,55 @@ TEST(GroMagproc, ClosedLoopWithHandEncodedTam)
     for (int i = 0; i < 3; ++i) {
         EXPECT_NEAR(s.be[i], B_T(i) * kTtog, 0.5 * -kTamLsbT * kTtog + 1e-9) << "axis " << i;  // 1.6575e-4 G
         EXPECT_NEAR(s.be[i], be_hand[i], 1e-12) << "axis " << i;
+    }
+}
+
+// GRO-5.2.1.5-R2..R5: the same closed-form TAM encoding for random fields (|B| < 0.6 G per axis), residual biases
+// (|bias| < 0.01 G), dipoles (|MD| <= 2047 counts), TAM unit and TDE side (the test RNG, SplitMix64): BE within half
+// an LSB of the true field on every draw.
+TEST(GroMagproc, ClosedLoopRandomFieldsAndDipoles)
+{
+    // Verifies: GRO-5.2.1.5-R2 GRO-5.2.1.5-R3 GRO-5.2.1.5-R4 GRO-5.2.1.5-R5
+    testutil::Rng rng(0x7A3u);
+    Eigen::Matrix3d kb;
+    for (int i = 0; i < 3; ++i)
+        for (int j = 0; j < 3; ++j) kb(i, j) = kKbTable[i][j];
+    for (int n = 0; n < 500; ++n) {
+        Eigen::Vector3d B_T, bias_T, md;
+        for (int i = 0; i < 3; ++i) {
+            B_T(i) = rng.U(-6e-5, 6e-5);
+            bias_T(i) = rng.U(-1e-6, 1e-6);
+            md(i) = std::floor(rng.U(-2047.0, 2048.0));
+        }
+        const uint8_t selmag = rng.P(0.5) ? GRO_SELMAG_TAM2 : GRO_SELMAG_TAM1;
+        const uint8_t magfig = rng.P(0.5) ? GRO_MAGFIG_B : GRO_MAGFIG_A;
+        const int t = (selmag == GRO_SELMAG_TAM2) ? 1 : 0;
+        gro_magproc_state_t s;
+        gro_magproc_init(&s);
+        gro_magproc_config_t c = GRO_MAGPROC_CONFIG_DEFAULT;
+        for (int i = 0; i < 3; ++i) c.bb[i] = -bias_T(i) * kTtog;
+        c.selmag = selmag;
+        c.magfig = magfig;
+        ASSERT_EQ(gro_magproc_load_config(&s, &c), GRO_MAGPROC_OK);
+        const Eigen::Vector3d h_T = B_T + bias_T - 1e-4 * (kb * md);
+        gro_mag_input_t in{};
+        for (int i = 0; i < 3; ++i) {
+            const double cnt = std::round(h_T(i) / kTamLsbT);
+            ASSERT_LE(std::fabs(cnt), kTamMaxCount);
+            in.tam[t][i] = static_cast<int16_t>(cnt);
+            in.tam[1 - t][i] = 1000;  // the other unit must not be used
+            in.dpm[i] = static_cast<int16_t>(md(i));
+        }
+        in.tam_on[0] = in.tam_on[1] = 1u;
+        in.tam_fresh[0] = in.tam_fresh[1] = 1u;
+        in.dpm_side = magfig;
+        in.dpm_fresh = 1u;
+        gro_magproc(&s, &in);
+        ASSERT_EQ(s.be_valid, 1u);
+        for (int i = 0; i < 3; ++i) {
+            ASSERT_NEAR(s.md[i], md(i), 1e-9) << "draw " << n;
+            ASSERT_NEAR(s.be[i], B_T(i) * kTtog, 0.5 * -kTamLsbT * kTtog + 1e-9) << "draw " << n << " axis " << i;
+        }
     }
 }
 

@@ -14,6 +14,7 @@
 
 #include "gro_icd.h"
 #include "gro_icd_scales.h"
+#include "test_rng.hpp"
 
 extern "C" {
 #include "gro_staravg.h"
@@ -660,5 +661,45 @@ TEST(GroStardat, EndToEndBusStaravgStardat)
             EXPECT_LE(ang, 1.01 * 0.5 * std::sqrt(2.0) * kKst) << unit << " " << d[0] << " " << d[1];
             EXPECT_EQ(sd.is, 312.0);
         }
+    }
+}
+
+// GRO-5.2.1.6-R2..R4, GRO-5.2.1.3-R2, R9, R11: the same chain for random star directions over the tracker field
+// (|H|, |V| < 3.9 deg, inside the +-2047-count register) on a random tracker (the test RNG, SplitMix64): counts by
+// the K17 rule, STARAVG (4 cycles), STARDAT, LOS to body; the body direction within 1.01 sqrt(2)/2 KST.
+TEST(GroStardat, RandomDirectionsStaravgStardat)
+{
+    // Verifies: GRO-5.2.1.6-R2 GRO-5.2.1.6-R4 GRO-5.2.1.3-R2 GRO-5.2.1.3-R9 GRO-5.2.1.3-R11
+    testutil::Rng rng(0xF457u);
+    for (int n = 0; n < 500; ++n) {
+        const unsigned m = rng.P(0.5) ? 1u : 0u;
+        const double phi = rng.U(-3.9, 3.9) * kDeg, theta = rng.U(-3.9, 3.9) * kDeg;
+        const Eigen::Vector3d s_b = Mount(static_cast<int>(m)).transpose() * ExactLos(phi, theta);
+        const Eigen::Vector3d t = Mount(static_cast<int>(m)) * s_b;
+        const double h = std::round(std::atan2(t.y(), t.z()) / kKst);
+        const double v = std::round(std::atan2(-t.x(), t.z()) / kKst);
+        ASSERT_LE(std::fabs(h), 2047.0);
+        ASSERT_LE(std::fabs(v), 2047.0);
+        gro_staravg_state_t avg;
+        gro_staravg_init(&avg);
+        for (uint32_t k = 0; k < 4; ++k) {
+            gro_staravg_input_t in[2] = {Frame(0, 0, 0), Frame(0, 0, 0)};
+            in[m] = Frame(static_cast<int16_t>(h), static_cast<int16_t>(v), 1);
+            gro_staravg_step(&avg, in, k);
+        }
+        const gro_staravg_unit_t &u = avg.u[m];
+        ASSERT_EQ(u.ivasd, 1u);
+        gro_stardat_state_t sd;
+        gro_stardat_init(&sd);
+        gro_stardat_input_t in = ZeroInput();
+        in.h[m] = u.fhha;
+        in.v[m] = u.fhva;
+        in.ts[m] = u.fht;
+        in.is[m] = u.fhm;
+        gro_stardat_step(&sd, &in, m);
+        ASSERT_EQ(sd.valid, 1u);
+        const Eigen::Vector3d b = LosBody(sd);
+        const double ang = std::atan2(b.cross(s_b).norm(), b.dot(s_b));
+        ASSERT_LE(ang, 1.01 * 0.5 * std::sqrt(2.0) * kKst) << m << " " << phi / kDeg << " " << theta / kDeg;
     }
 }

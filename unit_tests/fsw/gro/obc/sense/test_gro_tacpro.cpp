@@ -12,6 +12,7 @@
 #include <limits>
 
 #include "gro_icd_scales.h"
+#include "test_rng.hpp"
 
 extern "C" {
 #include "gro_tacpro.h"
@@ -222,6 +223,53 @@ TEST(GroTacpro, ClosedFormTachMomentum)
     EXPECT_EQ(s.n_rollover, wraps[0] + wraps[1] + wraps[2] + wraps[3]);  // 402
     EXPECT_GT(s.n_rollover, 100u);
     EXPECT_EQ(s.n_implausible, 0u);
+}
+
+// GRO-5.2.1.4-R4..R7: the same closed-form registers for random wheel speeds over the whole +-6000 rpm range
+// (<= 1536 counts per cycle, inside the 1600 plausibility limit) and random starting registers (the test RNG,
+// SplitMix64): HW = I_rw w within one KWS count every cycle, sum of NW exact, one rollover per register wrap.
+TEST(GroTacpro, ClosedFormRandomSpeeds)
+{
+    // Verifies: GRO-5.2.1.4-R4 GRO-5.2.1.4-R5 GRO-5.2.1.4-R6 GRO-5.2.1.4-R7
+    testutil::Rng rng(0x7AC4u);
+    auto fl = [](int64_t a) { return (a >= 0) ? a / kTachModulus : -((-a + kTachModulus - 1) / kTachModulus); };
+    for (int run = 0; run < 20; ++run) {
+        double rpm[4];
+        int64_t n0[4];
+        for (int i = 0; i < 4; ++i) {
+            rpm[i] = rng.U(-6000.0, 6000.0);
+            n0[i] = static_cast<int64_t>(rng.Next() % static_cast<uint64_t>(kTachModulus));
+        }
+        auto counted = [&](int i, int k) {
+            return static_cast<int64_t>(std::floor(rpm[i] * 256.0 * (k + 1) / 1000.0));
+        };
+        gro_tacpro_state_t s;
+        gro_tacpro_init(&s);
+        int64_t sum_nw[4] = {0, 0, 0, 0};
+        uint32_t wraps = 0;
+        const int n = 200;
+        for (int k = 0; k <= n; ++k) {
+            gro_tach_input_t in{};
+            for (int i = 0; i < 4; ++i) {
+                const int64_t c = n0[i] + counted(i, k);
+                in.count[i] = static_cast<uint16_t>(c - fl(c) * kTachModulus);
+                in.rw_on[i] = 1u;
+                if (k > 0) wraps += static_cast<uint32_t>(std::llabs(fl(c) - fl(n0[i] + counted(i, k - 1))));
+            }
+            in.fresh = 1u;
+            gro_tacpro(&s, &in);
+            if (k == 0) continue;  // MINIT cycle
+            for (int i = 0; i < 4; ++i) {
+                ASSERT_EQ(s.hw_valid[i], 1u);
+                ASSERT_NEAR(s.hw_nms[i], kIrwSi * rpm[i] * 2.0 * kPi / 60.0, kKwsSi * 1.0000001)
+                    << "run " << run << " wheel " << i << " k " << k;
+                sum_nw[i] += s.nw[i];
+            }
+        }
+        for (int i = 0; i < 4; ++i) EXPECT_EQ(sum_nw[i], counted(i, n) - counted(i, 0)) << "run " << run;
+        EXPECT_EQ(s.n_rollover, wraps) << "run " << run;
+        EXPECT_EQ(s.n_implausible, 0u) << "run " << run;
+    }
 }
 
 // Bad input: counts above 4095, stale frames, implausible jumps, flags.
