@@ -2,15 +2,18 @@
 // T-FSS-1..5). Requirements: GRO-5.2.1.2-R1..R6.
 // Expected values: hand calculations written out in the comments, closed forms (tan addition), and the
 // bus encoding of ACE Table 6-3 / D-048 K16 (count = round((tan a + 0.62487)/7.628e-5)) written here
-// from the DBC comment, independent of the flight code.
+// from the DBC, with offset, LSB and width read from fsw/icd/gen/gro_icd_scales.h, independent of the
+// flight code and of the simulator (the simulator's FSS model meets FSSPROC only in
+// unit_tests/hil/test_gro_sensor_chain.cpp).
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <cstdint>
 #include <limits>
 
-#include "devices/gro_fss.hpp"
 #include "gro_icd.h"
+#include "gro_icd_scales.h"
+#include "test_rng.hpp"
 
 extern "C" {
 #include "gro_fssproc.h"
@@ -20,8 +23,18 @@ namespace {
 
 constexpr double kPi = 3.14159265358979323846;
 constexpr double kDeg = kPi / 180.0;
-constexpr double kTanOffset = -0.62487;  // gro.dbc FSS_Hn_ALPHA offset (ACE Table 6-3 AF11)
-constexpr double kTanLsb = 7.628e-5;     // gro.dbc FSS_Hn_ALPHA factor (AF12)
+constexpr double kTanOffset = GRO_ICD_FSS_FSS_H1_ALPHA_OFFSET;  // -0.62487 tan (ACE Table 6-3 AF11)
+constexpr double kTanLsb = GRO_ICD_FSS_FSS_H1_ALPHA_SCALE;      // 7.628e-5 tan per count (AF12)
+constexpr unsigned kCountMax = (1u << GRO_ICD_FSS_FSS_H1_ALPHA_BITS) - 1u;  // 14 bits: 16383
+// The hand calculations below use one offset, LSB and width for both heads and both axes (gro.dbc BO_ 264).
+static_assert(GRO_ICD_FSS_FSS_H1_BETA_OFFSET == kTanOffset && GRO_ICD_FSS_FSS_H2_ALPHA_OFFSET == kTanOffset &&
+                  GRO_ICD_FSS_FSS_H2_BETA_OFFSET == kTanOffset, "FSS offsets differ");
+static_assert(GRO_ICD_FSS_FSS_H1_BETA_SCALE == kTanLsb && GRO_ICD_FSS_FSS_H2_ALPHA_SCALE == kTanLsb &&
+                  GRO_ICD_FSS_FSS_H2_BETA_SCALE == kTanLsb, "FSS LSBs differ");
+static_assert(GRO_ICD_FSS_FSS_H1_BETA_BITS == GRO_ICD_FSS_FSS_H1_ALPHA_BITS &&
+                  GRO_ICD_FSS_FSS_H2_ALPHA_BITS == GRO_ICD_FSS_FSS_H1_ALPHA_BITS &&
+                  GRO_ICD_FSS_FSS_H2_BETA_BITS == GRO_ICD_FSS_FSS_H1_ALPHA_BITS, "FSS widths differ");
+static_assert(kCountMax == 16383u, "the hand calculations assume a 14-bit register");
 
 // Bus encoding of a tangent (gro.dbc CM_ BO_ 264): round half away from zero, 14 bits.
 uint16_t TanToCount(double t)
@@ -62,7 +75,7 @@ gro_fss_cfg_t LinearCfg(double af11, double af12)
 }  // namespace
 
 // GRO-5.2.1.2-R1: 32.768 s = 256 bus ticks of 128 ms (D-048) = 32 * 1.024 s; the constant is in ms.
-TEST(GroObcFss, PeriodIs32768ms_R1)
+TEST(GroFssproc, PeriodIs32768ms_R1)
 {
     // Verifies: GRO-5.2.1.2-R1
     EXPECT_EQ(GRO_FSSPROC_PERIOD_MS, 32768u);
@@ -73,7 +86,7 @@ TEST(GroObcFss, PeriodIs32768ms_R1)
 // GRO-5.2.1.2-R4, -R5, -R6: the default coefficients invert the bus's tan-linear counts. For each angle the
 // count is encoded by the DBC formula; TA must be tan(alpha) within half an LSB, and equal the DBC decoding
 // -0.62487 + 7.628e-5 N to rounding.
-TEST(GroObcFss, DefaultCalibrationInvertsBusCounts_R4_R5)
+TEST(GroFssproc, DefaultCalibrationInvertsBusCounts_R4_R5)
 {
     // Verifies: GRO-5.2.1.2-R4 GRO-5.2.1.2-R5 GRO-5.2.1.2-R6
     gro_fss_state_t s;
@@ -101,9 +114,35 @@ TEST(GroObcFss, DefaultCalibrationInvertsBusCounts_R4_R5)
     EXPECT_EQ(s.n_computed, 10u);
 }
 
+// GRO-5.2.1.2-R4..R6: random Sun angles over the whole +-32 deg field (|tan| < 0.62487, the register's span) on a
+// random head, counts by the K16 rule N = round((tan a - AF11)/AF12) (the test RNG, SplitMix64): TA, TB within
+// half an LSB of the true tangents and equal to the DBC decoding of the counts; N inside the 14-bit register.
+TEST(GroFssproc, RandomAnglesWithinHalfLsb_R4_R5_R6)
+{
+    // Verifies: GRO-5.2.1.2-R4 GRO-5.2.1.2-R5 GRO-5.2.1.2-R6
+    testutil::Rng rng(0xF55u);
+    gro_fss_state_t s;
+    gro_fss_init(&s);
+    for (int n = 0; n < 2000; ++n) {
+        const double a = rng.U(-31.99, 31.99) * kDeg, b = rng.U(-31.99, 31.99) * kDeg;
+        const unsigned hn = rng.P(0.5) ? 1u : 0u;
+        const double ta = std::tan(a), tb = std::tan(b);
+        const uint16_t na = TanToCount(ta), nb = TanToCount(tb);
+        ASSERT_LE(na, kCountMax);
+        ASSERT_LE(nb, kCountMax);
+        const gro_fss_input_t in = (hn == 0) ? Input(na, nb, 1, 0, 0, 0) : Input(0, 0, 0, na, nb, 1);
+        gro_fss_step(&s, &in, hn);
+        ASSERT_EQ(s.sunprs, 1u);
+        ASSERT_NEAR(s.ta, ta, 0.5 * kTanLsb + 1e-12) << a / kDeg;
+        ASSERT_NEAR(s.tb, tb, 0.5 * kTanLsb + 1e-12) << b / kDeg;
+        ASSERT_NEAR(s.ta, kTanOffset + kTanLsb * na, 1e-12);
+        ASSERT_NEAR(s.tb, kTanOffset + kTanLsb * nb, 1e-12);
+    }
+}
+
 // T-FSS-1, GRO-5.2.1.2-R2: SUNPRS = 0 -> no further processing: TA, TB hold, SUNPRS output 0, and no
 // divide is attempted (the config would make 1 - AF19 X = 0 if it were).
-TEST(GroObcFss, SunAbsentSkipsProcessing_R2)
+TEST(GroFssproc, SunAbsentSkipsProcessing_R2)
 {
     // Verifies: GRO-5.2.1.2-R2
     gro_fss_state_t s;
@@ -128,7 +167,7 @@ TEST(GroObcFss, SunAbsentSkipsProcessing_R2)
 
 // T-FSS-2, GRO-5.2.1.2-R3: B_CONV = 0, A_CONV = 1e-4 rad/count, FSSA = 0.2 rad -> C = 0.2/1e-4 = 2000;
 // with AF12 = 1e-4 (others 0): X = 1e-4 * 2000 = 0.2 = TA. B_CONV = 0.01: C = 0.19/1e-4 = 1900.
-TEST(GroObcFss, RadianToCountConversion_R3)
+TEST(GroFssproc, RadianToCountConversion_R3)
 {
     // Verifies: GRO-5.2.1.2-R3
     gro_fss_cfg_t c = LinearCfg(0.0, 1e-4);
@@ -151,7 +190,7 @@ TEST(GroObcFss, RadianToCountConversion_R3)
 
 // T-FSS-3, GRO-5.2.1.2-R5: AF19 = 0.1, X = 0.2 -> TA = 0.3/0.98 = 0.306122449; AF29 = -0.2, Y = 0.1 ->
 // TB = -0.1/1.02 = -0.0980392157. With AF19 = tan 5 deg and X = tan 20 deg, TA = tan 25 deg (tan addition).
-TEST(GroObcFss, AlignmentRotation_R5)
+TEST(GroFssproc, AlignmentRotation_R5)
 {
     // Verifies: GRO-5.2.1.2-R5
     gro_fss_state_t s;
@@ -183,7 +222,7 @@ TEST(GroObcFss, AlignmentRotation_R5)
 // T-FSS-4, GRO-5.2.1.2-R4: the two sine terms, with arguments chosen to give known sines at C = 1000:
 // AF14 = (pi/2)/1000, AF15 = 0 -> sin = 1, X gains AF13 = 0.01; AF17 = (pi/6)/1000, AF18 = 0 -> sin = 1/2,
 // X gains AF16/2 = 0.0015 for AF16 = 0.003. Phase only: AF17 = 0, AF18 = pi/2 -> AF16 * 1; AF18 = pi -> 0.
-TEST(GroObcFss, SineCalibrationTerms_R4)
+TEST(GroFssproc, SineCalibrationTerms_R4)
 {
     // Verifies: GRO-5.2.1.2-R4
     gro_fss_cfg_t c = LinearCfg(0.05, 1e-4);  // linear part at C = 1000: 0.05 + 0.1 = 0.15
@@ -230,7 +269,7 @@ TEST(GroObcFss, SineCalibrationTerms_R4)
 // T-FSS-5, GRO-5.2.1.2-R4, -R6: HN selects the coefficient set k = HN + 1 and that head's counts and
 // presence bit; HN is echoed. Head 1: AF11 = 0.1, head 2: AF11 = -0.3 (AF12 = 1e-4 both).
 // HN = 0 with counts 1000 -> 0.1 + 0.1 = 0.2; HN = 1 with counts 3000 -> -0.3 + 0.3 = 0.0.
-TEST(GroObcFss, HeadSelectsCoefficientSetAndCounts_R4_R6)
+TEST(GroFssproc, HeadSelectsCoefficientSetAndCounts_R4_R6)
 {
     // Verifies: GRO-5.2.1.2-R4 GRO-5.2.1.2-R6
     gro_fss_state_t s;
@@ -259,7 +298,7 @@ TEST(GroObcFss, HeadSelectsCoefficientSetAndCounts_R4_R6)
 }
 
 // Bad input: HN not 0/1, counts above 14 bits, NULL pointers -> counted, outputs held, SUNPRS 0.
-TEST(GroObcFss, BadInputsCountedAndSurvived)
+TEST(GroFssproc, BadInputsCountedAndSurvived)
 {
     // Verifies: GRO-5.2.1.2-R2 GRO-5.2.1.2-R6
     gro_fss_state_t s;
@@ -273,14 +312,14 @@ TEST(GroObcFss, BadInputsCountedAndSurvived)
     EXPECT_EQ(s.n_bad_input, 2u);
     EXPECT_EQ(s.sunprs, 0u);
     EXPECT_EQ(s.hn, 0u);  // last valid selection kept
-    in = Input(16384, 8192, 1, 8192, 65535, 1);
+    in = Input(static_cast<uint16_t>(kCountMax + 1u), 8192, 1, 8192, 65535, 1);
     gro_fss_step(&s, &in, 0);
     gro_fss_step(&s, &in, 1);
     EXPECT_EQ(s.n_bad_input, 4u);
     EXPECT_EQ(s.sunprs, 0u);
     EXPECT_EQ(s.ta, ta0);
     EXPECT_EQ(s.tb, tb0);
-    in = Input(16383, 0, 1, 0, 0, 0);  // both ends of the register are legal
+    in = Input(static_cast<uint16_t>(kCountMax), 0, 1, 0, 0, 0);  // both ends of the register are legal
     gro_fss_step(&s, &in, 0);
     EXPECT_EQ(s.sunprs, 1u);
     EXPECT_NEAR(s.ta, kTanOffset + kTanLsb * 16383.0, 1e-12);
@@ -296,7 +335,7 @@ TEST(GroObcFss, BadInputsCountedAndSurvived)
 }
 
 // Validated load: NaN/Inf coefficients, |AF19| > 1, A_CONV = 0 are refused and the active set is unchanged.
-TEST(GroObcFss, ConfigLoadValidated)
+TEST(GroFssproc, ConfigLoadValidated)
 {
     // Verifies: GRO-5.2.1.2-R4 GRO-5.2.1.2-R5
     gro_fss_state_t s;
@@ -326,7 +365,7 @@ TEST(GroObcFss, ConfigLoadValidated)
 }
 
 // 1 - AF19 X = 0 (AF19 = 1, X = 1) and an overflowing calibration (X = Inf) -> n_singular, held, no NaN.
-TEST(GroObcFss, SingularOrOverflowHeld)
+TEST(GroFssproc, SingularOrOverflowHeld)
 {
     // Verifies: GRO-5.2.1.2-R5
     gro_fss_state_t s;
@@ -354,50 +393,61 @@ TEST(GroObcFss, SingularOrOverflowHeld)
     EXPECT_EQ(s.tb, tb0);
 }
 
-// End to end (GRO-5.2.1.2-R2, -R4..R6): simulator FSS device (noise 0) -> FSS frame packed and unpacked
-// with the generated ICD code -> FSSPROC. The Sun is placed at alpha = 10 deg, beta = -5 deg in head 1
-// axes using the App. A.9.1 mounting written out here (rows X = +Y_B, Y = (-sin60, 0, cos60),
-// Z = (cos60, 0, sin60)); expected TA = tan 10 deg, TB = tan(-5 deg) within half an LSB.
-TEST(GroObcFss, EndToEndThroughSimulatorAndBus)
+// End to end over the bus (GRO-5.2.1.2-R2, -R4..R6) with counts made by hand: the Sun at alpha = 10 deg,
+// beta = -5 deg in head 1 axes, encoded by the K16 rule N = round((tan a - AF11)/AF12):
+//   tan 10 deg = 0.1763269807  -> (0.1763269807 + 0.62487)/7.628e-5 = 10503.37 -> N_alpha = 10503
+//   tan -5 deg = -0.0874886635 -> (0.62487 - 0.0874886635)/7.628e-5 = 7044.85  -> N_beta  = 7045
+// Head 2 sees no Sun: counts 0, presence 0 (gro.dbc CM_ BO_ 264). The FSS frame is packed and unpacked with the
+// generated ICD code, then FSSPROC with HN = 0:
+//   TA = -0.62487 + 7.628e-5 * 10503 = 0.17629884  (tan 10 deg - 2.81e-5, inside half an LSB = 3.814e-5)
+//   TB = -0.62487 + 7.628e-5 * 7045  = -0.0874774  (tan -5 deg + 1.13e-5)
+// HN = 1 follows head 2's own presence bit: absent -> SUNPRS = 0 and TA, TB held; present at the null count
+// 8192 -> TA = TB = -0.62487 + 7.628e-5 * 8192 = 1.576e-5.
+// (The simulator's FSS model through the same path: GroSensorChain.FssSimulatorBusFssproc.)
+TEST(GroFssproc, EndToEndThroughBus)
 {
     // Verifies: GRO-5.2.1.2-R2 GRO-5.2.1.2-R4 GRO-5.2.1.2-R5 GRO-5.2.1.2-R6
-    sim::GroFssConfig cfg;
-    for (auto &h : cfg.heads) {
-        h.noise_sigma_alpha_rad = 0.0;
-        h.noise_sigma_beta_rad = 0.0;
-    }
-    sim::GroFss dev(cfg, sim::Rng::stream(7, "gro.fss"));
-    const double c60 = 0.5, s60 = std::sqrt(3.0) / 2.0;
     const double ta = std::tan(10.0 * kDeg), tb = std::tan(-5.0 * kDeg);
-    // s_head = (ta, tb, 1)/|.|; s_body = M^T s_head
-    const double n = std::sqrt(ta * ta + tb * tb + 1.0);
-    const double sh[3] = {ta / n, tb / n, 1.0 / n};
-    const Eigen::Vector3d sb(-s60 * sh[1] + c60 * sh[2], sh[0], c60 * sh[1] + s60 * sh[2]);
-    const sim::GroFssSample smp = dev.sample(sb, false);
-    ASSERT_EQ(smp.heads[0].present, 1u);
+    EXPECT_NEAR(ta, 0.1763269807, 1e-10);
+    EXPECT_NEAR(tb, -0.0874886635, 1e-10);
+    ASSERT_EQ(TanToCount(ta), 10503u);
+    ASSERT_EQ(TanToCount(tb), 7045u);
 
     gro_icd_fss_t m{};
-    m.fss_h1_alpha = smp.heads[0].alpha_counts;
-    m.fss_h1_beta = smp.heads[0].beta_counts;
-    m.fss_h1_prs = smp.heads[0].present;
-    m.fss_h2_alpha = smp.heads[1].alpha_counts;
-    m.fss_h2_beta = smp.heads[1].beta_counts;
-    m.fss_h2_prs = smp.heads[1].present;
-    m.fss_on = smp.on;
+    m.fss_h1_alpha = 10503u;
+    m.fss_h1_beta = 7045u;
+    m.fss_h1_prs = 1u;
+    m.fss_h2_alpha = 0u;
+    m.fss_h2_beta = 0u;
+    m.fss_h2_prs = 0u;
+    m.fss_on = 1u;
     uint8_t buf[8] = {0};
     ASSERT_EQ(gro_icd_fss_pack(buf, &m, sizeof buf), 8);
     gro_icd_fss_t r{};
     ASSERT_EQ(gro_icd_fss_unpack(&r, buf, sizeof buf), 0);
+    EXPECT_EQ(r.fss_h1_alpha, 10503u);
+    EXPECT_EQ(r.fss_h1_beta, 7045u);
+    EXPECT_EQ(r.fss_h1_prs, 1u);
+    EXPECT_EQ(r.fss_h2_prs, 0u);
 
     gro_fss_state_t s;
     gro_fss_init(&s);
-    const gro_fss_input_t in = Input(r.fss_h1_alpha, r.fss_h1_beta, r.fss_h1_prs, r.fss_h2_alpha,
-                                     r.fss_h2_beta, r.fss_h2_prs);
+    gro_fss_input_t in = Input(r.fss_h1_alpha, r.fss_h1_beta, r.fss_h1_prs, r.fss_h2_alpha, r.fss_h2_beta,
+                               r.fss_h2_prs);
     gro_fss_step(&s, &in, 0);
     ASSERT_EQ(s.sunprs, 1u);
     EXPECT_NEAR(s.ta, ta, 0.5 * kTanLsb + 1e-12);
     EXPECT_NEAR(s.tb, tb, 0.5 * kTanLsb + 1e-12);
-    // HN = 1 follows head 2's own presence bit, whatever it is for this geometry.
+    EXPECT_NEAR(s.ta, 0.17629884, 1e-12);
+    EXPECT_NEAR(s.tb, -0.0874774, 1e-12);
+    // HN = 1: head 2 absent -> SUNPRS 0, outputs held.
     gro_fss_step(&s, &in, 1);
-    EXPECT_EQ(s.sunprs, r.fss_h2_prs);
+    EXPECT_EQ(s.sunprs, 0u);
+    EXPECT_NEAR(s.ta, 0.17629884, 1e-12);
+    // HN = 1: head 2 present at the null count -> its own counts are decoded.
+    in = Input(r.fss_h1_alpha, r.fss_h1_beta, r.fss_h1_prs, 8192u, 8192u, 1u);
+    gro_fss_step(&s, &in, 1);
+    EXPECT_EQ(s.sunprs, 1u);
+    EXPECT_NEAR(s.ta, 1.576e-5, 1e-12);
+    EXPECT_NEAR(s.tb, 1.576e-5, 1e-12);
 }

@@ -1,8 +1,9 @@
 // Unit tests: GRO OBC IRU processing GYROD + GYROCOMP (seed Sec 5.2.1.1; digest C sec 2.1, 2.2, 5).
 // Requirements: GRO-5.2.1.1-R1..R3, GRO-5.2.1.1.1-R1..R11, GRO-5.2.1.1.2-R1..R8.
 // Expected values: hand calculations in the comments, the digest's sec 5 figures, the closed-form impulse
-// response of the first-order cascade, Eigen, or the simulator's IRU model (sim/devices/gro_iru) as the
-// independent source of counts.
+// response of the first-order cascade, Eigen, and counter values written in closed form from the bus
+// definition (digest I sec 1.1: 0.8"/0.05" per count, width from fsw/icd/gen/gro_icd_scales.h). The
+// simulator's IRU model meets GYROD/GYROCOMP only in unit_tests/hil/test_gro_sensor_chain.cpp.
 #include <gtest/gtest.h>
 
 #include <Eigen/Dense>
@@ -12,8 +13,8 @@
 #include <limits>
 #include <vector>
 
-#include "core/rng.hpp"
-#include "devices/gro_iru.hpp"
+#include "gro_icd_scales.h"
+#include "test_rng.hpp"
 
 extern "C" {
 #include "gro_gyro.h"
@@ -24,6 +25,15 @@ namespace {
 constexpr double kPi = 3.14159265358979323846;
 constexpr double kGsfh = 0.8 * kPi / 648000.0;   // 0.8" per count (Sec 1.2.1.2)
 constexpr double kGsfl = 0.05 * kPi / 648000.0;  // 0.05" per count
+// IRU counter modulus: the six IRU_CHn registers are GRO_ICD_IRU_*_BITS = 16 bits wide (gro.dbc BO_ 256/257).
+constexpr int32_t kNgs = int32_t{1} << GRO_ICD_IRU_A_IRU_CH1_BITS;
+static_assert(GRO_ICD_IRU_A_IRU_CH2_BITS == GRO_ICD_IRU_A_IRU_CH1_BITS &&
+                  GRO_ICD_IRU_A_IRU_CH3_BITS == GRO_ICD_IRU_A_IRU_CH1_BITS &&
+                  GRO_ICD_IRU_A_IRU_CH4_BITS == GRO_ICD_IRU_A_IRU_CH1_BITS &&
+                  GRO_ICD_IRU_B_IRU_CH5_BITS == GRO_ICD_IRU_A_IRU_CH1_BITS &&
+                  GRO_ICD_IRU_B_IRU_CH6_BITS == GRO_ICD_IRU_A_IRU_CH1_BITS,
+              "IRU channel widths differ");
+static_assert(kNgs == 65536, "the hand calculations assume 16-bit counters");
 const double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 gro_iru_sample_t Sample(uint16_t xa, uint16_t xb, uint16_t ya, uint16_t yb, uint16_t za, uint16_t zb)
@@ -67,7 +77,7 @@ double CascadeH(int n, double a, double gpbs)
 // ---------------------------------------------------------------- configuration
 
 // GRO-5.2.1.1-R2: two first-order stages, 0.1 Hz, below the 0.36 Hz bending mode, above 0.013 Hz.
-TEST(GroObcGyroConfig, DefaultTableIsValidAndMatchesSpec)
+TEST(GroGyro, DefaultTableIsValidAndMatchesSpec)
 {
     const gro_gyro_config_t &c = GRO_GYRO_CONFIG_DEFAULT;
     EXPECT_EQ(gro_gyro_config_check(&c), GRO_GYRO_OK);
@@ -84,7 +94,7 @@ TEST(GroObcGyroConfig, DefaultTableIsValidAndMatchesSpec)
     EXPECT_NEAR(c.gpb, x / (1.0 + x), 1e-15);
     EXPECT_NEAR(c.gpbs, c.gpb * c.gpb, 1e-17);
     EXPECT_NEAR(c.gpa, 0.85112379, 1e-8);  // digest C sec 5 test DBC
-    EXPECT_EQ(c.ngs, 65536);
+    EXPECT_EQ(c.ngs, kNgs);  // 2^16
     EXPECT_EQ(c.nglc, 32768);
     // Frequency response of the cascade, evaluated independently with complex arithmetic.
     auto mag = [&](double f) {
@@ -98,7 +108,7 @@ TEST(GroObcGyroConfig, DefaultTableIsValidAndMatchesSpec)
     EXPECT_LT(mag(0.36), 0.08);         // first bending mode attenuated
 }
 
-TEST(GroObcGyroConfig, LoadRejectsBadTablesWhole)
+TEST(GroGyro, LoadRejectsBadTablesWhole)
 {
     gro_gyro_state_t s;
     gro_gyro_init(&s);
@@ -140,7 +150,7 @@ TEST(GroObcGyroConfig, LoadRejectsBadTablesWhole)
     EXPECT_EQ(s.cfg.gsfh[0][0], 3.9e-6);
 }
 
-TEST(GroObcGyroConfig, SettersValidate)
+TEST(GroGyro, SettersValidate)
 {
     gro_gyro_state_t s;
     gro_gyro_init(&s);
@@ -176,7 +186,7 @@ TEST(GroObcGyroConfig, SettersValidate)
 // ---------------------------------------------------------------- GYROD
 
 // T-GYROD-1; GRO-5.2.1.1.1-R3.
-TEST(GroObcGyroD, GyrinitZeroesAndSeedsPng)
+TEST(GroGyro, GyrinitZeroesAndSeedsPng)
 {
     gro_gyro_state_t s = Fresh(1u);
     EXPECT_EQ(s.gyrinit, 1u);
@@ -213,7 +223,7 @@ TEST(GroObcGyroD, GyrinitZeroesAndSeedsPng)
 // T-GYROD-2; GRO-5.2.1.1.1-R1, -R2, -R5, -R7; GRO-5.2.1.1-R3: 2 sets per 256 ms (128-ms bus) and
 // 4 sets per 256 ms (64-ms feed: the 4 current sets + the last of the previous cycle = 5 sets) give the
 // same TNG: 50 + 60 + 70 + 80 = 260.
-TEST(GroObcGyroD, NoWrapTwoAndFourSetsPerCycle)
+TEST(GroGyro, NoWrapTwoAndFourSetsPerCycle)
 {
     for (int per_cycle : {2, 4}) {
         gro_gyro_state_t s = Fresh(1u);
@@ -242,7 +252,7 @@ TEST(GroObcGyroD, NoWrapTwoAndFourSetsPerCycle)
 }
 
 // T-GYROD-3, -4, -5; GRO-5.2.1.1.1-R6.
-TEST(GroObcGyroD, WrapCorrectionBothDirections)
+TEST(GroGyro, WrapCorrectionBothDirections)
 {
     gro_gyro_state_t s = Fresh(1u);
     gro_iru_sample_t a = Sample(65500, 30, 32760, 0, 0, 0);
@@ -262,7 +272,7 @@ TEST(GroObcGyroD, WrapCorrectionBothDirections)
 
 // T-GYROD-6; GRO-5.2.1.1.1-R6: the test is strict (|DNG| > NGLC). |DNG| = NGLC is not corrected, NGLC + 1 is.
 // Both are then beyond dng_max (implausible) and not accumulated.
-TEST(GroObcGyroD, WrapBoundaryStrictAndImplausibleRejected)
+TEST(GroGyro, WrapBoundaryStrictAndImplausibleRejected)
 {
     gro_gyro_state_t s = Fresh(1u);
     gro_iru_sample_t a = Uniform(0);
@@ -292,7 +302,7 @@ TEST(GroObcGyroD, WrapBoundaryStrictAndImplausibleRejected)
 
 // T-GYROD-7; GRO-5.2.1.1.1-R7, -R8, -R11: all six TNG accumulate whatever IGY is; with IGY_X = -1 the X
 // prefilter states and NGF are untouched.
-TEST(GroObcGyroD, BadAxisSkipsPrefilterButAccumulates)
+TEST(GroGyro, BadAxisSkipsPrefilterButAccumulates)
 {
     gro_gyro_state_t s = Fresh(1u);
     gro_iru_sample_t a = Uniform(1000);
@@ -320,7 +330,7 @@ TEST(GroObcGyroD, BadAxisSkipsPrefilterButAccumulates)
 }
 
 // T-GYROD-10; GRO-5.2.1.1.1-R10: bypass is bit exact, states preconditioned.
-TEST(GroObcGyroD, BypassIsExactAndPreconditions)
+TEST(GroGyro, BypassIsExactAndPreconditions)
 {
     gro_gyro_state_t s = Fresh(0u);
     gro_iru_sample_t a = Uniform(0);
@@ -338,7 +348,7 @@ TEST(GroObcGyroD, BypassIsExactAndPreconditions)
 }
 
 // T-GYROD-8; GRO-5.2.1.1.1-R9, -R10: bypass once at TNG = 1000, then filter with TNG held: no transient.
-TEST(GroObcGyroD, PreconditionedFilterHasNoTransient)
+TEST(GroGyro, PreconditionedFilterHasNoTransient)
 {
     gro_gyro_state_t s = Fresh(0u);
     gro_iru_sample_t a = Uniform(0);
@@ -359,7 +369,7 @@ TEST(GroObcGyroD, PreconditionedFilterHasNoTransient)
 
 // T-GYROD-9; GRO-5.2.1.1-R2, GRO-5.2.1.1.1-R9: ramp TNG = 10 n from zero states against the closed-form
 // cascade impulse response convolved with the ramp; steady lag = 10 * 2 (1/2 + a/(1-a)) = 124.34 counts.
-TEST(GroObcGyroD, RampResponseMatchesClosedFormCascade)
+TEST(GroGyro, RampResponseMatchesClosedFormCascade)
 {
     gro_gyro_state_t s = Fresh(1u);
     const double a = GRO_GYRO_CONFIG_DEFAULT.gpa;
@@ -372,7 +382,7 @@ TEST(GroObcGyroD, RampResponseMatchesClosedFormCascade)
     for (int k = 0; k <= N; ++k) h[k] = CascadeH(k, a, gpbs);
     double prev = 0.0;
     for (int n = 1; n <= N; ++n) {
-        smp = Uniform(static_cast<uint16_t>((60000 + 10 * n) % 65536));
+        smp = Uniform(static_cast<uint16_t>((60000 + 10 * n) % kNgs));
         gro_gyro_sample(&s, &smp);
         gro_gyrod(&s);
         ASSERT_EQ(s.tng[0][0], 10 * n);
@@ -392,7 +402,7 @@ TEST(GroObcGyroD, RampResponseMatchesClosedFormCascade)
 
 // GRO-5.2.1.1.1-R10 (FLTINIT one-shot): preconditioning at TNG = T0, then a step r: the filter restarts from
 // the steady state of T0, so NGF = T0 + r h[0] = T0 + r GPBS exactly.
-TEST(GroObcGyroD, FltinitPreconditionsOnce)
+TEST(GroGyro, FltinitPreconditionsOnce)
 {
     gro_gyro_state_t s = Fresh(1u);
     gro_iru_sample_t smp = Uniform(0);
@@ -417,7 +427,7 @@ TEST(GroObcGyroD, FltinitPreconditionsOnce)
 }
 
 // T-GYROD-11; GRO-5.2.1.1.1-R9: IGY = 1 filters channel B.
-TEST(GroObcGyroD, IgyOneReadsChannelB)
+TEST(GroGyro, IgyOneReadsChannelB)
 {
     gro_gyro_state_t s = Fresh(0u);
     ASSERT_EQ(gro_gyro_set_channel(&s, 1, GRO_IGY_B), GRO_GYRO_OK);
@@ -433,7 +443,7 @@ TEST(GroObcGyroD, IgyOneReadsChannelB)
 }
 
 // Bad input: flags not 0/1, unpowered gyros, IRU_VALID = 0, more sets than the buffer, empty cycles.
-TEST(GroObcGyroD, BadSamplesAreCountedAndSurvived)
+TEST(GroGyro, BadSamplesAreCountedAndSurvived)
 {
     gro_gyro_state_t s = Fresh(0u);
     gro_iru_sample_t a = Uniform(500);
@@ -502,7 +512,7 @@ void Cycle(gro_gyro_state_t &s, const gro_iru_sample_t &smp, uint32_t acsint)
 }  // namespace
 
 // T-GYROCOMP-1, -2, -3; GRO-5.2.1.1.2-R1..R3, R6, R7.
-TEST(GroObcGyroComp, LowRateScaleBiasAndAcsintUnits)
+TEST(GroGyro, LowRateScaleBiasAndAcsintUnits)
 {
     gro_gyro_state_t s = Fresh(0u);
     gro_iru_sample_t smp = Uniform(0);
@@ -532,7 +542,7 @@ TEST(GroObcGyroComp, LowRateScaleBiasAndAcsintUnits)
 }
 
 // GRO-5.2.1.1.2-R1: ACSINT other than 256 / 512 ms rejected, outputs and PNGF held.
-TEST(GroObcGyroComp, BadAcsintRejected)
+TEST(GroGyro, BadAcsintRejected)
 {
     gro_gyro_state_t s = Fresh(0u);
     gro_iru_sample_t smp = Uniform(0);
@@ -549,7 +559,7 @@ TEST(GroObcGyroComp, BadAcsintRejected)
 }
 
 // T-GYROCOMP-4; GRO-5.2.1.1.2-R5: WG = GC THETC, checked against the permutation by hand and a general GC by Eigen.
-TEST(GroObcGyroComp, AlignmentMatrix)
+TEST(GroGyro, AlignmentMatrix)
 {
     gro_gyro_config_t c = GRO_GYRO_CONFIG_DEFAULT;
     c.fltron = 0u;  // bypass: CNF is exactly the counts of the cycle
@@ -582,7 +592,7 @@ TEST(GroObcGyroComp, AlignmentMatrix)
 }
 
 // T-GYROCOMP-5; GRO-5.2.1.1.2-R2, -R8: a bad axis keeps PNGF, gives THETC = 0 and is flagged.
-TEST(GroObcGyroComp, BadAxisHoldsPngfAndFlags)
+TEST(GroGyro, BadAxisHoldsPngfAndFlags)
 {
     gro_gyro_state_t s = Fresh(0u);
     gro_iru_sample_t smp = Uniform(0);
@@ -608,7 +618,7 @@ TEST(GroObcGyroComp, BadAxisHoldsPngfAndFlags)
 
 // T-GYROCOMP-6; GRO-5.2.1.1.2-R3, -R4: mixed rate modes. SENSTA is per gyro; the axis uses the gyro of its
 // prime channel (Table 5-1): X = XA (gyro 1), Y = YA (gyro 2), Z = ZA (gyro 1) or ZB (gyro 2).
-TEST(GroObcGyroComp, MixedRateModesPerAxis)
+TEST(GroGyro, MixedRateModesPerAxis)
 {
     gro_gyro_state_t s = Fresh(0u);
     gro_iru_sample_t smp = Uniform(0);
@@ -640,7 +650,7 @@ TEST(GroObcGyroComp, MixedRateModesPerAxis)
 // GRO-5.2.1.1.1-R9 + GRO-5.2.1.1.2-R2: switching the prime channel between two good channels with the filter
 // running is transient-free (DC re-reference). Channel B had a one-off +5000-count offset long ago; both then
 // ramp at the same rate. W after the switch must equal the reference run that stays on A.
-TEST(GroObcGyroComp, ChannelSwitchIsTransientFree)
+TEST(GroGyro, ChannelSwitchIsTransientFree)
 {
     gro_gyro_state_t sw = Fresh(1u);
     gro_gyro_state_t ref = Fresh(1u);
@@ -668,40 +678,129 @@ TEST(GroObcGyroComp, ChannelSwitchIsTransientFree)
     EXPECT_NEAR(ref.w[0], 74.0 * kGsfh / 0.512, 1e-12);  // 37 counts per 256 ms
 }
 
-// T-GYRO-E2E; GRO-5.2.1.1-R1, -R3; GRO-5.2.1.1.1-R1, -R6: the simulator's IRU (noise off) at a constant rate,
-// counters started near the wrap, one sample per 128-ms tick, GYROD every 256 ms, GYROCOMP every 512 ms.
-// After the filter settles, |W - w| <= 2 GSF / ACSINT on every cycle, wrap events included.
-TEST(GroObcGyroE2E, SimulatorIruConstantRate)
-{
-    sim::GroIruConfig cfg;
-    cfg.angle_noise_rad_sqrt_s = 0.0;
-    cfg.rate_random_walk_rad_s15 = 0.0;
-    cfg.initial_counts = {65000, 65000, 500, 500, 65000, 65000};  // X, Z count up, Y down: all six wrap
-    cfg.initial_low_range = {false, true, false};  // gyro 2 low: Y axis low rate, X/Z high
-    sim::GroIru iru(cfg, sim::Rng::stream(7, "gro.iru"));
-    const Eigen::Vector3d w_true(1e-3, -2e-4, 5e-4);
-    gro_gyro_state_t s = Fresh(1u);
-    const double tol[3] = {2.0 * kGsfh / 0.512, 2.0 * kGsfl / 0.512, 2.0 * kGsfh / 0.512};
-    uint32_t wraps_seen = 0;
-    for (int tick = 0; tick < 400; ++tick) {
-        const sim::GroIruSample o = iru.sample(w_true, 0.128);
+namespace {
+// The IRU registers in closed form from the bus definition (digest I sec 1.1, D-048): IRU input axes = body axes,
+// a positive count is a positive rotation about the channel's axis, the fraction is kept, modulo 2^16, the LSB of
+// the range of each channel's gyro (Table 5-1: XA 1, XB 3, YA 2, YB 3, ZA 1, ZB 2):
+//   N_c(t) = (N0_c + floor(w_axis(c) t / LSB_c)) mod 65536, t = 0.128 s (tick + 1).
+struct ClosedFormIru {
+    double w[3];      // body rate [rad/s]
+    uint8_t low[3];   // SENSTA per gyro
+    int64_t n0[6];    // initial registers XA..ZB
+    static constexpr int kGyroOf[6] = {0, 2, 1, 2, 0, 1};
+    double Lsb(int c) const { return low[kGyroOf[c]] == GRO_SENSTA_LOW ? kGsfl : kGsfh; }
+    // counts accumulated by channel c up to the end of tick k (not reduced)
+    int64_t Counted(int c, int k) const
+    {
+        return static_cast<int64_t>(std::floor(w[c / 2] * (0.128 * (k + 1)) / Lsb(c)));
+    }
+    static int64_t FloorDiv(int64_t a) { return (a >= 0) ? a / kNgs : -((-a + kNgs - 1) / kNgs); }
+    uint16_t Reg(int c, int k) const
+    {
+        const int64_t n = n0[c] + Counted(c, k);
+        return static_cast<uint16_t>(n - FloorDiv(n) * kNgs);
+    }
+    // register wraps of channel c between tick k - 1 and tick k
+    uint32_t Wraps(int c, int k) const
+    {
+        const int64_t d = FloorDiv(n0[c] + Counted(c, k)) - FloorDiv(n0[c] + Counted(c, k - 1));
+        return static_cast<uint32_t>(d < 0 ? -d : d);
+    }
+    gro_iru_sample_t Sample(int k) const
+    {
         gro_iru_sample_t smp{};
-        for (int c = 0; c < 6; ++c) smp.ng[c / 2][c % 2] = o.counts[c];
-        for (int k = 0; k < 3; ++k) {
-            smp.low_range[k] = o.low_range[k];
-            smp.power[k] = o.power[k];
+        for (int c = 0; c < 6; ++c) smp.ng[c / 2][c % 2] = Reg(c, k);
+        for (int g = 0; g < 3; ++g) {
+            smp.low_range[g] = low[g];
+            smp.power[g] = 1u;
         }
-        smp.valid = o.valid;
+        smp.valid = 1u;
+        return smp;
+    }
+};
+constexpr int ClosedFormIru::kGyroOf[6];
+
+// One sample per 128-ms tick, GYROD every 256 ms, GYROCOMP (512 ms) every 4 ticks; after tick 240 every W within
+// 2 GSF / ACSINT of the true rate (the high- or low-rate GSF of the axis's prime channel A). Returns the wraps
+// the closed form predicts.
+uint32_t RunConstantRate(const ClosedFormIru &iru, gro_gyro_state_t &s, int ticks)
+{
+    uint32_t wraps_expected = 0;
+    for (int tick = 0; tick < ticks; ++tick) {
+        for (int c = 0; c < 6; ++c) {
+            if (tick > 0) wraps_expected += iru.Wraps(c, tick);
+        }
+        const gro_iru_sample_t smp = iru.Sample(tick);
         gro_gyro_sample(&s, &smp);
         if (tick % 2 == 1) gro_gyrod(&s);
         if (tick % 4 == 3) {
             gro_gyrocomp(&s, 512u);
             if (tick > 4 * 60) {
-                for (int i = 0; i < 3; ++i) ASSERT_NEAR(s.w[i], w_true(i), tol[i]) << "tick " << tick;
+                for (int i = 0; i < 3; ++i) {
+                    const double tol = 2.0 * iru.Lsb(2 * i) / 0.512;
+                    EXPECT_NEAR(s.w[i], iru.w[i], tol) << "tick " << tick << " axis " << i;
+                }
             }
         }
-        wraps_seen = s.n_wraps;
     }
-    EXPECT_GE(wraps_seen, 6u);  // every channel wrapped at least once (ZB, 264 counts/tick, twice)
+    return wraps_expected;
+}
+}  // namespace
+
+// T-GYRO-E2E; GRO-5.2.1.1-R1, -R3; GRO-5.2.1.1.1-R1, -R6, -R7: a constant body rate w and the six counters written
+// in closed form (ClosedFormIru above), gyro 2 in low range. Counters start near the wrap, one sample per 128-ms
+// tick, GYROD every 256 ms, GYROCOMP every 512 ms. After the filter settles, |W - w| <= 2 GSF / ACSINT on every
+// cycle, wrap events included. Per channel over 400 ticks (t = 0.128 .. 51.2 s), by hand: w t / LSB per tick =
+// 33.0024 (XA, XB: 1e-3 * 0.128 / 3.8785e-6), -105.608 (YA: -2e-4 * 0.128 / 2.4241e-7), -6.6005 (YB), 16.501 (ZA),
+// 264.019 (ZB: 5e-4 * 0.128 / 2.4241e-7); so XA, XB 65000 + 33 -> 65000 + 13200 wrap once, YA 500 - 106 ->
+// 500 - 42244 once, YB 500 - 7 -> 500 - 2641 once, ZA 65000 + 16 -> 65000 + 6600 once, ZB 65000 + 264 ->
+// 65000 + 105607 = 170607 twice: 7 corrections. TNG_c is the count since the first (seeding) sample:
+// N(51.2 s) - N(0.128 s) without the modulus, exactly.
+// (The simulator's IRU through the IRU_A/IRU_B frames: GroSensorChain.IruSimulatorGyrodGyrocomp.)
+TEST(GroGyro, ClosedFormCountersConstantRate)
+{
+    // Verifies: GRO-5.2.1.1-R1 GRO-5.2.1.1-R3 GRO-5.2.1.1.1-R1 GRO-5.2.1.1.1-R6 GRO-5.2.1.1.1-R7
+    const ClosedFormIru iru = {{1e-3, -2e-4, 5e-4},                          // rad/s, body = IRU axes
+                               {GRO_SENSTA_HIGH, GRO_SENSTA_LOW, GRO_SENSTA_HIGH},  // gyro 2 low
+                               {65000, 65000, 500, 500, 65000, 65000}};  // X, Z count up, Y down: all six wrap
+    EXPECT_EQ(iru.Lsb(2), kGsfl);  // YA is gyro 2
+    EXPECT_EQ(iru.Lsb(5), kGsfl);  // ZB is gyro 2
+    EXPECT_EQ(iru.Lsb(1), kGsfh);  // XB is gyro 3
+    gro_gyro_state_t s = Fresh(1u);
+    const int ticks = 400;
+    const uint32_t wraps_expected = RunConstantRate(iru, s, ticks);
+    EXPECT_EQ(wraps_expected, 7u);  // the hand count above
+    EXPECT_EQ(s.n_wraps, wraps_expected);
+    EXPECT_GE(s.n_wraps, 6u);  // every channel wrapped at least once (ZB, 264 counts/tick, twice)
     EXPECT_EQ(s.n_dng_implausible, 0u);
+    const int64_t tng_hand[6] = {13200 - 33, 13200 - 33, -42244 + 106, -2641 + 7, 6600 - 16, 105607 - 264};
+    for (int c = 0; c < 6; ++c) {
+        EXPECT_EQ(iru.Counted(c, ticks - 1) - iru.Counted(c, 0), tng_hand[c]) << "channel " << c;
+        EXPECT_EQ(s.tng[c / 2][c % 2], tng_hand[c]) << "channel " << c;
+    }
+}
+
+// GRO-5.2.1.1-R1, -R3; GRO-5.2.1.1.1-R6, -R7; GRO-5.2.1.1.2-R3, -R4: the same closed-form counters for random rates
+// inside both ranges (|w| < 1.9e-3 rad/s < 400"/s), random ranges per gyro and random starting registers (the test
+// RNG, SplitMix64): W within 2 GSF / ACSINT of w after settling, every wrap corrected, TNG exact.
+TEST(GroGyro, ClosedFormCountersRandomRates)
+{
+    // Verifies: GRO-5.2.1.1-R1 GRO-5.2.1.1-R3 GRO-5.2.1.1.1-R6 GRO-5.2.1.1.1-R7 GRO-5.2.1.1.2-R3 GRO-5.2.1.1.2-R4
+    testutil::Rng rng(0x5EED0512u);
+    for (int run = 0; run < 12; ++run) {
+        ClosedFormIru iru{};
+        for (int i = 0; i < 3; ++i) {
+            iru.w[i] = rng.U(-1.9e-3, 1.9e-3);
+            iru.low[i] = rng.P(0.5) ? GRO_SENSTA_LOW : GRO_SENSTA_HIGH;
+        }
+        for (int c = 0; c < 6; ++c) iru.n0[c] = static_cast<int64_t>(rng.Next() % static_cast<uint64_t>(kNgs));
+        gro_gyro_state_t s = Fresh(1u);
+        const int ticks = 320;
+        const uint32_t wraps_expected = RunConstantRate(iru, s, ticks);
+        EXPECT_EQ(s.n_wraps, wraps_expected) << "run " << run;
+        EXPECT_EQ(s.n_dng_implausible, 0u) << "run " << run;
+        for (int c = 0; c < 6; ++c) {
+            EXPECT_EQ(s.tng[c / 2][c % 2], iru.Counted(c, ticks - 1) - iru.Counted(c, 0)) << "run " << run;
+        }
+    }
 }
