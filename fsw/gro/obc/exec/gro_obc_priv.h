@@ -1,0 +1,57 @@
+/*
+ * gro_obc_priv.h - what the four files of the GRO OBC node share (not part of the public API, which is
+ * gro_obc.h). The node is split by role, cFS sample_app style (seed Sec 5.1; D-059):
+ *
+ *   gro_obc.c       the executive: init, the minor frame in Table 5-5 order, the ATTEST wiring, MODECON
+ *                   stand-in
+ *   gro_obc_rx.c    bus receive: frames into the input structs, lengths, STEP, PING
+ *   gro_obc_cmds.c  App. D command variables pushed into the functions, the DBC patch, CMD_ACK
+ *   gro_obc_tlm.c   telemetry packing (every OBC_TLM_* frame), OBC_FHSTn_CMD, DONE_OBC, the transmit queue
+ */
+#ifndef GRO_OBC_PRIV_H
+#define GRO_OBC_PRIV_H
+
+#include <stdint.h>
+
+#include "gro_obc.h"
+
+/* ---------------------------------------------------------------- executive (gro_obc.c) */
+
+/* One minor frame k: Table 5-5 rows due in frame k in row order, each followed by its telemetry
+ * (seed Sec 5.1, Table 5-5 note 4; D-059, D-069). Called by the STEP handler before DONE_OBC(k). */
+void gro_obc_cycle(gro_obc_t *obc, uint32_t k);
+
+/* ---------------------------------------------------------------- commands (gro_obc_cmds.c) */
+
+/* GND_CMD: App. D decode and the acknowledgement OBC_CMD_ACK (GRO-D-R7). */
+void gro_obc_command(gro_obc_t *obc, const fsw_can_frame_t *frame);
+
+/* Push the command variables that changed since the last frame into the functions through their
+ * validated loads (App. D; D-059, D-069, D-070). Once per minor frame, before the functions run. */
+void gro_obc_apply_variables(gro_obc_t *obc);
+
+/* ---------------------------------------------------------------- transmit (gro_obc_tlm.c) */
+
+/* Queue one frame (DESIGN.md sec 4); a full queue drops it and counts tx_dropped. */
+void gro_obc_tx_push(gro_obc_t *obc, uint32_t id, const uint8_t *data, int len);
+
+/* DONE_OBC(tick), the last frame of a tick (DESIGN.md sec 4). */
+void gro_obc_send_done(gro_obc_t *obc, uint32_t tick);
+
+/* OBC_FHSTn_CMD for FHST `unit` (0/1): break track (CBT, seed Sec 5.2.1.3) with the offset-pointing
+ * RFOV of GRO-5.2.3.4-R27 ((0, 0) = whole-field search). */
+void gro_obc_send_fhst_cmd(gro_obc_t *obc, unsigned unit, uint8_t brk, int16_t rfov_h, int16_t rfov_v);
+
+/* Telemetry frames (gro.dbc OBC_TLM_*; rates D-059, D-069). */
+void gro_obc_tlm_rate(gro_obc_t *obc);        /* RATE: GYROCOMP W (GRO-5.2.1.1.2) */
+void gro_obc_tlm_att(gro_obc_t *obc);         /* ATT: KININT EPA (GRO-5.2.3.2) */
+void gro_obc_tlm_sun(gro_obc_t *obc);         /* SUN: FSSPROC TA, TB (GRO-5.2.1.2) */
+void gro_obc_tlm_field_wheel(gro_obc_t *obc); /* FIELD, WHEEL: MAGPROC BE, TACPRO HW (GRO-5.2.1.5, 5.2.1.4) */
+void gro_obc_tlm_star(gro_obc_t *obc);        /* STAR1, STAR2: STARAVG (GRO-5.2.1.6) */
+void gro_obc_tlm_los(gro_obc_t *obc, int fresh); /* LOS: STARDAT (GRO-5.2.1.3) */
+void gro_obc_tlm_support(gro_obc_t *obc);     /* POS, TDRE, TDRW, ORIENT, OCCULT (GRO-5.2.2.1..3) */
+void gro_obc_tlm_attest(gro_obc_t *obc);      /* AEST, ASIG, BSIG, THETB, ARES (GRO-5.2.3.4) */
+void gro_obc_tlm_atterr(gro_obc_t *obc);      /* AERR: ATTERR E (GRO-5.2.3.3) */
+void gro_obc_tlm_housekeeping(gro_obc_t *obc); /* EXEC, GYRO, ERR1, ERR2, CMD_COUNT (Sec 5.1, App. D) */
+
+#endif /* GRO_OBC_PRIV_H */

@@ -1,0 +1,393 @@
+/*
+ * gro_obc_tlm.c - the GRO OBC flight node: telemetry packing and the transmit queue (gro.dbc OBC_TLM_*,
+ * OBC_FHSTn_CMD, DONE_OBC; D-059 rates, D-069 ATTEST frames).
+ *
+ * Each tlm function packs one frame (or one group of frames) from the node's state in the DBC's units;
+ * the executive (gro_obc.c) calls it in the frame the schedule puts it in. Frames leave in the order they
+ * were queued; a full queue drops the frame and counts it (OBC_TLM_EXEC TX_DROPPED).
+ */
+#include "gro_obc.h"
+
+#include <math.h>
+#include <string.h>
+
+#include "gro_icd.h"
+#include "gro_obc_priv.h"
+
+/* ---------------------------------------------------------------- counts encoding */
+
+static uint16_t sat_u16(uint32_t v)
+{
+    return (v > 65535u) ? (uint16_t)65535u : (uint16_t)v;
+}
+
+static uint8_t sat_u8(uint32_t v)
+{
+    return (v > 255u) ? (uint8_t)255u : (uint8_t)v;
+}
+
+/* value / lsb rounded and clamped to a signed field of `bits` bits; NaN -> 0 */
+static int32_t to_sbits(double value, double lsb, unsigned bits)
+{
+    const double hi = ldexp(1.0, (int)bits - 1) - 1.0;
+    const double lo = -ldexp(1.0, (int)bits - 1);
+    double r;
+    if (!isfinite(value) || !(lsb > 0.0)) {
+        return 0;
+    }
+    r = floor(value / lsb + 0.5);
+    if (r > hi) {
+        r = hi;
+    }
+    if (r < lo) {
+        r = lo;
+    }
+    return (int32_t)r;
+}
+
+/* value / lsb rounded and clamped to an unsigned field of `bits` bits; NaN -> 0 */
+static uint32_t to_ubits(double value, double lsb, unsigned bits)
+{
+    const double hi = ldexp(1.0, (int)bits) - 1.0;
+    double r;
+    if (!isfinite(value) || !(lsb > 0.0)) {
+        return 0u;
+    }
+    r = floor(value / lsb + 0.5);
+    if (r > hi) {
+        r = hi;
+    }
+    if (r < 0.0) {
+        r = 0.0;
+    }
+    return (uint32_t)r;
+}
+
+/* ---------------------------------------------------------------- transmit queue */
+
+void gro_obc_tx_push(gro_obc_t *obc, uint32_t id, const uint8_t *data, int len)
+{
+    fsw_can_frame_t *f;
+    if (len < 0 || len > (int)FSW_CAN_MAX_DLC) {
+        return;
+    }
+    if (obc->tx_count >= GRO_OBC_TXQ_LEN) {
+        obc->tx_dropped++;
+        return;
+    }
+    f = &obc->txq[(obc->tx_head + obc->tx_count) % GRO_OBC_TXQ_LEN];
+    f->id = id;
+    f->dlc = (uint8_t)len;
+    memset(f->data, 0, sizeof(f->data));
+    memcpy(f->data, data, (size_t)len);
+    obc->tx_count++;
+}
+
+int gro_obc_tx_pop(void *node, fsw_can_frame_t *out)
+{
+    gro_obc_t *obc = (gro_obc_t *)node;
+    if (obc == NULL || out == NULL || obc->tx_count == 0u) {
+        return 0;
+    }
+    *out = obc->txq[obc->tx_head];
+    obc->tx_head = (obc->tx_head + 1u) % GRO_OBC_TXQ_LEN;
+    obc->tx_count--;
+    return 1;
+}
+
+/* ---------------------------------------------------------------- lockstep and device command frames */
+
+void gro_obc_send_done(gro_obc_t *obc, uint32_t tick)
+{
+    uint8_t buf[8];
+    struct gro_icd_done_obc_t d;
+    d.done_tick = tick;
+    d.done_rx_frames = obc->rx_frames_tick;
+    d.done_tx_frames = sat_u8(obc->tx_count); /* DONE is the last frame of the tick */
+    gro_obc_tx_push(obc, GRO_ICD_DONE_OBC_FRAME_ID, buf, gro_icd_done_obc_pack(buf, &d, sizeof(buf)));
+    obc->rx_frames_tick = 0u;
+}
+
+void gro_obc_send_fhst_cmd(gro_obc_t *obc, unsigned unit, uint8_t brk, int16_t rfov_h, int16_t rfov_v)
+{
+    uint8_t buf[8];
+    struct gro_icd_obc_fhst1_cmd_t c; /* FHST2_CMD has the same layout */
+    memset(&c, 0, sizeof(c));
+    obc->fhst_cmd_seq[unit] = (uint8_t)(obc->fhst_cmd_seq[unit] + 1u);
+    c.fhst_seq = obc->fhst_cmd_seq[unit];
+    c.break_track = brk;
+    /* ATTEST offset pointing (R27): a non-zero HRFOV/VRFOV searches the 1.5 deg RFOV there; (0, 0),
+     * the first entry, is the normal whole-field search (D-069) */
+    c.offset_mode = (rfov_h != 0 || rfov_v != 0) ? 1u : 0u;
+    c.shutter_open = obc->v.scshut[unit] ? 1u : 0u;
+    c.fhst_power = 1u;
+    c.scthres = (uint8_t)((obc->v.scthres[unit] >= 0 && obc->v.scthres[unit] <= 3) ? obc->v.scthres[unit] : 0);
+    c.rfov_h = rfov_h;
+    c.rfov_v = rfov_v;
+    if (unit == 0u) {
+        gro_obc_tx_push(obc, GRO_ICD_OBC_FHST1_CMD_FRAME_ID, buf, gro_icd_obc_fhst1_cmd_pack(buf, &c, sizeof(buf)));
+    } else {
+        struct gro_icd_obc_fhst2_cmd_t c2;
+        memcpy(&c2, &c, sizeof(c2));
+        gro_obc_tx_push(obc, GRO_ICD_OBC_FHST2_CMD_FRAME_ID, buf, gro_icd_obc_fhst2_cmd_pack(buf, &c2, sizeof(buf)));
+    }
+}
+
+/* ---------------------------------------------------------------- telemetry */
+
+void gro_obc_tlm_rate(gro_obc_t *obc)
+{
+    uint8_t buf[8];
+    struct gro_icd_obc_tlm_rate_t m;
+    m.w_x = to_sbits(obc->gyro.w[0], 1e-7, 21);
+    m.w_y = to_sbits(obc->gyro.w[1], 1e-7, 21);
+    m.w_z = to_sbits(obc->gyro.w[2], 1e-7, 21);
+    m.w_valid = obc->gyro.rates_valid ? 1u : 0u;
+    gro_obc_tx_push(obc, GRO_ICD_OBC_TLM_RATE_FRAME_ID, buf, gro_icd_obc_tlm_rate_pack(buf, &m, sizeof(buf)));
+}
+
+void gro_obc_tlm_att(gro_obc_t *obc)
+{
+    uint8_t buf[8];
+    struct gro_icd_obc_tlm_att_t m;
+    m.epa1 = to_sbits(obc->epa[0], 1e-6, 21);
+    m.epa2 = to_sbits(obc->epa[1], 1e-6, 21);
+    m.epa3 = to_sbits(obc->epa[2], 1e-6, 21);
+    m.epa_valid = obc->gyro.rates_valid ? 1u : 0u;
+    gro_obc_tx_push(obc, GRO_ICD_OBC_TLM_ATT_FRAME_ID, buf, gro_icd_obc_tlm_att_pack(buf, &m, sizeof(buf)));
+}
+
+void gro_obc_tlm_sun(gro_obc_t *obc)
+{
+    uint8_t buf[8];
+    struct gro_icd_obc_tlm_sun_t m;
+    m.fss_ta = to_sbits(obc->fss.ta, 1e-7, 24);
+    m.fss_tb = to_sbits(obc->fss.tb, 1e-7, 24);
+    m.fss_hn = obc->fss.hn ? 1u : 0u;
+    m.fss_sunprs = obc->fss.sunprs ? 1u : 0u;
+    m.fss_valid = obc->fss.valid ? 1u : 0u;
+    m.fss_computed = (uint8_t)(obc->fss.n_computed & 0xFFu);
+    gro_obc_tx_push(obc, GRO_ICD_OBC_TLM_SUN_FRAME_ID, buf, gro_icd_obc_tlm_sun_pack(buf, &m, sizeof(buf)));
+}
+
+void gro_obc_tlm_field_wheel(gro_obc_t *obc)
+{
+    uint8_t buf[8];
+    struct gro_icd_obc_tlm_field_t f;
+    struct gro_icd_obc_tlm_wheel_t w;
+    f.be_x = to_sbits(obc->mag.be[0], 1e-6, 20);
+    f.be_y = to_sbits(obc->mag.be[1], 1e-6, 20);
+    f.be_z = to_sbits(obc->mag.be[2], 1e-6, 20);
+    f.be_valid = obc->mag.be_valid ? 1u : 0u;
+    f.be_selmag = (uint8_t)(obc->mag.cfg.selmag & 3u);
+    f.be_magfig = (uint8_t)(obc->mag.cfg.magfig & 1u);
+    gro_obc_tx_push(obc, GRO_ICD_OBC_TLM_FIELD_FRAME_ID, buf, gro_icd_obc_tlm_field_pack(buf, &f, sizeof(buf)));
+    w.hw1 = (int16_t)to_sbits(obc->tach.hw_nms[0], 0.02, 16);
+    w.hw2 = (int16_t)to_sbits(obc->tach.hw_nms[1], 0.02, 16);
+    w.hw3 = (int16_t)to_sbits(obc->tach.hw_nms[2], 0.02, 16);
+    w.hw4 = (int16_t)to_sbits(obc->tach.hw_nms[3], 0.02, 16);
+    gro_obc_tx_push(obc, GRO_ICD_OBC_TLM_WHEEL_FRAME_ID, buf, gro_icd_obc_tlm_wheel_pack(buf, &w, sizeof(buf)));
+}
+
+void gro_obc_tlm_star(gro_obc_t *obc)
+{
+    uint8_t buf[8];
+    unsigned i;
+    for (i = 0; i < 2u; ++i) {
+        const gro_staravg_unit_t *u = &obc->staravg.u[i];
+        struct gro_icd_obc_tlm_star1_t m;
+        m.star1_fhha = (int16_t)to_sbits(u->fhha, 0.25, 16);
+        m.star1_fhva = (int16_t)to_sbits(u->fhva, 0.25, 16);
+        m.star1_fhm = u->fhm;
+        m.star1_ivasd = u->ivasd ? 1u : 0u;
+        m.star1_cbt = u->cbt ? 1u : 0u;
+        m.star1_tfscan = u->tfscan ? 1u : 0u;
+        m.star1_ocstat = obc->occult.ocstat[i] ? 1u : 0u;
+        m.star1_istcnt = sat_u8(u->istcnt);
+        if (i == 0u) {
+            gro_obc_tx_push(obc, GRO_ICD_OBC_TLM_STAR1_FRAME_ID, buf, gro_icd_obc_tlm_star1_pack(buf, &m, sizeof(buf)));
+        } else {
+            struct gro_icd_obc_tlm_star2_t m2;
+            memcpy(&m2, &m, sizeof(m2)); /* identical layout (gro.dbc) */
+            gro_obc_tx_push(obc, GRO_ICD_OBC_TLM_STAR2_FRAME_ID, buf, gro_icd_obc_tlm_star2_pack(buf, &m2, sizeof(buf)));
+        }
+    }
+}
+
+/* fresh = 1 when STARDAT ran on a valid average in this cycle: the line of sight is then this cycle's */
+void gro_obc_tlm_los(gro_obc_t *obc, int fresh)
+{
+    uint8_t buf[8];
+    struct gro_icd_obc_tlm_los_t m;
+    m.los_xsc = to_sbits(obc->stardat.xsc, 1e-8, 24);
+    m.los_ysc = to_sbits(obc->stardat.ysc, 1e-8, 24);
+    m.los_fhst = obc->stardat.fhst ? 1u : 0u;
+    m.los_valid = (fresh && obc->stardat.valid) ? 1u : 0u;
+    m.los_is = (int16_t)to_sbits(obc->stardat.is, 1.0, 14);
+    gro_obc_tx_push(obc, GRO_ICD_OBC_TLM_LOS_FRAME_ID, buf, gro_icd_obc_tlm_los_pack(buf, &m, sizeof(buf)));
+}
+
+void gro_obc_tlm_support(gro_obc_t *obc)
+{
+    uint8_t buf[8];
+    struct gro_icd_obc_tlm_pos_t p;
+    struct gro_icd_obc_tlm_tdre_t e;
+    struct gro_icd_obc_tlm_tdrw_t w;
+    struct gro_icd_obc_tlm_orient_t o;
+    struct gro_icd_obc_tlm_occult_t c;
+    const double km = 1000.0;
+    p.grop_x = to_sbits(obc->ephem.grop[0] * km, 10.0, 21);
+    p.grop_y = to_sbits(obc->ephem.grop[1] * km, 10.0, 21);
+    p.grop_z = to_sbits(obc->ephem.grop[2] * km, 10.0, 21);
+    p.grop_valid = obc->ephem.valid ? 1u : 0u;
+    gro_obc_tx_push(obc, GRO_ICD_OBC_TLM_POS_FRAME_ID, buf, gro_icd_obc_tlm_pos_pack(buf, &p, sizeof(buf)));
+    e.tdrep_x = to_sbits(obc->ephem.tdrep[0] * km, 50.0, 21);
+    e.tdrep_y = to_sbits(obc->ephem.tdrep[1] * km, 50.0, 21);
+    e.tdrep_z = to_sbits(obc->ephem.tdrep[2] * km, 50.0, 21);
+    gro_obc_tx_push(obc, GRO_ICD_OBC_TLM_TDRE_FRAME_ID, buf, gro_icd_obc_tlm_tdre_pack(buf, &e, sizeof(buf)));
+    w.tdrwp_x = to_sbits(obc->ephem.tdrwp[0] * km, 50.0, 21);
+    w.tdrwp_y = to_sbits(obc->ephem.tdrwp[1] * km, 50.0, 21);
+    w.tdrwp_z = to_sbits(obc->ephem.tdrwp[2] * km, 50.0, 21);
+    gro_obc_tx_push(obc, GRO_ICD_OBC_TLM_TDRW_FRAME_ID, buf, gro_icd_obc_tlm_tdrw_pack(buf, &w, sizeof(buf)));
+    o.geoaz = obc->orient.geoaz_cnt; /* GRO-5.2.2.2-R6: LSB 1e-4 rad */
+    o.geoel = obc->orient.geoel_cnt;
+    o.ra_z = (uint16_t)to_ubits(obc->orient.ra_z_rad, 1e-4, 16);
+    o.dec_z = (int16_t)to_sbits(obc->orient.dec_z_rad, 1e-4, 16);
+    gro_obc_tx_push(obc, GRO_ICD_OBC_TLM_ORIENT_FRAME_ID, buf, gro_icd_obc_tlm_orient_pack(buf, &o, sizeof(buf)));
+    c.ra_x = (uint16_t)to_ubits(obc->orient.ra_x_rad, 1e-4, 16);
+    c.dec_x = (int16_t)to_sbits(obc->orient.dec_x_rad, 1e-4, 16);
+    c.eang = (uint16_t)to_ubits(obc->occult.eang_rad, 1e-4, 16);
+    c.ocstat1 = obc->occult.ocstat[0] ? 1u : 0u;
+    c.ocstat2 = obc->occult.ocstat[1] ? 1u : 0u;
+    c.orient_valid = obc->orient.valid ? 1u : 0u;
+    gro_obc_tx_push(obc, GRO_ICD_OBC_TLM_OCCULT_FRAME_ID, buf, gro_icd_obc_tlm_occult_pack(buf, &c, sizeof(buf)));
+}
+
+static double sqrt_pos(double v)
+{
+    return (isfinite(v) && v > 0.0) ? sqrt(v) : 0.0;
+}
+
+/* ATTEST frames, every 32.768 s after the cycle (gro.dbc OBC_TLM_AEST..ARES) */
+void gro_obc_tlm_attest(gro_obc_t *obc)
+{
+    uint8_t buf[8];
+    const double as = 1.0 / GRO_ATTEST_ARCSEC_RAD;
+    const gro_attest_state_t *at = &obc->att;
+    const gro_attmeas_meas_t *mo = &obc->attm_out;
+    struct gro_icd_obc_tlm_aest_t e;
+    struct gro_icd_obc_tlm_asig_t a;
+    struct gro_icd_obc_tlm_bsig_t b;
+    struct gro_icd_obc_tlm_thetb_t t;
+    struct gro_icd_obc_tlm_ares_t r;
+    const int ran = obc->att_ran;
+    /* the filter's view: VSD = a measurement was processed (gro_attest_update took it), UPDATE = it was
+     * applied (IENUPD = 1 and P stayed positive definite) and waits for the next KININT */
+    const int used = ran && at->vsd && mo->vsd;
+
+    e.ae_cycles = (uint16_t)(at->n_cycles & 0xFFFFu);
+    e.ae_updates = (uint16_t)(at->n_updates & 0xFFFFu);
+    e.ae_sensor = (uint8_t)((used && mo->sensor < 3u) ? mo->sensor : 3u);
+    e.ae_vsd = used ? 1u : 0u;
+    e.ae_update = (used && at->update) ? 1u : 0u;
+    e.ae_init = obc->att_init ? 1u : 0u;
+    e.ae_tries = (uint8_t)(ran ? (mo->tries & 3u) : 0u);
+    e.ae_aeoff = at->cfg.aeoff ? 1u : 0u;
+    e.ae_reason1 = (uint8_t)(ran ? (mo->reason[0] & 15u) : 0u);
+    e.ae_reason2 = (uint8_t)(ran ? (mo->reason[1] & 15u) : 0u);
+    e.ae_hr = (uint16_t)((used && mo->sensor < 2u && mo->hr < 16384u) ? mo->hr : 0u);
+    e.ae_fhst_next = obc->attm.fhst ? 1u : 0u;
+    e.ae_run = (uint8_t)(ran ? 1u : 0u);
+    gro_obc_tx_push(obc, GRO_ICD_OBC_TLM_AEST_FRAME_ID, buf, gro_icd_obc_tlm_aest_pack(buf, &e, sizeof(buf)));
+
+    a.ae_sig_ax = (uint16_t)to_ubits(sqrt_pos(at->pm11[0]) * as, 0.01, 16);
+    a.ae_sig_ay = (uint16_t)to_ubits(sqrt_pos(at->pm11[4]) * as, 0.01, 16);
+    a.ae_sig_az = (uint16_t)to_ubits(sqrt_pos(at->pm11[8]) * as, 0.01, 16);
+    a.ae_n_idfail = (uint8_t)((obc->attm.n_id_fail + obc->attm.n_id_ambig) & 0xFFu);
+    a.ae_n_nosensor = (uint8_t)(at->n_nomeas & 0xFFu);
+    gro_obc_tx_push(obc, GRO_ICD_OBC_TLM_ASIG_FRAME_ID, buf, gro_icd_obc_tlm_asig_pack(buf, &a, sizeof(buf)));
+
+    b.ae_sig_bx = (uint16_t)to_ubits(sqrt_pos(at->pm22[0]) * as, 1e-5, 16);
+    b.ae_sig_by = (uint16_t)to_ubits(sqrt_pos(at->pm22[4]) * as, 1e-5, 16);
+    b.ae_sig_bz = (uint16_t)to_ubits(sqrt_pos(at->pm22[8]) * as, 1e-5, 16);
+    b.ae_vs1 = (uint16_t)to_ubits(ran ? mo->vs1 * as : 0.0, 0.1, 16);
+    gro_obc_tx_push(obc, GRO_ICD_OBC_TLM_BSIG_FRAME_ID, buf, gro_icd_obc_tlm_bsig_pack(buf, &b, sizeof(buf)));
+
+    t.thetb_x = to_sbits(obc->kin.thetb[0], 2e-11, 21);
+    t.thetb_y = to_sbits(obc->kin.thetb[1], 2e-11, 21);
+    t.thetb_z = to_sbits(obc->kin.thetb[2], 2e-11, 21);
+    t.thetb_updated = obc->thetb_updated ? 1u : 0u;
+    obc->thetb_updated = 0u;
+    gro_obc_tx_push(obc, GRO_ICD_OBC_TLM_THETB_FRAME_ID, buf, gro_icd_obc_tlm_thetb_pack(buf, &t, sizeof(buf)));
+
+    r.ae_z1 = (int16_t)to_sbits(used ? mo->z[0] * as : 0.0, 0.01, 16);
+    r.ae_z2 = (int16_t)to_sbits(used ? mo->z[1] * as : 0.0, 0.01, 16);
+    r.ae_sig_r = (uint16_t)to_ubits(used ? sqrt_pos(mo->r[0]) * as : 0.0, 0.01, 16);
+    r.ae_n_badmeas = (uint8_t)((at->n_bad_meas + at->n_not_pd) & 0xFFu);
+    r.ae_n_loadrej = (uint8_t)(obc->err.att_load_rejected & 0xFFu);
+    gro_obc_tx_push(obc, GRO_ICD_OBC_TLM_ARES_FRAME_ID, buf, gro_icd_obc_tlm_ares_pack(buf, &r, sizeof(buf)));
+}
+
+void gro_obc_tlm_atterr(gro_obc_t *obc)
+{
+    uint8_t buf[8];
+    struct gro_icd_obc_tlm_aerr_t m;
+    m.aerr_x = to_sbits(obc->aerr.e[0], 1e-6, 21);
+    m.aerr_y = to_sbits(obc->aerr.e[1], 1e-6, 21);
+    m.aerr_z = to_sbits(obc->aerr.e[2], 1e-6, 21);
+    m.aerr_valid = obc->aerr.valid ? 1u : 0u;
+    gro_obc_tx_push(obc, GRO_ICD_OBC_TLM_AERR_FRAME_ID, buf, gro_icd_obc_tlm_aerr_pack(buf, &m, sizeof(buf)));
+}
+
+void gro_obc_tlm_housekeeping(gro_obc_t *obc)
+{
+    uint8_t buf[8];
+    struct gro_icd_obc_tlm_exec_t x;
+    struct gro_icd_obc_tlm_gyro_t g;
+    struct gro_icd_obc_tlm_err1_t e1;
+    struct gro_icd_obc_tlm_err2_t e2;
+    struct gro_icd_obc_cmd_count_t cc;
+    x.exec_frame = obc->frame;
+    x.exec_acadmd = (uint8_t)(obc->acadmd & 15u);
+    x.exec_acadmdg = (uint8_t)((obc->v.acadmdg >= 0 && obc->v.acadmdg <= 15) ? obc->v.acadmdg : 15);
+    x.exec_sclk_valid = obc->sclk_valid ? 1u : 0u;
+    x.exec_ephem_valid = obc->ephem.valid ? 1u : 0u;
+    x.exec_rates_valid = obc->gyro.rates_valid ? 1u : 0u;
+    x.exec_be_valid = obc->mag.be_valid ? 1u : 0u;
+    x.exec_mode_req_pending = (obc->v.acadmdg != 0 && obc->v.acadmdg != (int32_t)obc->acadmd) ? 1u : 0u;
+    x.exec_tx_dropped = sat_u16(obc->tx_dropped);
+    gro_obc_tx_push(obc, GRO_ICD_OBC_TLM_EXEC_FRAME_ID, buf, gro_icd_obc_tlm_exec_pack(buf, &x, sizeof(buf)));
+
+    g.igy_x = (uint8_t)(obc->gyro.igy[0] + 1);
+    g.igy_y = (uint8_t)(obc->gyro.igy[1] + 1);
+    g.igy_z = (uint8_t)(obc->gyro.igy[2] + 1);
+    g.sensta_g1 = obc->gyro.sensta[0] == GRO_SENSTA_LOW ? 1u : 0u;
+    g.sensta_g2 = obc->gyro.sensta[1] == GRO_SENSTA_LOW ? 1u : 0u;
+    g.sensta_g3 = obc->gyro.sensta[2] == GRO_SENSTA_LOW ? 1u : 0u;
+    g.fltron = obc->gyro.cfg.fltron ? 1u : 0u;
+    g.gyro_wraps = sat_u16(obc->gyro.n_wraps);
+    g.gyro_iru_invalid = sat_u16(obc->gyro.n_iru_invalid);
+    g.gyro_implausible = sat_u16(obc->gyro.n_dng_implausible);
+    gro_obc_tx_push(obc, GRO_ICD_OBC_TLM_GYRO_FRAME_ID, buf, gro_icd_obc_tlm_gyro_pack(buf, &g, sizeof(buf)));
+
+    e1.err_unknown_id = sat_u16(obc->err.unknown_id);
+    e1.err_bad_dlc = sat_u16(obc->err.bad_dlc);
+    e1.err_step_repeat = sat_u16(obc->err.step_repeat);
+    e1.err_step_skip = sat_u16(obc->err.step_skip);
+    gro_obc_tx_push(obc, GRO_ICD_OBC_TLM_ERR1_FRAME_ID, buf, gro_icd_obc_tlm_err1_pack(buf, &e1, sizeof(buf)));
+
+    e2.err_gyro = sat_u16(obc->gyro.n_bad_flags + obc->gyro.n_dng_implausible + obc->gyro.n_bad_output +
+                          obc->gyro.n_rejected_loads + obc->err.iru_partial);
+    e2.err_tach = sat_u16(obc->tach.n_bad_count + obc->tach.n_implausible + obc->tach.n_rejected_loads);
+    e2.err_mag = sat_u16(obc->mag.n_bad_flags + obc->mag.n_dpm_bad + obc->mag.n_rejected_loads);
+    e2.err_star = sat_u16(obc->staravg.n_bad_input + obc->staravg.u[0].n_bad_input +
+                          obc->staravg.u[1].n_bad_input + obc->stardat.n_bad_input + obc->stardat.n_range);
+    gro_obc_tx_push(obc, GRO_ICD_OBC_TLM_ERR2_FRAME_ID, buf, gro_icd_obc_tlm_err2_pack(buf, &e2, sizeof(buf)));
+
+    cc.cnt_accepted = (uint16_t)(obc->cmd.accepted & 0xFFFFu);
+    cc.cnt_rejected = (uint16_t)(obc->cmd.rejected_total & 0xFFFFu);
+    cc.cnt_last_reject_opcode = obc->cmd.last_reject_opcode;
+    cc.cnt_last_reject_status = obc->cmd.last_reject_status;
+    cc.cnt_r8_aborted = (uint8_t)(obc->cmd.r8_aborted & 0xFFu);
+    gro_obc_tx_push(obc, GRO_ICD_OBC_CMD_COUNT_FRAME_ID, buf, gro_icd_obc_cmd_count_pack(buf, &cc, sizeof(buf)));
+}
