@@ -53,6 +53,7 @@ void gro_obc_init(gro_obc_t *obc)
     memcpy(obc->epa, obc->kin.epa, sizeof(obc->epa));
     obc->acadmd = 0u;  /* GRO-5.2.4.6-R4: the first MODECON cycle enters SM */
     obc->stardat_last = 1u;
+    gro_obc_tlm_init(obc);
     /* the variables the functions were initialised with are App. D's defaults: nothing to push */
     obc->applied = obc->v;
 }
@@ -222,14 +223,137 @@ static void run_attest(gro_obc_t *obc)
     }
 }
 
-/* One minor frame: Table 5-5 in row order (gro_sched.h), then telemetry. */
+/* GYROCOMP then KININT, at the KININT rate (GRO-5.2.1.1.2-R1, GRO-5.2.3.2-R1..R3, K-9; D-069): the last
+ * ATTEST update (SE1..6) enters KININT, a new drift estimate THETB goes to GYROCOMP at once. */
+static void run_kinint(gro_obc_t *obc, uint8_t mode)
+{
+    gro_gyrocomp(&obc->gyro, acsint_ms(mode));
+    if (obc->gyro.rates_valid) {
+        double se[6];
+        if (gro_attest_take(&obc->att, se)) { /* UPDATE = 1: SE1..6 for this KININT (R3) */
+            (void)gro_kinint_set_estimate(&obc->kin, se, 1u);
+        }
+        (void)gro_kinint_step(&obc->kin, obc->gyro.theta, acsint_ms(mode));
+        memcpy(obc->epa, obc->kin.epa, sizeof(obc->epa));
+        if (obc->kin.thetb_changed) { /* K-9: the new drift compensation goes to GYROCOMP */
+            (void)gro_gyro_set_bias(&obc->gyro, obc->kin.thetb);
+            obc->thetb_updated = 1u;
+        }
+    }
+}
+
+/* STARAVG (GRO-5.2.1.6) and the break-track pulses to the trackers: CBT from STARAVG, or the rising edge
+ * of the ground's C<i>BREAK (D-059). */
+static void run_staravg(gro_obc_t *obc, uint32_t k)
+{
+    unsigned i;
+    gro_staravg_step(&obc->staravg, obc->fhst_in, k / 2u);
+    for (i = 0; i < 2u; ++i) {
+        /* CBT (to the Truth Model): a break-track pulse from STARAVG or the ground (C1BREAK) */
+        const uint8_t ground = (obc->v.cbt[i] && !obc->cbt_ground_prev[i]) ? 1u : 0u;
+        obc->cbt_ground_prev[i] = obc->v.cbt[i] ? 1u : 0u;
+        if (obc->staravg.u[i].cbt || ground) {
+            gro_obc_send_fhst_cmd(obc, i, 1u, 0, 0);
+        }
+    }
+}
+
+/* ATTERR against the commanded attitude D = DCMD1..4 with QOA (GRO-5.2.3.3; D-069). */
+static void run_atterr(gro_obc_t *obc, uint8_t mode)
+{
+    double d[4];
+    unsigned i;
+    for (i = 0u; i < 4u; ++i) {
+        d[i] = (double)obc->v.dcmd[i];
+    }
+    (void)gro_atterr_step(&obc->aerr, mode, d, NULL, obc->qoa, obc->epa);
+}
+
+/* Table 5-5 row f, due in minor frame k in ACAD mode `mode` (seed Sec 5.1, Table 5-5; D-059, D-069).
+ * Rows of later issues (THRUSTR, HLTCON, LLTCON, MAGCON, ANTCON, WHECON, SAFECON) do nothing yet. */
+static void run_row(gro_obc_t *obc, enum gro_func f, uint8_t mode, uint32_t k)
+{
+    switch (f) {
+    case GRO_F_MODECON:
+        modecon_minimal(obc);
+        break;
+    case GRO_F_GYRODAT:
+        gro_gyrod(&obc->gyro);
+        break;
+    case GRO_F_FSSPROC:
+        gro_fss_step(&obc->fss, &obc->fss_in, obc->v.hn);
+        break;
+    case GRO_F_MAGPROC:
+        gro_magproc(&obc->mag, &obc->mag_in);
+        obc->mag_in.tam_fresh[0] = 0u;
+        obc->mag_in.tam_fresh[1] = 0u;
+        obc->mag_in.dpm_fresh = 0u;
+        break;
+    case GRO_F_MOMCOMP:
+        gro_tacpro(&obc->tach, &obc->tach_in);
+        obc->tach_in.fresh = 0u;
+        break;
+    case GRO_F_STARAVG:
+        run_staravg(obc, k);
+        break;
+    case GRO_F_KININT:
+        run_kinint(obc, mode);
+        break;
+    case GRO_F_EPHEM:
+        if (obc->sclk_valid) {
+            gro_ephem_step(&obc->ephem, obc->sclk_s);
+        }
+        break;
+    case GRO_F_ORIENT:
+        if (obc->ephem.valid) {
+            (void)gro_orient_step(&obc->orient, obc->epa, obc->qoa, obc->ephem.grop);
+        }
+        break;
+    case GRO_F_OCCULT:
+        if (obc->orient.valid) {
+            (void)gro_occult_step(&obc->occult, obc->orient.geoaz_rad, obc->orient.geoel_rad, obc->ephem.grop);
+        }
+        break;
+    case GRO_F_ATTEST:
+        if (gro_attest_mode_runs((int32_t)mode)) {
+            const uint32_t before = obc->stardat.n_computed;
+            run_attest(obc); /* calls STARDAT for the FHSTs it tries */
+            obc->los_fresh = (obc->stardat.n_computed != before) ? 1u : 0u;
+        }
+        break;
+    case GRO_F_STARDAT:
+        if (!obc->att_ran) {
+            /* ATTEST off or without an attitude: STARDAT alone */
+            obc->los_fresh = (run_stardat(obc) >= 0) ? 1u : 0u;
+        }
+        break;
+    case GRO_F_ATTERR:
+        run_atterr(obc, mode);
+        break;
+    case GRO_F_THRUSTR:
+    case GRO_F_HLTCON:
+    case GRO_F_LLTCON:
+    case GRO_F_MAGCON:
+    case GRO_F_ANTCON:
+    case GRO_F_WHECON:
+    case GRO_F_SAFECON:
+    case GRO_F_COUNT:
+    default:
+        break;
+    }
+}
+
+/* One minor frame k (seed Sec 5.1, Table 5-5 note 4; D-059): the tick-k IRU sample, the command variables,
+ * then every Table 5-5 row due in frame k in row order, each row's slot followed by the telemetry the
+ * schedule puts there (gro_sched.h); MODECON runs in the current mode, the rows after it in the mode it
+ * set. */
 void gro_obc_cycle(gro_obc_t *obc, uint32_t k)
 {
     uint8_t mode;
-    int los_unit = -1;
-    unsigned i;
+    int fi;
     obc->frame = k;
     obc->att_ran = 0u;
+    obc->los_fresh = 0u;
 
     /* the tick-k IRU sample set (64 ms in the seed; the bus carries one set per 128 ms tick) */
     if (obc->iru_have_a && obc->iru_have_b) {
@@ -242,101 +366,18 @@ void gro_obc_cycle(gro_obc_t *obc, uint32_t k)
 
     gro_obc_apply_variables(obc);
 
-    if (gro_sched_due(GRO_F_MODECON, obc->acadmd, k)) {
-        modecon_minimal(obc);
-    }
     mode = obc->acadmd;
-    if (gro_sched_due(GRO_F_GYRODAT, mode, k)) {
-        gro_gyrod(&obc->gyro);
-    }
-    if (gro_sched_due(GRO_F_FSSPROC, mode, k)) {
-        gro_fss_step(&obc->fss, &obc->fss_in, obc->v.hn);
-        gro_obc_tlm_sun(obc);
-    }
-    if (gro_sched_due(GRO_F_MAGPROC, mode, k)) {
-        gro_magproc(&obc->mag, &obc->mag_in);
-        obc->mag_in.tam_fresh[0] = 0u;
-        obc->mag_in.tam_fresh[1] = 0u;
-        obc->mag_in.dpm_fresh = 0u;
-    }
-    if (gro_sched_due(GRO_F_MOMCOMP, mode, k)) {
-        gro_tacpro(&obc->tach, &obc->tach_in);
-        obc->tach_in.fresh = 0u;
-    }
-    if (gro_sched_due(GRO_F_STARAVG, mode, k)) {
-        gro_staravg_step(&obc->staravg, obc->fhst_in, k / 2u);
-        for (i = 0; i < 2u; ++i) {
-            /* CBT (to the Truth Model): a break-track pulse from STARAVG or the ground (C1BREAK) */
-            const uint8_t ground = (obc->v.cbt[i] && !obc->cbt_ground_prev[i]) ? 1u : 0u;
-            obc->cbt_ground_prev[i] = obc->v.cbt[i] ? 1u : 0u;
-            if (obc->staravg.u[i].cbt || ground) {
-                gro_obc_send_fhst_cmd(obc, i, 1u, 0, 0);
-            }
+    for (fi = 0; fi < (int)GRO_F_COUNT; ++fi) {
+        const enum gro_func f = (enum gro_func)fi;
+        if (gro_sched_due(f, mode, k)) {
+            run_row(obc, f, mode, k);
         }
-        gro_obc_tlm_star(obc);
-    }
-    if (gro_sched_due(GRO_F_KININT, mode, k)) {
-        /* GYROCOMP runs at the KININT rate, before it (GRO-5.2.1.1.2-R1) */
-        gro_gyrocomp(&obc->gyro, acsint_ms(mode));
-        if (obc->gyro.rates_valid) {
-            double se[6];
-            if (gro_attest_take(&obc->att, se)) { /* UPDATE = 1: SE1..6 for this KININT (R3) */
-                (void)gro_kinint_set_estimate(&obc->kin, se, 1u);
-            }
-            (void)gro_kinint_step(&obc->kin, obc->gyro.theta, acsint_ms(mode));
-            memcpy(obc->epa, obc->kin.epa, sizeof(obc->epa));
-            if (obc->kin.thetb_changed) { /* K-9: the new drift compensation goes to GYROCOMP */
-                (void)gro_gyro_set_bias(&obc->gyro, obc->kin.thetb);
-                obc->thetb_updated = 1u;
-            }
+        if (f == GRO_F_MODECON) {
+            mode = obc->acadmd;
         }
-        gro_obc_tlm_rate(obc);
-        gro_obc_tlm_att(obc);
+        gro_obc_tlm_slot(obc, f, mode, k);
     }
-    if (gro_sched_due(GRO_F_EPHEM, mode, k)) {
-        if (obc->sclk_valid) {
-            gro_ephem_step(&obc->ephem, obc->sclk_s);
-        }
-    }
-    if (gro_sched_due(GRO_F_ORIENT, mode, k)) {
-        if (obc->ephem.valid) {
-            (void)gro_orient_step(&obc->orient, obc->epa, obc->qoa, obc->ephem.grop);
-        }
-    }
-    if (gro_sched_due(GRO_F_OCCULT, mode, k)) {
-        if (obc->orient.valid) {
-            (void)gro_occult_step(&obc->occult, obc->orient.geoaz_rad, obc->orient.geoel_rad, obc->ephem.grop);
-        }
-        gro_obc_tlm_support(obc);
-    }
-    if (gro_sched_due(GRO_F_ATTEST, mode, k) && gro_attest_mode_runs((int32_t)mode)) {
-        const uint32_t before = obc->stardat.n_computed;
-        run_attest(obc); /* calls STARDAT for the FHSTs it tries */
-        los_unit = (obc->stardat.n_computed != before) ? (int)obc->stardat.fhst : -1;
-        gro_obc_tlm_attest(obc);
-    }
-    if (gro_sched_due(GRO_F_STARDAT, mode, k)) {
-        if (!obc->att_ran) {
-            los_unit = run_stardat(obc); /* ATTEST off or without an attitude: STARDAT alone */
-        }
-        gro_obc_tlm_los(obc, los_unit >= 0);
-    }
-    if (gro_sched_due(GRO_F_ATTERR, mode, k)) {
-        double d[4];
-        for (i = 0u; i < 4u; ++i) {
-            d[i] = (double)obc->v.dcmd[i];
-        }
-        (void)gro_atterr_step(&obc->aerr, mode, d, NULL, obc->qoa, obc->epa);
-        if ((k % 16u) == 12u) {
-            gro_obc_tlm_atterr(obc);
-        }
-    }
-    if (gro_sched_due(GRO_F_MAGCON, mode, k)) {
-        gro_obc_tlm_field_wheel(obc); /* the MAGPROC / TACPRO results MAGCON and WHECON would use */
-    }
-    if ((k % 16u) == 8u) {
-        gro_obc_tlm_housekeeping(obc);
-    }
+    gro_obc_tlm_slot(obc, GRO_F_COUNT, mode, k);
 }
 
 const fsw_node_ops_t GRO_OBC_OPS = {"gro_obc", gro_obc_rx, gro_obc_tx_pop};

@@ -10,8 +10,9 @@
  *
  * Executive (D-059):
  *  - The minor frame is the 128 ms bus tick. On STEP(k) the node runs, in Table 5-5 row order, every
- *    function due in frame k for the current ACAD mode (gro_sched.h), then queues its outputs,
- *    its telemetry and DONE_OBC(k).
+ *    function due in frame k for the current ACAD mode (gro_sched.h), each followed by the telemetry
+ *    rows the telemetry schedule puts in its slot (gro_sched.h: period and offset per frame group),
+ *    then DONE_OBC(k).
  *  - Sensor frames received before STEP(k) are the tick-k samples. IRU_A + IRU_B form one
  *    sample set per tick (GYROD sees 2 sets per 256 ms cycle plus the last of the previous one).
  *  - Mode control (MODECON, a later issue) is not implemented. The node enters Standby (mode 1) at
@@ -85,6 +86,7 @@ typedef struct {
     uint32_t eph_load_rejected; /* element sets refused by gro_ephem_load */
     uint32_t att_load_rejected; /* ATTEST DBC loads refused (ATTLOAD, VG/VR, AEOFF, ST, DBC patches) */
     uint32_t dbc_patch_unknown; /* DBCPATCH for an item id no module owns */
+    uint32_t tlm_rows_bad;      /* telemetry schedule rows refused by the init check (never sent) */
 } gro_obc_err_t;
 
 typedef struct {
@@ -128,6 +130,7 @@ typedef struct {
 
     /* STARDAT when ATTEST does not call it (AEOFF, no attitude): the FHST longest without a pass */
     uint8_t stardat_last;
+    uint8_t los_fresh; /* 1 = STARDAT computed a line of sight in this frame (OBC_TLM_LOS valid) */
 
     /* command-variable values last pushed into the functions (changes are applied once) */
     gro_cmd_vars_t applied;
@@ -140,6 +143,7 @@ typedef struct {
     uint16_t rx_frames_tick; /* frames received since the last DONE */
     uint8_t fhst_cmd_seq[2];
     uint8_t cbt_ground_prev[2]; /* CBT(i) as last seen: a ground C<i>BREAK pulses on the rising edge */
+    uint32_t tlm_rows_ok;    /* bit t: telemetry schedule row t passed the init check (gro_sched.h) */
 
     gro_obc_err_t err;
 

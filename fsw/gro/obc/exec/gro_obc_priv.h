@@ -14,6 +14,7 @@
 #include <stdint.h>
 
 #include "gro_obc.h"
+#include "gro_sched.h"
 
 /* ---------------------------------------------------------------- executive (gro_obc.c) */
 
@@ -42,16 +43,10 @@ void gro_obc_send_done(gro_obc_t *obc, uint32_t tick);
  * RFOV of GRO-5.2.3.4-R27 ((0, 0) = whole-field search). */
 void gro_obc_send_fhst_cmd(gro_obc_t *obc, unsigned unit, uint8_t brk, int16_t rfov_h, int16_t rfov_v);
 
-/* Telemetry frames (gro.dbc OBC_TLM_*; rates D-059, D-069). */
-void gro_obc_tlm_rate(gro_obc_t *obc);        /* RATE: GYROCOMP W (GRO-5.2.1.1.2) */
-void gro_obc_tlm_att(gro_obc_t *obc);         /* ATT: KININT EPA (GRO-5.2.3.2) */
-void gro_obc_tlm_sun(gro_obc_t *obc);         /* SUN: FSSPROC TA, TB (GRO-5.2.1.2) */
-void gro_obc_tlm_field_wheel(gro_obc_t *obc); /* FIELD, WHEEL: MAGPROC BE, TACPRO HW (GRO-5.2.1.5, 5.2.1.4) */
-void gro_obc_tlm_star(gro_obc_t *obc);        /* STAR1, STAR2: STARAVG (GRO-5.2.1.6) */
-void gro_obc_tlm_los(gro_obc_t *obc, int fresh); /* LOS: STARDAT (GRO-5.2.1.3) */
-void gro_obc_tlm_support(gro_obc_t *obc);     /* POS, TDRE, TDRW, ORIENT, OCCULT (GRO-5.2.2.1..3) */
-void gro_obc_tlm_attest(gro_obc_t *obc);      /* AEST, ASIG, BSIG, THETB, ARES (GRO-5.2.3.4) */
-void gro_obc_tlm_atterr(gro_obc_t *obc);      /* AERR: ATTERR E (GRO-5.2.3.3) */
-void gro_obc_tlm_housekeeping(gro_obc_t *obc); /* EXEC, GYRO, ERR1, ERR2, CMD_COUNT (Sec 5.1, App. D) */
+/* The telemetry schedule (gro_sched.h): checked once at init (rows that fail are never sent and are
+ * counted in err.tlm_rows_bad); slot() queues, in table order, the rows of `slot` due in frame k in mode
+ * `mode` (GRO_F_COUNT: the rows after the last Table 5-5 row). D-059, D-069. */
+void gro_obc_tlm_init(gro_obc_t *obc);
+void gro_obc_tlm_slot(gro_obc_t *obc, enum gro_func slot, uint8_t mode, uint32_t k);
 
 #endif /* GRO_OBC_PRIV_H */

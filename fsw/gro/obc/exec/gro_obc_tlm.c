@@ -13,6 +13,7 @@
 
 #include "gro_icd.h"
 #include "gro_obc_priv.h"
+#include "gro_sched.h"
 
 /* ---------------------------------------------------------------- counts encoding */
 
@@ -135,7 +136,7 @@ void gro_obc_send_fhst_cmd(gro_obc_t *obc, unsigned unit, uint8_t brk, int16_t r
 
 /* ---------------------------------------------------------------- telemetry */
 
-void gro_obc_tlm_rate(gro_obc_t *obc)
+static void tlm_rate(gro_obc_t *obc)
 {
     uint8_t buf[8];
     struct gro_icd_obc_tlm_rate_t m;
@@ -146,7 +147,7 @@ void gro_obc_tlm_rate(gro_obc_t *obc)
     gro_obc_tx_push(obc, GRO_ICD_OBC_TLM_RATE_FRAME_ID, buf, gro_icd_obc_tlm_rate_pack(buf, &m, sizeof(buf)));
 }
 
-void gro_obc_tlm_att(gro_obc_t *obc)
+static void tlm_att(gro_obc_t *obc)
 {
     uint8_t buf[8];
     struct gro_icd_obc_tlm_att_t m;
@@ -157,7 +158,7 @@ void gro_obc_tlm_att(gro_obc_t *obc)
     gro_obc_tx_push(obc, GRO_ICD_OBC_TLM_ATT_FRAME_ID, buf, gro_icd_obc_tlm_att_pack(buf, &m, sizeof(buf)));
 }
 
-void gro_obc_tlm_sun(gro_obc_t *obc)
+static void tlm_sun(gro_obc_t *obc)
 {
     uint8_t buf[8];
     struct gro_icd_obc_tlm_sun_t m;
@@ -170,11 +171,10 @@ void gro_obc_tlm_sun(gro_obc_t *obc)
     gro_obc_tx_push(obc, GRO_ICD_OBC_TLM_SUN_FRAME_ID, buf, gro_icd_obc_tlm_sun_pack(buf, &m, sizeof(buf)));
 }
 
-void gro_obc_tlm_field_wheel(gro_obc_t *obc)
+static void tlm_field(gro_obc_t *obc)
 {
     uint8_t buf[8];
     struct gro_icd_obc_tlm_field_t f;
-    struct gro_icd_obc_tlm_wheel_t w;
     f.be_x = to_sbits(obc->mag.be[0], 1e-6, 20);
     f.be_y = to_sbits(obc->mag.be[1], 1e-6, 20);
     f.be_z = to_sbits(obc->mag.be[2], 1e-6, 20);
@@ -182,6 +182,12 @@ void gro_obc_tlm_field_wheel(gro_obc_t *obc)
     f.be_selmag = (uint8_t)(obc->mag.cfg.selmag & 3u);
     f.be_magfig = (uint8_t)(obc->mag.cfg.magfig & 1u);
     gro_obc_tx_push(obc, GRO_ICD_OBC_TLM_FIELD_FRAME_ID, buf, gro_icd_obc_tlm_field_pack(buf, &f, sizeof(buf)));
+}
+
+static void tlm_wheel(gro_obc_t *obc)
+{
+    uint8_t buf[8];
+    struct gro_icd_obc_tlm_wheel_t w;
     w.hw1 = (int16_t)to_sbits(obc->tach.hw_nms[0], 0.02, 16);
     w.hw2 = (int16_t)to_sbits(obc->tach.hw_nms[1], 0.02, 16);
     w.hw3 = (int16_t)to_sbits(obc->tach.hw_nms[2], 0.02, 16);
@@ -189,7 +195,7 @@ void gro_obc_tlm_field_wheel(gro_obc_t *obc)
     gro_obc_tx_push(obc, GRO_ICD_OBC_TLM_WHEEL_FRAME_ID, buf, gro_icd_obc_tlm_wheel_pack(buf, &w, sizeof(buf)));
 }
 
-void gro_obc_tlm_star(gro_obc_t *obc)
+static void tlm_star(gro_obc_t *obc)
 {
     uint8_t buf[8];
     unsigned i;
@@ -215,7 +221,7 @@ void gro_obc_tlm_star(gro_obc_t *obc)
 }
 
 /* fresh = 1 when STARDAT ran on a valid average in this cycle: the line of sight is then this cycle's */
-void gro_obc_tlm_los(gro_obc_t *obc, int fresh)
+static void tlm_los(gro_obc_t *obc, int fresh)
 {
     uint8_t buf[8];
     struct gro_icd_obc_tlm_los_t m;
@@ -227,7 +233,7 @@ void gro_obc_tlm_los(gro_obc_t *obc, int fresh)
     gro_obc_tx_push(obc, GRO_ICD_OBC_TLM_LOS_FRAME_ID, buf, gro_icd_obc_tlm_los_pack(buf, &m, sizeof(buf)));
 }
 
-void gro_obc_tlm_support(gro_obc_t *obc)
+static void tlm_support(gro_obc_t *obc)
 {
     uint8_t buf[8];
     struct gro_icd_obc_tlm_pos_t p;
@@ -269,7 +275,7 @@ static double sqrt_pos(double v)
 }
 
 /* ATTEST frames, every 32.768 s after the cycle (gro.dbc OBC_TLM_AEST..ARES) */
-void gro_obc_tlm_attest(gro_obc_t *obc)
+static void tlm_attest(gro_obc_t *obc)
 {
     uint8_t buf[8];
     const double as = 1.0 / GRO_ATTEST_ARCSEC_RAD;
@@ -328,7 +334,7 @@ void gro_obc_tlm_attest(gro_obc_t *obc)
     gro_obc_tx_push(obc, GRO_ICD_OBC_TLM_ARES_FRAME_ID, buf, gro_icd_obc_tlm_ares_pack(buf, &r, sizeof(buf)));
 }
 
-void gro_obc_tlm_atterr(gro_obc_t *obc)
+static void tlm_atterr(gro_obc_t *obc)
 {
     uint8_t buf[8];
     struct gro_icd_obc_tlm_aerr_t m;
@@ -339,7 +345,7 @@ void gro_obc_tlm_atterr(gro_obc_t *obc)
     gro_obc_tx_push(obc, GRO_ICD_OBC_TLM_AERR_FRAME_ID, buf, gro_icd_obc_tlm_aerr_pack(buf, &m, sizeof(buf)));
 }
 
-void gro_obc_tlm_housekeeping(gro_obc_t *obc)
+static void tlm_housekeeping(gro_obc_t *obc)
 {
     uint8_t buf[8];
     struct gro_icd_obc_tlm_exec_t x;
@@ -390,4 +396,50 @@ void gro_obc_tlm_housekeeping(gro_obc_t *obc)
     cc.cnt_last_reject_status = obc->cmd.last_reject_status;
     cc.cnt_r8_aborted = (uint8_t)(obc->cmd.r8_aborted & 0xFFu);
     gro_obc_tx_push(obc, GRO_ICD_OBC_CMD_COUNT_FRAME_ID, buf, gro_icd_obc_cmd_count_pack(buf, &cc, sizeof(buf)));
+}
+
+/* ---------------------------------------------------------------- the telemetry schedule (gro_sched.h) */
+
+/* Row t packed and queued (D-059, D-069). */
+static void tlm_row(gro_obc_t *obc, enum gro_tlm t)
+{
+    switch (t) {
+    case GRO_TLM_SUN: tlm_sun(obc); break;
+    case GRO_TLM_STAR: tlm_star(obc); break;
+    case GRO_TLM_RATE: tlm_rate(obc); break;
+    case GRO_TLM_ATT: tlm_att(obc); break;
+    case GRO_TLM_SUPPORT: tlm_support(obc); break;
+    case GRO_TLM_ATTEST: tlm_attest(obc); break;
+    case GRO_TLM_LOS: tlm_los(obc, obc->los_fresh); break;
+    case GRO_TLM_AERR: tlm_atterr(obc); break;
+    case GRO_TLM_FIELD: tlm_field(obc); break;
+    case GRO_TLM_WHEEL: tlm_wheel(obc); break;
+    case GRO_TLM_HK: tlm_housekeeping(obc); break;
+    case GRO_TLM_COUNT:
+    default: break;
+    }
+}
+
+void gro_obc_tlm_init(gro_obc_t *obc)
+{
+    int ti;
+    obc->tlm_rows_ok = 0u;
+    for (ti = 0; ti < (int)GRO_TLM_COUNT; ++ti) {
+        if (gro_tlm_row_check(gro_tlm_row((enum gro_tlm)ti)) == GRO_TLM_ROW_OK) {
+            obc->tlm_rows_ok |= 1u << (unsigned)ti;
+        } else {
+            obc->err.tlm_rows_bad++;
+        }
+    }
+}
+
+void gro_obc_tlm_slot(gro_obc_t *obc, enum gro_func slot, uint8_t mode, uint32_t k)
+{
+    int ti;
+    for (ti = 0; ti < (int)GRO_TLM_COUNT; ++ti) {
+        const gro_tlm_row_t *r = gro_tlm_row((enum gro_tlm)ti);
+        if ((obc->tlm_rows_ok & (1u << (unsigned)ti)) != 0u && r->slot == slot && gro_tlm_due(r, mode, k)) {
+            tlm_row(obc, (enum gro_tlm)ti);
+        }
+    }
 }

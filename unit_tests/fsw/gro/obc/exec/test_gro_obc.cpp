@@ -14,6 +14,7 @@ extern "C" {
 #include "gro_icd.h"
 #include "gro_obc.h"
 #include "gro_obc_version.h"
+#include "gro_sched.h"
 }
 
 namespace {
@@ -183,4 +184,44 @@ TEST(GroObcNode, TelemetryRates) {
   };
   for (const auto& [id, count] : expect) EXPECT_EQ(n.frames(id).size(), count) << std::hex << id;
   EXPECT_EQ(n.obc->tx_dropped, 0u);
+  // the telemetry schedule passed its init check: every row is sent
+  EXPECT_EQ(n.obc->err.tlm_rows_bad, 0u);
+  EXPECT_EQ(n.obc->tlm_rows_ok, (1u << GRO_TLM_COUNT) - 1u);
+}
+
+// Queue order inside a frame (seed Table 5-5 note 4; D-059, D-069): each function's telemetry right after
+// it, in Table 5-5 row order (FSSPROC, STARAVG, KININT, OCCULT, ATTEST, STARDAT, ATTERR, MAGCON), the
+// housekeeping group last, DONE_OBC after everything.
+TEST(GroObcNode, TelemetryQueueOrderInAFrame) {
+  Node n;
+  std::map<uint32_t, std::vector<uint32_t>> order;  // frame -> OBC_TLM_* / CMD_COUNT ids in queue order
+  for (uint32_t k = 0; k <= 256; ++k) {
+    n.out.clear();
+    n.iru(k, 10);
+    n.step(k);
+    if (k != 8 && k != 12 && k != 256) continue;
+    for (const auto& f : n.out)
+      if ((f.id >= 0x300u && f.id <= 0x316u) || f.id == uint32_t(GRO_ICD_OBC_CMD_COUNT_FRAME_ID)) order[k].push_back(f.id);
+    EXPECT_EQ(n.out.back().id, uint32_t(GRO_ICD_DONE_OBC_FRAME_ID)) << k;
+  }
+  const std::vector<uint32_t> f8 = {GRO_ICD_OBC_TLM_STAR1_FRAME_ID, GRO_ICD_OBC_TLM_STAR2_FRAME_ID,
+                                    GRO_ICD_OBC_TLM_RATE_FRAME_ID,  GRO_ICD_OBC_TLM_ATT_FRAME_ID,
+                                    GRO_ICD_OBC_TLM_FIELD_FRAME_ID, GRO_ICD_OBC_TLM_WHEEL_FRAME_ID,
+                                    GRO_ICD_OBC_TLM_EXEC_FRAME_ID,  GRO_ICD_OBC_TLM_GYRO_FRAME_ID,
+                                    GRO_ICD_OBC_TLM_ERR1_FRAME_ID,  GRO_ICD_OBC_TLM_ERR2_FRAME_ID,
+                                    GRO_ICD_OBC_CMD_COUNT_FRAME_ID};
+  const std::vector<uint32_t> f12 = {GRO_ICD_OBC_TLM_STAR1_FRAME_ID, GRO_ICD_OBC_TLM_STAR2_FRAME_ID,
+                                     GRO_ICD_OBC_TLM_RATE_FRAME_ID,  GRO_ICD_OBC_TLM_ATT_FRAME_ID,
+                                     GRO_ICD_OBC_TLM_AERR_FRAME_ID,  GRO_ICD_OBC_TLM_FIELD_FRAME_ID,
+                                     GRO_ICD_OBC_TLM_WHEEL_FRAME_ID};
+  const std::vector<uint32_t> f256 = {
+      GRO_ICD_OBC_TLM_SUN_FRAME_ID,   GRO_ICD_OBC_TLM_STAR1_FRAME_ID,  GRO_ICD_OBC_TLM_STAR2_FRAME_ID,
+      GRO_ICD_OBC_TLM_RATE_FRAME_ID,  GRO_ICD_OBC_TLM_ATT_FRAME_ID,    GRO_ICD_OBC_TLM_POS_FRAME_ID,
+      GRO_ICD_OBC_TLM_TDRE_FRAME_ID,  GRO_ICD_OBC_TLM_TDRW_FRAME_ID,   GRO_ICD_OBC_TLM_ORIENT_FRAME_ID,
+      GRO_ICD_OBC_TLM_OCCULT_FRAME_ID, GRO_ICD_OBC_TLM_AEST_FRAME_ID,  GRO_ICD_OBC_TLM_ASIG_FRAME_ID,
+      GRO_ICD_OBC_TLM_BSIG_FRAME_ID,  GRO_ICD_OBC_TLM_THETB_FRAME_ID,  GRO_ICD_OBC_TLM_ARES_FRAME_ID,
+      GRO_ICD_OBC_TLM_LOS_FRAME_ID,   GRO_ICD_OBC_TLM_FIELD_FRAME_ID,  GRO_ICD_OBC_TLM_WHEEL_FRAME_ID};
+  EXPECT_EQ(order[8], f8);
+  EXPECT_EQ(order[12], f12);
+  EXPECT_EQ(order[256], f256);
 }

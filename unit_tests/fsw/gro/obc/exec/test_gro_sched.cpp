@@ -85,3 +85,131 @@ TEST(GroObcSched, BadInputsRunNothing) {
   EXPECT_FALSE(gro_sched_due(GRO_F_COUNT, 2, 0));
   EXPECT_EQ(std::string(gro_sched_name(GRO_F_COUNT)), "?");
 }
+
+// ------------------------------------------------------------------------------ telemetry schedule
+// Expected rates: D-059 and D-069 as the decision log states them, typed here in SECONDS; a frame that
+// reports one function goes out each time that function runs (its Table 5-5 period above, per mode).
+
+namespace {
+
+// Table 5-5 period [s] of a row by name (0 = blank), from kTable55 above.
+double table55_s(const char* name, int mode) {
+  if (mode == 0) return std::string(name) == "MODECON" ? 0.256 : 0.0;  // GRO-5.2.4.6-R4: MODECON only
+  for (const Row& r : kTable55)
+    if (std::string(r.name) == name) return r.s[mode - 1];
+  return -1.0;
+}
+
+struct TlmRow {
+  gro_tlm t;
+  const char* slot;   // Table 5-5 row it follows ("" = end of the frame)
+  double every_s;     // D-059 / D-069 period where sent; < 0: "after every run of the slot's function"
+  double offset_s;    // phase
+  bool mode0;         // also before the first MODECON cycle
+};
+
+// D-059: SUN and LOS every 32.768 s, STAR1/2 every 256 ms, RATE after every GYROCOMP, ATT (EPA) every
+// 512 ms after KININT, FIELD and WHEEL every 512 ms, POS/TDRE/TDRW/ORIENT/OCCULT every 2.048 s, EXEC/GYRO/
+// ERR1/ERR2/CMD_COUNT every 2.048 s at phase 8 frames (1.024 s) in every mode. D-069: the ATTEST frames
+// every 32.768 s after ATTEST, AERR every 2.048 s (phase 12 frames = 1.536 s, the node's phase since D-069).
+const TlmRow kTlm[] = {
+    {GRO_TLM_SUN, "FSSPROC", -1, 0, false},     {GRO_TLM_STAR, "STARAVG", -1, 0, false},
+    {GRO_TLM_RATE, "KININT", -1, 0, false},     {GRO_TLM_ATT, "KININT", -1, 0, false},
+    {GRO_TLM_SUPPORT, "OCCULT", -1, 0, false},  {GRO_TLM_ATTEST, "ATTEST", -1, 0, false},
+    {GRO_TLM_LOS, "STARDAT", -1, 0, false},     {GRO_TLM_AERR, "ATTERR", 2.048, 1.536, false},
+    {GRO_TLM_FIELD, "MAGCON", -1, 0, false},    {GRO_TLM_WHEEL, "MAGCON", -1, 0, false},
+    {GRO_TLM_HK, "", 2.048, 1.024, true},
+};
+
+}  // namespace
+
+TEST(GroObcSched, TelemetryRowsAtTheDecidedRates) {
+  ASSERT_EQ(sizeof(kTlm) / sizeof(kTlm[0]), size_t(GRO_TLM_COUNT));
+  // the decided rates where the decision log gives a number (D-059: 32.768 s, 0.256 s, 0.512 s, 2.048 s)
+  EXPECT_NEAR(table55_s("FSSPROC", 1), 32.768, 0.0);
+  EXPECT_NEAR(table55_s("STARAVG", 1), 0.256, 0.0);
+  EXPECT_NEAR(table55_s("KININT", 1), 0.512, 0.0);
+  EXPECT_NEAR(table55_s("MAGCON", 1), 0.512, 0.0);
+  EXPECT_NEAR(table55_s("OCCULT", 1), 2.048, 0.0);
+  for (int i = 0; i < GRO_TLM_COUNT; ++i) {
+    const TlmRow& e = kTlm[i];
+    ASSERT_EQ(int(e.t), i) << "rows in queue order";
+    const gro_tlm_row_t* r = gro_tlm_row(e.t);
+    ASSERT_NE(r, nullptr);
+    EXPECT_EQ(gro_tlm_row_check(r), GRO_TLM_ROW_OK) << r->name;
+    if (e.slot[0] == '\0') {
+      EXPECT_EQ(r->slot, GRO_F_COUNT) << r->name;
+    } else {
+      EXPECT_EQ(std::string(gro_sched_name(r->slot)), e.slot) << r->name;
+    }
+    EXPECT_NEAR(r->offset_ms / 1000.0, e.offset_s, 1e-12) << r->name;
+    for (int m = 0; m <= 7; ++m) {
+      double want_s;
+      if (e.every_s < 0) {
+        want_s = table55_s(e.slot, m);  // after every run of its function
+      } else if (m == 0) {
+        want_s = e.mode0 ? e.every_s : 0.0;
+      } else {
+        want_s = (e.slot[0] == '\0' || table55_s(e.slot, m) > 0) ? e.every_s : 0.0;
+      }
+      EXPECT_NEAR(r->period_ms[m] / 1000.0, want_s, 1e-12) << r->name << " mode " << m;
+      EXPECT_EQ(gro_tlm_period(r, uint8_t(m)), uint32_t(std::lround(want_s / 0.128))) << r->name << " mode " << m;
+    }
+  }
+}
+
+TEST(GroObcSched, TelemetryDueOnItsPhase) {
+  const gro_tlm_row_t* hk = gro_tlm_row(GRO_TLM_HK);
+  const gro_tlm_row_t* aerr = gro_tlm_row(GRO_TLM_AERR);
+  const gro_tlm_row_t* sun = gro_tlm_row(GRO_TLM_SUN);
+  // housekeeping: frames 8, 24, 40 (2.048 s apart, phase 1.024 s), also in mode 0; not 0 or 16
+  for (uint8_t m : {uint8_t(0), uint8_t(1), uint8_t(6)}) {
+    for (uint32_t k : {8u, 24u, 40u, 1608u}) EXPECT_TRUE(gro_tlm_due(hk, m, k)) << int(m) << " " << k;
+    for (uint32_t k : {0u, 7u, 9u, 16u}) EXPECT_FALSE(gro_tlm_due(hk, m, k)) << int(m) << " " << k;
+  }
+  // AERR: frames 12, 28; never before the first MODECON cycle (ATTERR does not run in mode 0)
+  for (uint32_t k : {12u, 28u, 268u}) EXPECT_TRUE(gro_tlm_due(aerr, 2, k)) << k;
+  for (uint32_t k : {0u, 8u, 16u}) EXPECT_FALSE(gro_tlm_due(aerr, 2, k)) << k;
+  EXPECT_FALSE(gro_tlm_due(aerr, 0, 12));
+  // SUN with FSSPROC: frame 256 in SM, never in NMM (blank in Table 5-5)
+  EXPECT_TRUE(gro_tlm_due(sun, 1, 256));
+  EXPECT_FALSE(gro_tlm_due(sun, 1, 128));
+  EXPECT_FALSE(gro_tlm_due(sun, 3, 256));
+  // out of range
+  EXPECT_EQ(gro_tlm_row(GRO_TLM_COUNT), nullptr);
+  EXPECT_EQ(gro_tlm_period(hk, 8), 0u);
+  EXPECT_EQ(gro_tlm_period(nullptr, 1), 0u);
+  EXPECT_FALSE(gro_tlm_due(nullptr, 1, 8));
+}
+
+TEST(GroObcSched, TelemetryRowCheckRefusesBadRows) {
+  auto row = [](gro_func slot, uint32_t offset_ms, uint32_t period_ms) {
+    gro_tlm_row_t r{"test", slot, offset_ms, {0, 0, 0, 0, 0, 0, 0, 0}};
+    for (int m = 1; m <= 7; ++m) r.period_ms[m] = period_ms;
+    return r;
+  };
+  gro_tlm_row_t r = row(GRO_F_COUNT, 1024, 2048);
+  EXPECT_EQ(gro_tlm_row_check(&r), GRO_TLM_ROW_OK);
+  r = row(GRO_F_COUNT, 2048, 2048);  // offset = period
+  EXPECT_EQ(gro_tlm_row_check(&r), GRO_TLM_ROW_OFFSET);
+  r = row(GRO_F_COUNT, 0, 1000);  // 1 s is not a whole number of 128 ms frames
+  EXPECT_EQ(gro_tlm_row_check(&r), GRO_TLM_ROW_FRAMES);
+  r = row(GRO_F_COUNT, 64, 2048);  // half a frame
+  EXPECT_EQ(gro_tlm_row_check(&r), GRO_TLM_ROW_FRAMES);
+  r = row(GRO_F_COUNT, 0, 0);
+  EXPECT_EQ(gro_tlm_row_check(&r), GRO_TLM_ROW_NEVER);
+  r = row(gro_func(GRO_F_COUNT + 1), 0, 2048);
+  EXPECT_EQ(gro_tlm_row_check(&r), GRO_TLM_ROW_SLOT);
+  EXPECT_EQ(gro_tlm_row_check(nullptr), GRO_TLM_ROW_NULL);
+  // the reporting frame must not go out in a frame its function did not run in (Table 5-5):
+  r = row(GRO_F_EPHEM, 0, 1024);  // EPHEM every 2.048 s, reported every 1.024 s
+  EXPECT_EQ(gro_tlm_row_check(&r), GRO_TLM_ROW_PRODUCER);
+  r = row(GRO_F_EPHEM, 1024, 4096);  // phase between two EPHEM runs
+  EXPECT_EQ(gro_tlm_row_check(&r), GRO_TLM_ROW_PRODUCER);
+  r = row(GRO_F_FSSPROC, 0, 32768);  // sent in NMM, where FSSPROC is blank
+  EXPECT_EQ(gro_tlm_row_check(&r), GRO_TLM_ROW_PRODUCER);
+  r.period_ms[3] = r.period_ms[6] = r.period_ms[7] = 0;
+  EXPECT_EQ(gro_tlm_row_check(&r), GRO_TLM_ROW_OK);
+  r.period_ms[0] = 32768;  // before the first MODECON cycle only MODECON runs
+  EXPECT_EQ(gro_tlm_row_check(&r), GRO_TLM_ROW_PRODUCER);
+}
