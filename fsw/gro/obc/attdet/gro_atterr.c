@@ -61,7 +61,8 @@ int gro_atterr_load_config(gro_atterr_state_t *s, const gro_atterr_config_t *cfg
     return GRO_ATTERR_OK;
 }
 
-/* out = q / |q| if q is finite and | |q| - 1 | <= tol; returns 1 then, else 0 (out untouched). */
+/* out = q / |q| if q is finite and | |q| - 1 | <= tol; returns 1 then, else 0 (out untouched). Local: fsw/lib has
+ * no quaternion helpers, and this check also normalises. */
 static int quat_unit(const double q[4], double tol, double out[4])
 {
     double n;

@@ -8,6 +8,8 @@
 #include <math.h>
 #include <stddef.h>
 
+#include "fsw_vec.h"
+
 /* ------------------------------------------------------------------ columnwise 3x3 helpers */
 
 /* out = a * b, all columnwise (element (r, c) at r + 3c). out must alias neither a nor b. */
@@ -32,11 +34,7 @@ static void m3c_xpose(const double a[9], double out[9])
     }
 }
 
-static double dot3(const double a[3], const double b[3])
-{
-    return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
-}
-
+/* 1 if a[0..n-1] are all finite (n = 1, 6, 9 here; fsw_v3_finite covers only n = 3, so it stays local). */
 static int finite_n(const double *a, int n)
 {
     int i;
@@ -482,7 +480,7 @@ static void save_inputs(gro_attest_state_t *s, const gro_attest_input_t *in)
     save_vec(sv->wu, in->w, 3, &rate_ok, &s->n_bad_input);
     save_vec(sv->bes, in->be, 3, &mag_ok, &s->n_bad_input);
     save_vec(sv->mds, in->md, 3, &mag_ok, &s->n_bad_input);
-    if (eph_ok && !(dot3(sv->sixs, sv->sixs) > 0.0)) {
+    if (eph_ok && !(fsw_v3_dot(sv->sixs, sv->sixs) > 0.0)) {
         eph_ok = 0; /* a zero Sun vector cannot be an ephemeris output */
         s->n_bad_input++;
     }
@@ -752,11 +750,11 @@ gro_attest_upd_t gro_attest_scalar_pass(gro_attest_state_t *s, unsigned pass, co
     }
     /* G-1: X1_j = DOT(H, VP_j), VP_j = column j of PM11 (+ PM12 hb for a general h) */
     for (i = 0; i < 3; ++i) {
-        x1[i] = dot3(h, &s->pm11[3 * i]) + s->pm12[i] * h[3] + s->pm12[i + 3] * h[4] + s->pm12[i + 6] * h[5];
+        x1[i] = fsw_v3_dot(h, &s->pm11[3 * i]) + s->pm12[i] * h[3] + s->pm12[i + 3] * h[4] + s->pm12[i + 6] * h[5];
         /* G-4: X2_j = DOT(H, VP_{j+3}), VP_{j+3} = column j of PM12 (+ PM22 hb) */
-        x2[i] = dot3(h, &s->pm12[3 * i]) + dot3(&h[3], &s->pm22[3 * i]);
+        x2[i] = fsw_v3_dot(h, &s->pm12[3 * i]) + fsw_v3_dot(&h[3], &s->pm22[3 * i]);
     }
-    hx = dot3(h, x1) + dot3(&h[3], x2);
+    hx = fsw_v3_dot(h, x1) + fsw_v3_dot(&h[3], x2);
     u = fabs(hx) + r; /* G-2 */
     if (!isfinite(u) || !(u > 0.0)) {
         s->n_bad_meas++;
@@ -771,7 +769,7 @@ gro_attest_upd_t gro_attest_scalar_pass(gro_attest_state_t *s, unsigned pass, co
             se[i] = k[i] * z;
         }
     } else { /* C-2 */
-        const double zz = z - (dot3(h, s->se) + dot3(&h[3], &s->se[3]));
+        const double zz = z - (fsw_v3_dot(h, s->se) + fsw_v3_dot(&h[3], &s->se[3]));
         for (i = 0; i < 6; ++i) {
             se[i] = s->se[i] + k[i] * zz;
         }

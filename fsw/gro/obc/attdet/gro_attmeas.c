@@ -7,14 +7,10 @@
 #include <string.h>
 
 #include "gro_appc.h"
-#include "gro_vec.h"
+#include "fsw_counts.h"
+#include "fsw_vec.h"
 
 #define ABS_MAG_BOUND 3000.0 /* |IS| bound [0.01 mag] (+-30 mag) */
-
-static uint32_t sat_inc(uint32_t c)
-{
-    return (c < UINT32_MAX) ? c + 1u : c;
-}
 
 static int flag_ok(uint8_t f)
 {
@@ -23,7 +19,7 @@ static int flag_ok(uint8_t f)
 
 static int v3_bounded(const double v[3], double bound)
 {
-    return gro_v3_finite(v) && fabs(v[0]) <= bound && fabs(v[1]) <= bound && fabs(v[2]) <= bound;
+    return fsw_v3_finite(v) && fabs(v[0]) <= bound && fabs(v[1]) <= bound && fabs(v[2]) <= bound;
 }
 
 static void v3_set(double out[3], double x, double y, double z)
@@ -37,19 +33,19 @@ static void v3_set(double out[3], double x, double y, double z)
 static int triad_ok(const double x[3], const double y[3], const double z[3])
 {
     double c[3];
-    if (!gro_v3_finite(x) || !gro_v3_finite(y) || !gro_v3_finite(z)) {
+    if (!fsw_v3_finite(x) || !fsw_v3_finite(y) || !fsw_v3_finite(z)) {
         return 0;
     }
-    if (fabs(gro_v3_norm(x) - 1.0) > GRO_ATTMEAS_AXIS_TOL || fabs(gro_v3_norm(y) - 1.0) > GRO_ATTMEAS_AXIS_TOL ||
-        fabs(gro_v3_norm(z) - 1.0) > GRO_ATTMEAS_AXIS_TOL) {
+    if (fabs(fsw_v3_norm(x) - 1.0) > GRO_ATTMEAS_AXIS_TOL || fabs(fsw_v3_norm(y) - 1.0) > GRO_ATTMEAS_AXIS_TOL ||
+        fabs(fsw_v3_norm(z) - 1.0) > GRO_ATTMEAS_AXIS_TOL) {
         return 0;
     }
-    if (fabs(gro_v3_dot(x, y)) > GRO_ATTMEAS_AXIS_TOL || fabs(gro_v3_dot(y, z)) > GRO_ATTMEAS_AXIS_TOL ||
-        fabs(gro_v3_dot(x, z)) > GRO_ATTMEAS_AXIS_TOL) {
+    if (fabs(fsw_v3_dot(x, y)) > GRO_ATTMEAS_AXIS_TOL || fabs(fsw_v3_dot(y, z)) > GRO_ATTMEAS_AXIS_TOL ||
+        fabs(fsw_v3_dot(x, z)) > GRO_ATTMEAS_AXIS_TOL) {
         return 0;
     }
-    gro_v3_cross(x, y, c);
-    return gro_v3_dot(c, z) > 0.0;
+    fsw_v3_cross(x, y, c);
+    return fsw_v3_dot(c, z) > 0.0;
 }
 
 static void meas_clear(gro_attmeas_meas_t *out)
@@ -202,7 +198,7 @@ gro_attmeas_cfg_status_t gro_attmeas_cfg_check(const gro_attmeas_cfg_t *c)
     }
     for (n = 0u; n < c->ncamax; ++n) {
         const gro_star_t *e = &c->cat[n];
-        if (!gro_v3_finite(e->lsi) || fabs(gro_v3_norm(e->lsi) - 1.0) > GRO_ATTMEAS_CAT_TOL || e->isl > e->isu) {
+        if (!fsw_v3_finite(e->lsi) || fabs(fsw_v3_norm(e->lsi) - 1.0) > GRO_ATTMEAS_CAT_TOL || e->isl > e->isu) {
             return GRO_ATTMEAS_CFG_CATALOG;
         }
     }
@@ -248,7 +244,7 @@ gro_attmeas_cfg_status_t gro_attmeas_load(gro_attmeas_state_t *s, const gro_attm
     }
     st = gro_attmeas_cfg_check(cand);
     if (st != GRO_ATTMEAS_CFG_OK) {
-        s->n_load_rejected = sat_inc(s->n_load_rejected);
+        s->n_load_rejected = fsw_inc_sat_u32(s->n_load_rejected);
         return st;
     }
     s->cfg = *cand;
@@ -260,7 +256,7 @@ gro_attmeas_cfg_status_t gro_attmeas_load(gro_attmeas_state_t *s, const gro_attm
             s->lstid[i] = 0;
         }
     }
-    s->n_load_ok = sat_inc(s->n_load_ok);
+    s->n_load_ok = fsw_inc_sat_u32(s->n_load_ok);
     return GRO_ATTMEAS_CFG_OK;
 }
 
@@ -312,7 +308,7 @@ void gro_attmeas_offset(gro_attmeas_state_t *s, const gro_attmeas_input_t *in, u
     uint8_t j;
     if (s == NULL || in == NULL || m >= GRO_ATTMEAS_NFHST) {
         if (s != NULL) {
-            s->n_bad_input = sat_inc(s->n_bad_input);
+            s->n_bad_input = fsw_inc_sat_u32(s->n_bad_input);
         }
         return;
     }
@@ -333,7 +329,7 @@ void gro_attmeas_offset(gro_attmeas_state_t *s, const gro_attmeas_input_t *in, u
         s->cbt[m].nfov = j;
         s->cbt[m].h = s->cfg.hrfov[m][j - 1u];
         s->cbt[m].v = s->cfg.vrfov[m][j - 1u];
-        s->cbt[m].n_sent = sat_inc(s->cbt[m].n_sent);
+        s->cbt[m].n_sent = fsw_inc_sat_u32(s->cbt[m].n_sent);
     }
 }
 
@@ -359,7 +355,7 @@ static gro_attmeas_reason_t fhst_core(gro_attmeas_state_t *s, const gro_attmeas_
 
     if (!isfinite(st->xsc) || !isfinite(st->ysc) || !isfinite(st->is) || fabs(st->is) > ABS_MAG_BOUND ||
         !triad_ok(st->xt, st->yt, st->zt)) {
-        s->n_fhst_range = sat_inc(s->n_fhst_range);
+        s->n_fhst_range = fsw_inc_sat_u32(s->n_fhst_range);
         return GRO_ATTMEAS_R_RANGE;
     }
     sepa_matrix(in->sepa, a);
@@ -367,15 +363,15 @@ static gro_attmeas_reason_t fhst_core(gro_attmeas_state_t *s, const gro_attmeas_
     va[0] = in->vxs[0] + in->vexs[0];
     va[1] = in->vxs[1] + in->vexs[1];
     va[2] = in->vxs[2] + in->vexs[2];
-    gro_m3_mul_v((const double(*)[3])a, va, vav);
-    out->xsa = c->ci * gro_v3_dot(st->xt, vav);
-    out->ysa = c->ci * gro_v3_dot(st->yt, vav);
+    fsw_m3_mul_v((const double(*)[3])a, va, vav);
+    out->xsa = c->ci * fsw_v3_dot(st->xt, vav);
+    out->ysa = c->ci * fsw_v3_dot(st->yt, vav);
     xs = st->xsc - out->xsa;
     ys = st->ysc - out->ysa;
     /* M-5, M-6 */
     zs2 = 1.0 - xs * xs - ys * ys;
     if (!(zs2 > 0.0)) {
-        s->n_fhst_range = sat_inc(s->n_fhst_range);
+        s->n_fhst_range = fsw_inc_sat_u32(s->n_fhst_range);
         return GRO_ATTMEAS_R_RANGE;
     }
     zs = sqrt(zs2);
@@ -383,12 +379,12 @@ static gro_attmeas_reason_t fhst_core(gro_attmeas_state_t *s, const gro_attmeas_
         ls[k] = xs * st->xt[k] + ys * st->yt[k] + zs * st->zt[k];
     }
     /* M-7 sensitivities (before the time-delay correction, R17) */
-    gro_v3_cross(st->xt, ls, h1);
-    gro_v3_cross(st->yt, ls, h2);
+    fsw_v3_cross(st->xt, ls, h1);
+    fsw_v3_cross(st->yt, ls, h2);
     /* M-8 .. M-10 time delay */
-    gro_v3_cross(ls, in->wu, lr);
-    out->xsd = c->tmd * gro_v3_dot(st->xt, lr);
-    out->ysd = c->tmd * gro_v3_dot(st->yt, lr);
+    fsw_v3_cross(ls, in->wu, lr);
+    out->xsd = c->tmd * fsw_v3_dot(st->xt, lr);
+    out->ysd = c->tmd * fsw_v3_dot(st->yt, lr);
     xs += out->xsd;
     ys += out->ysd;
     /* S-0 noise */
@@ -397,9 +393,9 @@ static gro_attmeas_reason_t fhst_core(gro_attmeas_state_t *s, const gro_attmeas_
     /* S-1 window, S-2 axes in ECI */
     vs1 = gro_attmeas_window(c, in->pm11);
     out->vs1 = vs1;
-    gro_m3t_mul_v((const double(*)[3])a, st->xt, xti);
-    gro_m3t_mul_v((const double(*)[3])a, st->yt, yti);
-    gro_m3t_mul_v((const double(*)[3])a, st->zt, zti);
+    fsw_m3t_mul_v((const double(*)[3])a, st->xt, xti);
+    fsw_m3t_mul_v((const double(*)[3])a, st->yt, yti);
+    fsw_m3t_mul_v((const double(*)[3])a, st->zt, zti);
     /* Steps 1-5: catalogue search */
     for (n = 0u; n < c->ncamax; ++n) {
         const gro_star_t *e = &c->cat[n];
@@ -407,9 +403,9 @@ static gro_attmeas_reason_t fhst_core(gro_attmeas_state_t *s, const gro_attmeas_
         if (!(st->is >= (double)e->isl && st->is <= (double)e->isu)) {
             continue;
         }
-        sx = gro_v3_dot(xti, e->lsi);
-        sy = gro_v3_dot(yti, e->lsi);
-        if (fabs(xs - sx) < vs1 && fabs(ys - sy) < vs1 && gro_v3_dot(zti, e->lsi) > 0.0) {
+        sx = fsw_v3_dot(xti, e->lsi);
+        sy = fsw_v3_dot(yti, e->lsi);
+        if (fabs(xs - sx) < vs1 && fabs(ys - sy) < vs1 && fsw_v3_dot(zti, e->lsi) > 0.0) {
             isc += 1;
             istr = (int32_t)(n + 1u);
             z1 = xs - sx;
@@ -430,10 +426,10 @@ static gro_attmeas_reason_t fhst_core(gro_attmeas_state_t *s, const gro_attmeas_
         out->istr = (isc > 1) ? istr : 0;
         out->hr = 0u;
         if (isc == 0) {
-            s->n_id_fail = sat_inc(s->n_id_fail);
+            s->n_id_fail = fsw_inc_sat_u32(s->n_id_fail);
             return GRO_ATTMEAS_R_NO_MATCH;
         }
-        s->n_id_ambig = sat_inc(s->n_id_ambig);
+        s->n_id_ambig = fsw_inc_sat_u32(s->n_id_ambig);
         return GRO_ATTMEAS_R_AMBIGUOUS;
     }
     s->nfail[m] = 0u;
@@ -442,7 +438,7 @@ static gro_attmeas_reason_t fhst_core(gro_attmeas_state_t *s, const gro_attmeas_
     if (istr != s->lstid[m]) {
         s->lstid[m] = istr;
         out->isc = -1;
-        s->n_new_star = sat_inc(s->n_new_star);
+        s->n_new_star = fsw_inc_sat_u32(s->n_new_star);
         return GRO_ATTMEAS_R_NEW_STAR;
     }
     out->isc = 1;
@@ -468,7 +464,7 @@ int gro_attmeas_fhst(gro_attmeas_state_t *s, const gro_attmeas_input_t *in, unsi
         return GRO_ATTMEAS_EBADIN;
     }
     if (out == NULL || in == NULL || st == NULL || m >= GRO_ATTMEAS_NFHST || !input_ok(in)) {
-        s->n_bad_input = sat_inc(s->n_bad_input);
+        s->n_bad_input = fsw_inc_sat_u32(s->n_bad_input);
         if (out != NULL) {
             meas_clear(out);
             out->reason[0] = (uint8_t)GRO_ATTMEAS_R_BAD_INPUT;
@@ -504,7 +500,7 @@ static gro_attmeas_reason_t fss_core(gro_attmeas_state_t *s, const gro_attmeas_i
         return GRO_ATTMEAS_R_NO_DATA;
     }
     if (in->head > 1u || !isfinite(in->xpc) || !isfinite(in->ypc)) {
-        s->n_bad_input = sat_inc(s->n_bad_input);
+        s->n_bad_input = fsw_inc_sat_u32(s->n_bad_input);
         return GRO_ATTMEAS_R_BAD_INPUT;
     }
     if (in->xpc < c->xpc_lo || in->xpc > c->xpc_hi || in->ypc < c->ypc_lo || in->ypc > c->ypc_hi) {
@@ -515,15 +511,15 @@ static gro_attmeas_reason_t fss_core(gro_attmeas_state_t *s, const gro_attmeas_i
     va[0] = in->vexs[0] + in->vxs[0];
     va[1] = in->vexs[1] + in->vxs[1];
     va[2] = in->vexs[2] + in->vxs[2];
-    gro_m3_mul_v((const double(*)[3])a, va, vav);
+    fsw_m3_mul_v((const double(*)[3])a, va, vav);
     /* F-3 */
     xf = c->xf[in->head];
     yf = c->yf[in->head];
     zf = c->zf[in->head];
     /* F-4, F-5 */
-    efx = gro_v3_dot(xf, vav) * c->ci;
-    efy = gro_v3_dot(yf, vav) * c->ci;
-    efz = gro_v3_dot(zf, vav) * c->ci;
+    efx = fsw_v3_dot(xf, vav) * c->ci;
+    efy = fsw_v3_dot(yf, vav) * c->ci;
+    efz = fsw_v3_dot(zf, vav) * c->ci;
     szn = sqrt(1.0 + in->xpc * in->xpc + in->ypc * in->ypc);
     xp = in->xpc - szn * (efx - in->xpc * efz);
     yp = in->ypc - szn * (efy - in->ypc * efz);
@@ -531,13 +527,13 @@ static gro_attmeas_reason_t fss_core(gro_attmeas_state_t *s, const gro_attmeas_i
     for (k = 0; k < 3; ++k) {
         sa[k] = in->sixs[k] - in->rxs[k] * c->rsn;
     }
-    gro_m3_mul_v((const double(*)[3])a, sa, sv);
+    fsw_m3_mul_v((const double(*)[3])a, sa, sv);
     /* F-8 */
-    spx = gro_v3_dot(xf, sv);
-    spy = gro_v3_dot(yf, sv);
-    spz = gro_v3_dot(zf, sv);
+    spx = fsw_v3_dot(xf, sv);
+    spy = fsw_v3_dot(yf, sv);
+    spz = fsw_v3_dot(zf, sv);
     if (!(spz > GRO_ATTMEAS_MIN_SPZ)) {
-        s->n_fss_range = sat_inc(s->n_fss_range);
+        s->n_fss_range = fsw_inc_sat_u32(s->n_fss_range);
         return GRO_ATTMEAS_R_RANGE;
     }
     xpe = spx / spz;
@@ -547,11 +543,11 @@ static gro_attmeas_reason_t fss_core(gro_attmeas_state_t *s, const gro_attmeas_i
         fm1[k] = (xf[k] - zf[k] * xpe) / (spz * 2.0);
         fm2[k] = (yf[k] - zf[k] * ype) / (spz * 2.0);
     }
-    gro_v3_cross(fm1, sv, h1);
-    gro_v3_cross(fm2, sv, h2);
-    if (!isfinite(xp) || !isfinite(yp) || !isfinite(xpe) || !isfinite(ype) || !gro_v3_finite(h1) ||
-        !gro_v3_finite(h2)) {
-        s->n_fss_range = sat_inc(s->n_fss_range);
+    fsw_v3_cross(fm1, sv, h1);
+    fsw_v3_cross(fm2, sv, h2);
+    if (!isfinite(xp) || !isfinite(yp) || !isfinite(xpe) || !isfinite(ype) || !fsw_v3_finite(h1) ||
+        !fsw_v3_finite(h2)) {
+        s->n_fss_range = fsw_inc_sat_u32(s->n_fss_range);
         return GRO_ATTMEAS_R_RANGE;
     }
     /* F-9, F-11 */
@@ -578,7 +574,7 @@ int gro_attmeas_fss(gro_attmeas_state_t *s, const gro_attmeas_input_t *in, gro_a
         return GRO_ATTMEAS_EBADIN;
     }
     if (out == NULL || in == NULL || !input_ok(in)) {
-        s->n_bad_input = sat_inc(s->n_bad_input);
+        s->n_bad_input = fsw_inc_sat_u32(s->n_bad_input);
         if (out != NULL) {
             meas_clear(out);
             out->reason[0] = (uint8_t)GRO_ATTMEAS_R_BAD_INPUT;
@@ -609,7 +605,7 @@ int gro_attmeas_process(gro_attmeas_state_t *s, const gro_attmeas_input_t *in, g
         return GRO_ATTMEAS_EBADIN;
     }
     if (out == NULL || in == NULL || sd == NULL || sdin == NULL || !input_ok(in)) {
-        s->n_bad_input = sat_inc(s->n_bad_input);
+        s->n_bad_input = fsw_inc_sat_u32(s->n_bad_input);
         if (out != NULL) {
             meas_clear(out);
             out->reason[0] = (uint8_t)GRO_ATTMEAS_R_BAD_INPUT;
@@ -617,7 +613,7 @@ int gro_attmeas_process(gro_attmeas_state_t *s, const gro_attmeas_input_t *in, g
         return GRO_ATTMEAS_EBADIN;
     }
     s->fhst = (uint8_t)ptr;
-    s->n_cycles = sat_inc(s->n_cycles);
+    s->n_cycles = fsw_inc_sat_u32(s->n_cycles);
     meas_clear(out);
     if (s->cfg.st[0] != 0u) { /* ST1 = 1: two FHSTs */
         cand[0] = ptr;
@@ -687,18 +683,18 @@ int gro_attmeas_process(gro_attmeas_state_t *s, const gro_attmeas_input_t *in, g
     }
     /* ages and the preferred-sensor toggle ("longest without update", decision) */
     for (i = 0u; i < (unsigned)GRO_ATTMEAS_NSENSOR; ++i) {
-        s->age[i] = sat_inc(s->age[i]);
+        s->age[i] = fsw_inc_sat_u32(s->age[i]);
     }
     if (out->vsd != 0u) {
         s->age[out->sensor] = 0u;
-        s->n_valid[out->sensor] = sat_inc(s->n_valid[out->sensor]);
+        s->n_valid[out->sensor] = fsw_inc_sat_u32(s->n_valid[out->sensor]);
         if (s->cfg.st[0] != 0u) {
             s->fhst = (uint8_t)(1u - out->sensor);
         } else {
             s->fss = (out->sensor == GRO_ATTMEAS_FSS) ? (uint8_t)0u : (uint8_t)1u;
         }
     } else {
-        s->n_no_sensor = sat_inc(s->n_no_sensor);
+        s->n_no_sensor = fsw_inc_sat_u32(s->n_no_sensor);
     }
     return GRO_ATTMEAS_OK;
 }

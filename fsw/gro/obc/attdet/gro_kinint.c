@@ -85,7 +85,8 @@ int gro_kinint_load_config(gro_kinint_state_t *s, const gro_kinint_config_t *cfg
     return GRO_KININT_OK;
 }
 
-/* 1 if q is finite and | |q| - 1 | <= tol. */
+/* 1 if q is finite and | |q| - 1 | <= tol. (fsw/lib has no quaternion helpers; ORIENT and ATTERR keep their own
+ * checks because their tolerance and their output differ.) */
 static int quat_ok(const double q[4], double tol)
 {
     double n;

@@ -11,58 +11,10 @@
 #include <math.h>
 #include <string.h>
 
+#include "fsw_counts.h"
 #include "gro_icd.h"
 #include "gro_obc_priv.h"
 #include "gro_sched.h"
-
-/* ---------------------------------------------------------------- counts encoding */
-
-static uint16_t sat_u16(uint32_t v)
-{
-    return (v > 65535u) ? (uint16_t)65535u : (uint16_t)v;
-}
-
-static uint8_t sat_u8(uint32_t v)
-{
-    return (v > 255u) ? (uint8_t)255u : (uint8_t)v;
-}
-
-/* value / lsb rounded and clamped to a signed field of `bits` bits; NaN -> 0 */
-static int32_t to_sbits(double value, double lsb, unsigned bits)
-{
-    const double hi = ldexp(1.0, (int)bits - 1) - 1.0;
-    const double lo = -ldexp(1.0, (int)bits - 1);
-    double r;
-    if (!isfinite(value) || !(lsb > 0.0)) {
-        return 0;
-    }
-    r = floor(value / lsb + 0.5);
-    if (r > hi) {
-        r = hi;
-    }
-    if (r < lo) {
-        r = lo;
-    }
-    return (int32_t)r;
-}
-
-/* value / lsb rounded and clamped to an unsigned field of `bits` bits; NaN -> 0 */
-static uint32_t to_ubits(double value, double lsb, unsigned bits)
-{
-    const double hi = ldexp(1.0, (int)bits) - 1.0;
-    double r;
-    if (!isfinite(value) || !(lsb > 0.0)) {
-        return 0u;
-    }
-    r = floor(value / lsb + 0.5);
-    if (r > hi) {
-        r = hi;
-    }
-    if (r < 0.0) {
-        r = 0.0;
-    }
-    return (uint32_t)r;
-}
 
 /* ---------------------------------------------------------------- transmit queue */
 
@@ -104,7 +56,7 @@ void gro_obc_send_done(gro_obc_t *obc, uint32_t tick)
     struct gro_icd_done_obc_t d;
     d.done_tick = tick;
     d.done_rx_frames = obc->rx_frames_tick;
-    d.done_tx_frames = sat_u8(obc->tx_count); /* DONE is the last frame of the tick */
+    d.done_tx_frames = fsw_sat_u8(obc->tx_count); /* DONE is the last frame of the tick */
     gro_obc_tx_push(obc, GRO_ICD_DONE_OBC_FRAME_ID, buf, gro_icd_done_obc_pack(buf, &d, sizeof(buf)));
     obc->rx_frames_tick = 0u;
 }
@@ -140,9 +92,9 @@ static void tlm_rate(gro_obc_t *obc)
 {
     uint8_t buf[8];
     struct gro_icd_obc_tlm_rate_t m;
-    m.w_x = to_sbits(obc->gyro.w[0], 1e-7, 21);
-    m.w_y = to_sbits(obc->gyro.w[1], 1e-7, 21);
-    m.w_z = to_sbits(obc->gyro.w[2], 1e-7, 21);
+    m.w_x = fsw_counts_s(obc->gyro.w[0], 1e-7, 21);
+    m.w_y = fsw_counts_s(obc->gyro.w[1], 1e-7, 21);
+    m.w_z = fsw_counts_s(obc->gyro.w[2], 1e-7, 21);
     m.w_valid = obc->gyro.rates_valid ? 1u : 0u;
     gro_obc_tx_push(obc, GRO_ICD_OBC_TLM_RATE_FRAME_ID, buf, gro_icd_obc_tlm_rate_pack(buf, &m, sizeof(buf)));
 }
@@ -151,9 +103,9 @@ static void tlm_att(gro_obc_t *obc)
 {
     uint8_t buf[8];
     struct gro_icd_obc_tlm_att_t m;
-    m.epa1 = to_sbits(obc->epa[0], 1e-6, 21);
-    m.epa2 = to_sbits(obc->epa[1], 1e-6, 21);
-    m.epa3 = to_sbits(obc->epa[2], 1e-6, 21);
+    m.epa1 = fsw_counts_s(obc->epa[0], 1e-6, 21);
+    m.epa2 = fsw_counts_s(obc->epa[1], 1e-6, 21);
+    m.epa3 = fsw_counts_s(obc->epa[2], 1e-6, 21);
     m.epa_valid = obc->gyro.rates_valid ? 1u : 0u;
     gro_obc_tx_push(obc, GRO_ICD_OBC_TLM_ATT_FRAME_ID, buf, gro_icd_obc_tlm_att_pack(buf, &m, sizeof(buf)));
 }
@@ -162,8 +114,8 @@ static void tlm_sun(gro_obc_t *obc)
 {
     uint8_t buf[8];
     struct gro_icd_obc_tlm_sun_t m;
-    m.fss_ta = to_sbits(obc->fss.ta, 1e-7, 24);
-    m.fss_tb = to_sbits(obc->fss.tb, 1e-7, 24);
+    m.fss_ta = fsw_counts_s(obc->fss.ta, 1e-7, 24);
+    m.fss_tb = fsw_counts_s(obc->fss.tb, 1e-7, 24);
     m.fss_hn = obc->fss.hn ? 1u : 0u;
     m.fss_sunprs = obc->fss.sunprs ? 1u : 0u;
     m.fss_valid = obc->fss.valid ? 1u : 0u;
@@ -175,9 +127,9 @@ static void tlm_field(gro_obc_t *obc)
 {
     uint8_t buf[8];
     struct gro_icd_obc_tlm_field_t f;
-    f.be_x = to_sbits(obc->mag.be[0], 1e-6, 20);
-    f.be_y = to_sbits(obc->mag.be[1], 1e-6, 20);
-    f.be_z = to_sbits(obc->mag.be[2], 1e-6, 20);
+    f.be_x = fsw_counts_s(obc->mag.be[0], 1e-6, 20);
+    f.be_y = fsw_counts_s(obc->mag.be[1], 1e-6, 20);
+    f.be_z = fsw_counts_s(obc->mag.be[2], 1e-6, 20);
     f.be_valid = obc->mag.be_valid ? 1u : 0u;
     f.be_selmag = (uint8_t)(obc->mag.cfg.selmag & 3u);
     f.be_magfig = (uint8_t)(obc->mag.cfg.magfig & 1u);
@@ -188,10 +140,10 @@ static void tlm_wheel(gro_obc_t *obc)
 {
     uint8_t buf[8];
     struct gro_icd_obc_tlm_wheel_t w;
-    w.hw1 = (int16_t)to_sbits(obc->tach.hw_nms[0], 0.02, 16);
-    w.hw2 = (int16_t)to_sbits(obc->tach.hw_nms[1], 0.02, 16);
-    w.hw3 = (int16_t)to_sbits(obc->tach.hw_nms[2], 0.02, 16);
-    w.hw4 = (int16_t)to_sbits(obc->tach.hw_nms[3], 0.02, 16);
+    w.hw1 = (int16_t)fsw_counts_s(obc->tach.hw_nms[0], 0.02, 16);
+    w.hw2 = (int16_t)fsw_counts_s(obc->tach.hw_nms[1], 0.02, 16);
+    w.hw3 = (int16_t)fsw_counts_s(obc->tach.hw_nms[2], 0.02, 16);
+    w.hw4 = (int16_t)fsw_counts_s(obc->tach.hw_nms[3], 0.02, 16);
     gro_obc_tx_push(obc, GRO_ICD_OBC_TLM_WHEEL_FRAME_ID, buf, gro_icd_obc_tlm_wheel_pack(buf, &w, sizeof(buf)));
 }
 
@@ -202,14 +154,14 @@ static void tlm_star(gro_obc_t *obc)
     for (i = 0; i < 2u; ++i) {
         const gro_staravg_unit_t *u = &obc->staravg.u[i];
         struct gro_icd_obc_tlm_star1_t m;
-        m.star1_fhha = (int16_t)to_sbits(u->fhha, 0.25, 16);
-        m.star1_fhva = (int16_t)to_sbits(u->fhva, 0.25, 16);
+        m.star1_fhha = (int16_t)fsw_counts_s(u->fhha, 0.25, 16);
+        m.star1_fhva = (int16_t)fsw_counts_s(u->fhva, 0.25, 16);
         m.star1_fhm = u->fhm;
         m.star1_ivasd = u->ivasd ? 1u : 0u;
         m.star1_cbt = u->cbt ? 1u : 0u;
         m.star1_tfscan = u->tfscan ? 1u : 0u;
         m.star1_ocstat = obc->occult.ocstat[i] ? 1u : 0u;
-        m.star1_istcnt = sat_u8(u->istcnt);
+        m.star1_istcnt = fsw_sat_u8(u->istcnt);
         if (i == 0u) {
             gro_obc_tx_push(obc, GRO_ICD_OBC_TLM_STAR1_FRAME_ID, buf, gro_icd_obc_tlm_star1_pack(buf, &m, sizeof(buf)));
         } else {
@@ -225,11 +177,11 @@ static void tlm_los(gro_obc_t *obc, int fresh)
 {
     uint8_t buf[8];
     struct gro_icd_obc_tlm_los_t m;
-    m.los_xsc = to_sbits(obc->stardat.xsc, 1e-8, 24);
-    m.los_ysc = to_sbits(obc->stardat.ysc, 1e-8, 24);
+    m.los_xsc = fsw_counts_s(obc->stardat.xsc, 1e-8, 24);
+    m.los_ysc = fsw_counts_s(obc->stardat.ysc, 1e-8, 24);
     m.los_fhst = obc->stardat.fhst ? 1u : 0u;
     m.los_valid = (fresh && obc->stardat.valid) ? 1u : 0u;
-    m.los_is = (int16_t)to_sbits(obc->stardat.is, 1.0, 14);
+    m.los_is = (int16_t)fsw_counts_s(obc->stardat.is, 1.0, 14);
     gro_obc_tx_push(obc, GRO_ICD_OBC_TLM_LOS_FRAME_ID, buf, gro_icd_obc_tlm_los_pack(buf, &m, sizeof(buf)));
 }
 
@@ -242,27 +194,27 @@ static void tlm_support(gro_obc_t *obc)
     struct gro_icd_obc_tlm_orient_t o;
     struct gro_icd_obc_tlm_occult_t c;
     const double km = 1000.0;
-    p.grop_x = to_sbits(obc->ephem.grop[0] * km, 10.0, 21);
-    p.grop_y = to_sbits(obc->ephem.grop[1] * km, 10.0, 21);
-    p.grop_z = to_sbits(obc->ephem.grop[2] * km, 10.0, 21);
+    p.grop_x = fsw_counts_s(obc->ephem.grop[0] * km, 10.0, 21);
+    p.grop_y = fsw_counts_s(obc->ephem.grop[1] * km, 10.0, 21);
+    p.grop_z = fsw_counts_s(obc->ephem.grop[2] * km, 10.0, 21);
     p.grop_valid = obc->ephem.valid ? 1u : 0u;
     gro_obc_tx_push(obc, GRO_ICD_OBC_TLM_POS_FRAME_ID, buf, gro_icd_obc_tlm_pos_pack(buf, &p, sizeof(buf)));
-    e.tdrep_x = to_sbits(obc->ephem.tdrep[0] * km, 50.0, 21);
-    e.tdrep_y = to_sbits(obc->ephem.tdrep[1] * km, 50.0, 21);
-    e.tdrep_z = to_sbits(obc->ephem.tdrep[2] * km, 50.0, 21);
+    e.tdrep_x = fsw_counts_s(obc->ephem.tdrep[0] * km, 50.0, 21);
+    e.tdrep_y = fsw_counts_s(obc->ephem.tdrep[1] * km, 50.0, 21);
+    e.tdrep_z = fsw_counts_s(obc->ephem.tdrep[2] * km, 50.0, 21);
     gro_obc_tx_push(obc, GRO_ICD_OBC_TLM_TDRE_FRAME_ID, buf, gro_icd_obc_tlm_tdre_pack(buf, &e, sizeof(buf)));
-    w.tdrwp_x = to_sbits(obc->ephem.tdrwp[0] * km, 50.0, 21);
-    w.tdrwp_y = to_sbits(obc->ephem.tdrwp[1] * km, 50.0, 21);
-    w.tdrwp_z = to_sbits(obc->ephem.tdrwp[2] * km, 50.0, 21);
+    w.tdrwp_x = fsw_counts_s(obc->ephem.tdrwp[0] * km, 50.0, 21);
+    w.tdrwp_y = fsw_counts_s(obc->ephem.tdrwp[1] * km, 50.0, 21);
+    w.tdrwp_z = fsw_counts_s(obc->ephem.tdrwp[2] * km, 50.0, 21);
     gro_obc_tx_push(obc, GRO_ICD_OBC_TLM_TDRW_FRAME_ID, buf, gro_icd_obc_tlm_tdrw_pack(buf, &w, sizeof(buf)));
     o.geoaz = obc->orient.geoaz_cnt; /* GRO-5.2.2.2-R6: LSB 1e-4 rad */
     o.geoel = obc->orient.geoel_cnt;
-    o.ra_z = (uint16_t)to_ubits(obc->orient.ra_z_rad, 1e-4, 16);
-    o.dec_z = (int16_t)to_sbits(obc->orient.dec_z_rad, 1e-4, 16);
+    o.ra_z = (uint16_t)fsw_counts_u(obc->orient.ra_z_rad, 1e-4, 16);
+    o.dec_z = (int16_t)fsw_counts_s(obc->orient.dec_z_rad, 1e-4, 16);
     gro_obc_tx_push(obc, GRO_ICD_OBC_TLM_ORIENT_FRAME_ID, buf, gro_icd_obc_tlm_orient_pack(buf, &o, sizeof(buf)));
-    c.ra_x = (uint16_t)to_ubits(obc->orient.ra_x_rad, 1e-4, 16);
-    c.dec_x = (int16_t)to_sbits(obc->orient.dec_x_rad, 1e-4, 16);
-    c.eang = (uint16_t)to_ubits(obc->occult.eang_rad, 1e-4, 16);
+    c.ra_x = (uint16_t)fsw_counts_u(obc->orient.ra_x_rad, 1e-4, 16);
+    c.dec_x = (int16_t)fsw_counts_s(obc->orient.dec_x_rad, 1e-4, 16);
+    c.eang = (uint16_t)fsw_counts_u(obc->occult.eang_rad, 1e-4, 16);
     c.ocstat1 = obc->occult.ocstat[0] ? 1u : 0u;
     c.ocstat2 = obc->occult.ocstat[1] ? 1u : 0u;
     c.orient_valid = obc->orient.valid ? 1u : 0u;
@@ -306,29 +258,29 @@ static void tlm_attest(gro_obc_t *obc)
     e.ae_run = (uint8_t)(ran ? 1u : 0u);
     gro_obc_tx_push(obc, GRO_ICD_OBC_TLM_AEST_FRAME_ID, buf, gro_icd_obc_tlm_aest_pack(buf, &e, sizeof(buf)));
 
-    a.ae_sig_ax = (uint16_t)to_ubits(sqrt_pos(at->pm11[0]) * as, 0.01, 16);
-    a.ae_sig_ay = (uint16_t)to_ubits(sqrt_pos(at->pm11[4]) * as, 0.01, 16);
-    a.ae_sig_az = (uint16_t)to_ubits(sqrt_pos(at->pm11[8]) * as, 0.01, 16);
+    a.ae_sig_ax = (uint16_t)fsw_counts_u(sqrt_pos(at->pm11[0]) * as, 0.01, 16);
+    a.ae_sig_ay = (uint16_t)fsw_counts_u(sqrt_pos(at->pm11[4]) * as, 0.01, 16);
+    a.ae_sig_az = (uint16_t)fsw_counts_u(sqrt_pos(at->pm11[8]) * as, 0.01, 16);
     a.ae_n_idfail = (uint8_t)((obc->attm.n_id_fail + obc->attm.n_id_ambig) & 0xFFu);
     a.ae_n_nosensor = (uint8_t)(at->n_nomeas & 0xFFu);
     gro_obc_tx_push(obc, GRO_ICD_OBC_TLM_ASIG_FRAME_ID, buf, gro_icd_obc_tlm_asig_pack(buf, &a, sizeof(buf)));
 
-    b.ae_sig_bx = (uint16_t)to_ubits(sqrt_pos(at->pm22[0]) * as, 1e-5, 16);
-    b.ae_sig_by = (uint16_t)to_ubits(sqrt_pos(at->pm22[4]) * as, 1e-5, 16);
-    b.ae_sig_bz = (uint16_t)to_ubits(sqrt_pos(at->pm22[8]) * as, 1e-5, 16);
-    b.ae_vs1 = (uint16_t)to_ubits(ran ? mo->vs1 * as : 0.0, 0.1, 16);
+    b.ae_sig_bx = (uint16_t)fsw_counts_u(sqrt_pos(at->pm22[0]) * as, 1e-5, 16);
+    b.ae_sig_by = (uint16_t)fsw_counts_u(sqrt_pos(at->pm22[4]) * as, 1e-5, 16);
+    b.ae_sig_bz = (uint16_t)fsw_counts_u(sqrt_pos(at->pm22[8]) * as, 1e-5, 16);
+    b.ae_vs1 = (uint16_t)fsw_counts_u(ran ? mo->vs1 * as : 0.0, 0.1, 16);
     gro_obc_tx_push(obc, GRO_ICD_OBC_TLM_BSIG_FRAME_ID, buf, gro_icd_obc_tlm_bsig_pack(buf, &b, sizeof(buf)));
 
-    t.thetb_x = to_sbits(obc->kin.thetb[0], 2e-11, 21);
-    t.thetb_y = to_sbits(obc->kin.thetb[1], 2e-11, 21);
-    t.thetb_z = to_sbits(obc->kin.thetb[2], 2e-11, 21);
+    t.thetb_x = fsw_counts_s(obc->kin.thetb[0], 2e-11, 21);
+    t.thetb_y = fsw_counts_s(obc->kin.thetb[1], 2e-11, 21);
+    t.thetb_z = fsw_counts_s(obc->kin.thetb[2], 2e-11, 21);
     t.thetb_updated = obc->thetb_updated ? 1u : 0u;
     obc->thetb_updated = 0u;
     gro_obc_tx_push(obc, GRO_ICD_OBC_TLM_THETB_FRAME_ID, buf, gro_icd_obc_tlm_thetb_pack(buf, &t, sizeof(buf)));
 
-    r.ae_z1 = (int16_t)to_sbits(used ? mo->z[0] * as : 0.0, 0.01, 16);
-    r.ae_z2 = (int16_t)to_sbits(used ? mo->z[1] * as : 0.0, 0.01, 16);
-    r.ae_sig_r = (uint16_t)to_ubits(used ? sqrt_pos(mo->r[0]) * as : 0.0, 0.01, 16);
+    r.ae_z1 = (int16_t)fsw_counts_s(used ? mo->z[0] * as : 0.0, 0.01, 16);
+    r.ae_z2 = (int16_t)fsw_counts_s(used ? mo->z[1] * as : 0.0, 0.01, 16);
+    r.ae_sig_r = (uint16_t)fsw_counts_u(used ? sqrt_pos(mo->r[0]) * as : 0.0, 0.01, 16);
     r.ae_n_badmeas = (uint8_t)((at->n_bad_meas + at->n_not_pd) & 0xFFu);
     r.ae_n_loadrej = (uint8_t)(obc->err.att_load_rejected & 0xFFu);
     gro_obc_tx_push(obc, GRO_ICD_OBC_TLM_ARES_FRAME_ID, buf, gro_icd_obc_tlm_ares_pack(buf, &r, sizeof(buf)));
@@ -338,9 +290,9 @@ static void tlm_atterr(gro_obc_t *obc)
 {
     uint8_t buf[8];
     struct gro_icd_obc_tlm_aerr_t m;
-    m.aerr_x = to_sbits(obc->aerr.e[0], 1e-6, 21);
-    m.aerr_y = to_sbits(obc->aerr.e[1], 1e-6, 21);
-    m.aerr_z = to_sbits(obc->aerr.e[2], 1e-6, 21);
+    m.aerr_x = fsw_counts_s(obc->aerr.e[0], 1e-6, 21);
+    m.aerr_y = fsw_counts_s(obc->aerr.e[1], 1e-6, 21);
+    m.aerr_z = fsw_counts_s(obc->aerr.e[2], 1e-6, 21);
     m.aerr_valid = obc->aerr.valid ? 1u : 0u;
     gro_obc_tx_push(obc, GRO_ICD_OBC_TLM_AERR_FRAME_ID, buf, gro_icd_obc_tlm_aerr_pack(buf, &m, sizeof(buf)));
 }
@@ -361,7 +313,7 @@ static void tlm_housekeeping(gro_obc_t *obc)
     x.exec_rates_valid = obc->gyro.rates_valid ? 1u : 0u;
     x.exec_be_valid = obc->mag.be_valid ? 1u : 0u;
     x.exec_mode_req_pending = (obc->v.acadmdg != 0 && obc->v.acadmdg != (int32_t)obc->acadmd) ? 1u : 0u;
-    x.exec_tx_dropped = sat_u16(obc->tx_dropped);
+    x.exec_tx_dropped = fsw_sat_u16(obc->tx_dropped);
     gro_obc_tx_push(obc, GRO_ICD_OBC_TLM_EXEC_FRAME_ID, buf, gro_icd_obc_tlm_exec_pack(buf, &x, sizeof(buf)));
 
     g.igy_x = (uint8_t)(obc->gyro.igy[0] + 1);
@@ -371,22 +323,22 @@ static void tlm_housekeeping(gro_obc_t *obc)
     g.sensta_g2 = obc->gyro.sensta[1] == GRO_SENSTA_LOW ? 1u : 0u;
     g.sensta_g3 = obc->gyro.sensta[2] == GRO_SENSTA_LOW ? 1u : 0u;
     g.fltron = obc->gyro.cfg.fltron ? 1u : 0u;
-    g.gyro_wraps = sat_u16(obc->gyro.n_wraps);
-    g.gyro_iru_invalid = sat_u16(obc->gyro.n_iru_invalid);
-    g.gyro_implausible = sat_u16(obc->gyro.n_dng_implausible);
+    g.gyro_wraps = fsw_sat_u16(obc->gyro.n_wraps);
+    g.gyro_iru_invalid = fsw_sat_u16(obc->gyro.n_iru_invalid);
+    g.gyro_implausible = fsw_sat_u16(obc->gyro.n_dng_implausible);
     gro_obc_tx_push(obc, GRO_ICD_OBC_TLM_GYRO_FRAME_ID, buf, gro_icd_obc_tlm_gyro_pack(buf, &g, sizeof(buf)));
 
-    e1.err_unknown_id = sat_u16(obc->err.unknown_id);
-    e1.err_bad_dlc = sat_u16(obc->err.bad_dlc);
-    e1.err_step_repeat = sat_u16(obc->err.step_repeat);
-    e1.err_step_skip = sat_u16(obc->err.step_skip);
+    e1.err_unknown_id = fsw_sat_u16(obc->err.unknown_id);
+    e1.err_bad_dlc = fsw_sat_u16(obc->err.bad_dlc);
+    e1.err_step_repeat = fsw_sat_u16(obc->err.step_repeat);
+    e1.err_step_skip = fsw_sat_u16(obc->err.step_skip);
     gro_obc_tx_push(obc, GRO_ICD_OBC_TLM_ERR1_FRAME_ID, buf, gro_icd_obc_tlm_err1_pack(buf, &e1, sizeof(buf)));
 
-    e2.err_gyro = sat_u16(obc->gyro.n_bad_flags + obc->gyro.n_dng_implausible + obc->gyro.n_bad_output +
+    e2.err_gyro = fsw_sat_u16(obc->gyro.n_bad_flags + obc->gyro.n_dng_implausible + obc->gyro.n_bad_output +
                           obc->gyro.n_rejected_loads + obc->err.iru_partial);
-    e2.err_tach = sat_u16(obc->tach.n_bad_count + obc->tach.n_implausible + obc->tach.n_rejected_loads);
-    e2.err_mag = sat_u16(obc->mag.n_bad_flags + obc->mag.n_dpm_bad + obc->mag.n_rejected_loads);
-    e2.err_star = sat_u16(obc->staravg.n_bad_input + obc->staravg.u[0].n_bad_input +
+    e2.err_tach = fsw_sat_u16(obc->tach.n_bad_count + obc->tach.n_implausible + obc->tach.n_rejected_loads);
+    e2.err_mag = fsw_sat_u16(obc->mag.n_bad_flags + obc->mag.n_dpm_bad + obc->mag.n_rejected_loads);
+    e2.err_star = fsw_sat_u16(obc->staravg.n_bad_input + obc->staravg.u[0].n_bad_input +
                           obc->staravg.u[1].n_bad_input + obc->stardat.n_bad_input + obc->stardat.n_range);
     gro_obc_tx_push(obc, GRO_ICD_OBC_TLM_ERR2_FRAME_ID, buf, gro_icd_obc_tlm_err2_pack(buf, &e2, sizeof(buf)));
 

@@ -9,7 +9,7 @@
 #include <math.h>
 #include <stddef.h>
 
-#include "gro_vec.h"
+#include "fsw_vec.h"
 
 /* Table 5-1: gyro k (0-based) of axis i, channel j. */
 static const int8_t GRO_GYRO_OF[GRO_GYRO_AXES][GRO_GYRO_CHANNELS] = { { 0, 2 }, { 1, 2 }, { 0, 1 } };
@@ -46,13 +46,6 @@ int gro_gyro_channel_gyro(int axis, int channel)
 static int gro_gyro_finite_pos_le(double x, double hi)
 {
     return isfinite(x) && (x > 0.0) && (x <= hi);
-}
-
-static double gro_det3(const double m[3][3])
-{
-    return m[0][0] * (m[1][1] * m[2][2] - m[1][2] * m[2][1]) -
-           m[0][1] * (m[1][0] * m[2][2] - m[1][2] * m[2][0]) +
-           m[0][2] * (m[1][0] * m[2][1] - m[1][1] * m[2][0]);
 }
 
 static int gro_thetb_ok(const double t[3])
@@ -95,7 +88,7 @@ int gro_gyro_config_check(const gro_gyro_config_t *cfg)
             }
         }
     }
-    det = gro_det3(cfg->gc);
+    det = fsw_m3_det(cfg->gc);
     if (!(fabs(det) >= GRO_GYRO_GC_DET_MIN)) {
         return GRO_GYRO_EINVAL;
     }
@@ -456,12 +449,12 @@ void gro_gyrocomp(gro_gyro_state_t *s, uint32_t acsint_ms)
             thetc[i] = gsf * cnf[i];         /* R3, R4 */
         }
     }
-    gro_m3_mul_v((const double(*)[3])s->cfg.gc, thetc, wg); /* R5 */
+    fsw_m3_mul_v((const double(*)[3])s->cfg.gc, thetc, wg); /* R5 */
     for (i = 0; i < 3; i++) {
         theta[i] = wg[i] - s->thetb[i] * dt; /* R6 */
         w[i] = theta[i] / dt;                /* R7 */
     }
-    if (!gro_v3_finite(wg) || !gro_v3_finite(theta) || !gro_v3_finite(w)) {
+    if (!fsw_v3_finite(wg) || !fsw_v3_finite(theta) || !fsw_v3_finite(w)) {
         s->n_bad_output++;
         s->rates_valid = 0u;
         return;

@@ -7,7 +7,7 @@
 #include <math.h>
 #include <stddef.h>
 
-#include "gro_vec.h"
+#include "fsw_vec.h"
 
 #define GRO_STARDAT_KST_DEFAULT 3.3937e-5 /* 7 arcsec [rad/count] (gro.dbc FHSTn_H/V factor) */
 #define GRO_STARDAT_INV_SQRT2 0.70710678118654752440
@@ -64,11 +64,6 @@ void gro_stardat_cfg_default(gro_stardat_cfg_t *cfg)
     cfg->zt[1][2] = 0.0;
 }
 
-static int gro_stardat_v3_ok(const double a[3])
-{
-    return gro_v3_finite(a);
-}
-
 gro_stardat_cfg_status_t gro_stardat_cfg_check(const gro_stardat_cfg_t *cfg)
 {
     unsigned p;
@@ -90,12 +85,12 @@ gro_stardat_cfg_status_t gro_stardat_cfg_check(const gro_stardat_cfg_t *cfg)
     }
     for (m = 0u; m < GRO_FHST_UNITS; m++) {
         for (i = 0u; i < 3u; i++) {
-            if (!gro_stardat_v3_ok(cfg->kf[m][i])) {
+            if (!fsw_v3_finite(cfg->kf[m][i])) {
                 return GRO_STARDAT_CFG_NONFINITE;
             }
         }
-        if (!gro_stardat_v3_ok(cfg->xt[m]) || !gro_stardat_v3_ok(cfg->yt[m]) ||
-            !gro_stardat_v3_ok(cfg->zt[m])) {
+        if (!fsw_v3_finite(cfg->xt[m]) || !fsw_v3_finite(cfg->yt[m]) ||
+            !fsw_v3_finite(cfg->zt[m])) {
             return GRO_STARDAT_CFG_NONFINITE;
         }
     }
@@ -108,13 +103,13 @@ gro_stardat_cfg_status_t gro_stardat_cfg_check(const gro_stardat_cfg_t *cfg)
     for (m = 0u; m < GRO_FHST_UNITS; m++) {
         double c[3];
         const double tol = GRO_STARDAT_AXIS_TOL;
-        if ((fabs(gro_v3_norm(cfg->xt[m]) - 1.0) > tol) || (fabs(gro_v3_norm(cfg->yt[m]) - 1.0) > tol) ||
-            (fabs(gro_v3_norm(cfg->zt[m]) - 1.0) > tol) || (fabs(gro_v3_dot(cfg->xt[m], cfg->yt[m])) > tol) ||
-            (fabs(gro_v3_dot(cfg->yt[m], cfg->zt[m])) > tol) || (fabs(gro_v3_dot(cfg->zt[m], cfg->xt[m])) > tol)) {
+        if ((fabs(fsw_v3_norm(cfg->xt[m]) - 1.0) > tol) || (fabs(fsw_v3_norm(cfg->yt[m]) - 1.0) > tol) ||
+            (fabs(fsw_v3_norm(cfg->zt[m]) - 1.0) > tol) || (fabs(fsw_v3_dot(cfg->xt[m], cfg->yt[m])) > tol) ||
+            (fabs(fsw_v3_dot(cfg->yt[m], cfg->zt[m])) > tol) || (fabs(fsw_v3_dot(cfg->zt[m], cfg->xt[m])) > tol)) {
             return GRO_STARDAT_CFG_AXES;
         }
-        gro_v3_cross(cfg->xt[m], cfg->yt[m], c);
-        if (!(gro_v3_dot(c, cfg->zt[m]) > 0.0)) {
+        fsw_v3_cross(cfg->xt[m], cfg->yt[m], c);
+        if (!(fsw_v3_dot(c, cfg->zt[m]) > 0.0)) {
             return GRO_STARDAT_CFG_AXES;
         }
     }
@@ -239,8 +234,8 @@ void gro_stardat_step(gro_stardat_state_t *s, const gro_stardat_input_t *in, uns
     v = in->v[m];
     ts = in->ts[m];
     is = in->is[m];
-    if (!isfinite(h) || !isfinite(v) || !isfinite(ts) || !isfinite(is) || !gro_v3_finite(in->bes) ||
-        !gro_v3_finite(in->mds)) {
+    if (!isfinite(h) || !isfinite(v) || !isfinite(ts) || !isfinite(is) || !fsw_v3_finite(in->bes) ||
+        !fsw_v3_finite(in->mds)) {
         s->n_bad_input++;
         return;
     }
@@ -252,12 +247,12 @@ void gro_stardat_step(gro_stardat_state_t *s, const gro_stardat_input_t *in, uns
     w.hhi = gro_stardat_poly(w.hht, w.vvt, is, s->coef[GRO_STARDAT_C][m]) + w.hht;
     w.vvi = gro_stardat_poly(w.hht, w.vvt, is, s->coef[GRO_STARDAT_D][m]) + w.vvt;
     /* Step 3 (R6): field along the FHST axes, torquer contribution, ZT compensation */
-    w.bhf = gro_v3_dot(in->bes, s->cfg.xt[m]);
-    w.bvf = gro_v3_dot(in->bes, s->cfg.yt[m]);
-    w.bbf = gro_v3_dot(in->bes, s->cfg.zt[m]);
-    w.bht = w.bhf + gro_v3_dot(s->cfg.kf[m][0], in->mds);
-    w.bvt = w.bvf + gro_v3_dot(s->cfg.kf[m][1], in->mds);
-    w.bbt = w.bbf + gro_v3_dot(s->cfg.kf[m][2], in->mds);
+    w.bhf = fsw_v3_dot(in->bes, s->cfg.xt[m]);
+    w.bvf = fsw_v3_dot(in->bes, s->cfg.yt[m]);
+    w.bbf = fsw_v3_dot(in->bes, s->cfg.zt[m]);
+    w.bht = w.bhf + fsw_v3_dot(s->cfg.kf[m][0], in->mds);
+    w.bvt = w.bvf + fsw_v3_dot(s->cfg.kf[m][1], in->mds);
+    w.bbt = w.bbf + fsw_v3_dot(s->cfg.kf[m][2], in->mds);
     w.hhm1 = gro_stardat_poly(w.hhi, w.vvi, w.bbt, s->coef[GRO_STARDAT_EB][m]) + w.hhi;
     w.vvm1 = gro_stardat_poly(w.hhi, w.vvi, w.bbt, s->coef[GRO_STARDAT_FB][m]) + w.vvi;
     /* Step 4 (R7): XT compensation */

@@ -8,7 +8,7 @@
 #include <math.h>
 #include <stddef.h>
 
-#include "gro_vec.h"
+#include "fsw_vec.h"
 
 #define DEG2RAD (GRO_PI / 180.0)
 #define ARCSEC2RAD (DEG2RAD / 3600.0)
@@ -25,14 +25,7 @@ static void set_identity(double m[3][3])
 
 static int m3_finite(const double m[3][3])
 {
-    return gro_v3_finite(m[0]) && gro_v3_finite(m[1]) && gro_v3_finite(m[2]);
-}
-
-static double m3_det(const double m[3][3])
-{
-    return m[0][0] * (m[1][1] * m[2][2] - m[1][2] * m[2][1]) -
-           m[0][1] * (m[1][0] * m[2][2] - m[1][2] * m[2][0]) +
-           m[0][2] * (m[1][0] * m[2][1] - m[1][1] * m[2][0]);
+    return fsw_v3_finite(m[0]) && fsw_v3_finite(m[1]) && fsw_v3_finite(m[2]);
 }
 
 /* x mod 2 pi in [0, 2 pi). x finite. */
@@ -93,7 +86,7 @@ int gro_ceuler(const double c[3][3], double eps, double q[4], int *branch)
             err = fmax(err, fabs(e));
         }
     }
-    if (!(err <= GRO_CEULER_ORTHO_TOL) || !(m3_det(c) > 0.0)) {
+    if (!(err <= GRO_CEULER_ORTHO_TOL) || !(fsw_m3_det(c) > 0.0)) {
         return GRO_APPC_EBADIN;
     }
     t1 = 1.0 + c[0][0] + c[1][1] + c[2][2];
@@ -326,11 +319,11 @@ int gro_dcross(const double a[3], const double b[3], double c[3])
     if (c == NULL) {
         return GRO_APPC_EBADIN;
     }
-    if ((a == NULL) || (b == NULL) || !gro_v3_finite(a) || !gro_v3_finite(b)) {
+    if ((a == NULL) || (b == NULL) || !fsw_v3_finite(a) || !fsw_v3_finite(b)) {
         c[0] = c[1] = c[2] = 0.0;
         return GRO_APPC_EBADIN;
     }
-    gro_v3_cross(a, b, c);
+    fsw_v3_cross(a, b, c);
     return GRO_APPC_OK;
 }
 
@@ -424,12 +417,12 @@ int gro_dunvec(const double v[3], double u[3], double *mag)
     }
     u[0] = u[1] = u[2] = 0.0;
     *mag = 0.0;
-    if ((v == NULL) || !gro_v3_finite(v)) {
+    if ((v == NULL) || !fsw_v3_finite(v)) {
         return GRO_APPC_EBADIN;
     }
-    n = gro_v3_unit(v, u);
+    n = fsw_v3_unit(v, u);
     if (!(n > 0.0)) {
-        return isfinite(gro_v3_norm(v)) ? GRO_APPC_ESINGULAR : GRO_APPC_EBADIN;
+        return isfinite(fsw_v3_norm(v)) ? GRO_APPC_ESINGULAR : GRO_APPC_EBADIN;
     }
     *mag = n;
     return GRO_APPC_OK;
@@ -455,7 +448,7 @@ int gro_invert3(const double a[3][3], const double c[3], double ainv[3][3], doub
     if (x != NULL && c == NULL) {
         x[0] = x[1] = x[2] = 0.0;
     }
-    if ((a == NULL) || !m3_finite(a) || ((c != NULL) && !gro_v3_finite(c))) {
+    if ((a == NULL) || !m3_finite(a) || ((c != NULL) && !fsw_v3_finite(c))) {
         if ((x != NULL) && (c != NULL)) {
             x[0] = x[1] = x[2] = 0.0;
         }
@@ -512,7 +505,7 @@ int gro_invert3(const double a[3][3], const double c[3], double ainv[3][3], doub
         cc[0] = c[0];
         cc[1] = c[1];
         cc[2] = c[2];
-        gro_m3_mul_v((const double(*)[3])ainv, cc, x);
+        fsw_m3_mul_v((const double(*)[3])ainv, cc, x);
     }
     return GRO_APPC_OK;
 }
@@ -529,29 +522,29 @@ int gro_ortho(const double u[3], const double v[3], int i, int j, int k, double 
         return GRO_APPC_EBADIN;
     }
     set_identity(a);
-    if ((u == NULL) || (v == NULL) || !gro_v3_finite(u) || !gro_v3_finite(v) || (i < 1) || (i > 3) || (j < 1) ||
+    if ((u == NULL) || (v == NULL) || !fsw_v3_finite(u) || !fsw_v3_finite(v) || (i < 1) || (i > 3) || (j < 1) ||
         (j > 3) || (k < 1) || (k > 3) || (i == j) || (j == k) || (i == k)) {
         return GRO_APPC_EBADIN;
     }
-    if (!(gro_v3_unit(u, uh) > 0.0)) {
+    if (!(fsw_v3_unit(u, uh) > 0.0)) {
         return GRO_APPC_ESINGULAR;
     }
-    vn = gro_v3_norm(v);
-    gro_v3_cross(v, uh, vxu);
-    s = gro_v3_norm(vxu);
+    vn = fsw_v3_norm(v);
+    fsw_v3_cross(v, uh, vxu);
+    s = fsw_v3_norm(vxu);
     if (!(s > 1.0e-9 * vn) || !(s > 0.0) || !isfinite(s)) {
         return GRO_APPC_ESINGULAR;
     }
     for (r = 0; r < 3; ++r) {
         kh[r] = vxu[r] / s;
     }
-    gro_v3_cross(uh, kh, jh); /* u x (v x u)/|v x u| */
+    fsw_v3_cross(uh, kh, jh); /* u x (v x u)/|v x u| */
     for (r = 0; r < 3; ++r) {
         a[r][i - 1] = uh[r];
         a[r][j - 1] = jh[r];
         a[r][k - 1] = kh[r];
     }
-    if (m3_det((const double(*)[3])a) < 0.0) {
+    if (fsw_m3_det((const double(*)[3])a) < 0.0) {
         for (r = 0; r < 3; ++r) {
             a[r][k - 1] = -kh[r];
         }
@@ -614,8 +607,8 @@ int gro_rotmat(const int axis[3], const double ang[3], double t[3][3])
     (void)gro_axis_rot(axis[0], ang[0], a0);
     (void)gro_axis_rot(axis[1], ang[1], a1);
     (void)gro_axis_rot(axis[2], ang[2], a2);
-    gro_m3_mul((const double(*)[3])a1, (const double(*)[3])a0, tmp);
-    gro_m3_mul((const double(*)[3])a2, (const double(*)[3])tmp, t);
+    fsw_m3_mul((const double(*)[3])a1, (const double(*)[3])a0, tmp);
+    fsw_m3_mul((const double(*)[3])a2, (const double(*)[3])tmp, t);
     return GRO_APPC_OK;
 }
 
@@ -868,17 +861,17 @@ int gro_fastox(const gro_kep_t *el, double t_s, double mu, unsigned opts, double
             h_hat[0] = so * si;
             h_hat[1] = -co * si;
             h_hat[2] = ci;
-            gro_v3_cross(h_hat, r, tmp);
+            fsw_v3_cross(h_hat, r, tmp);
             for (k = 0; k < 3; ++k) {
                 v[k] += argp_dot * tmp[k];
             }
-            gro_v3_cross(zhat, r, tmp);
+            fsw_v3_cross(zhat, r, tmp);
             for (k = 0; k < 3; ++k) {
                 v[k] += raan_dot * tmp[k];
             }
         }
     }
-    if (!gro_v3_finite(r) || (want_v && !gro_v3_finite(v))) {
+    if (!fsw_v3_finite(r) || (want_v && !fsw_v3_finite(v))) {
         r[0] = r[1] = r[2] = 0.0;
         if (v != NULL) {
             v[0] = v[1] = v[2] = 0.0;
@@ -920,13 +913,13 @@ static void ecl_date_to_j2000(double jd, const double x[3], double out[3])
     const double theta = t * (2004.3109 + t * (-0.42665 - t * 0.041833)) * ARCSEC2RAD;
     double a1[3][3], pz[3][3], pt[3][3], pzeta[3][3], tmp[3][3], p[3][3], eq[3];
     (void)gro_axis_rot(1, -eps, a1);
-    gro_m3_mul_v((const double(*)[3])a1, x, eq);
+    fsw_m3_mul_v((const double(*)[3])a1, x, eq);
     (void)gro_axis_rot(3, -z, pz);
     (void)gro_axis_rot(2, theta, pt);
     (void)gro_axis_rot(3, -zeta, pzeta);
-    gro_m3_mul((const double(*)[3])pt, (const double(*)[3])pzeta, tmp);
-    gro_m3_mul((const double(*)[3])pz, (const double(*)[3])tmp, p); /* J2000 -> date */
-    gro_m3t_mul_v((const double(*)[3])p, eq, out);
+    fsw_m3_mul((const double(*)[3])pt, (const double(*)[3])pzeta, tmp);
+    fsw_m3_mul((const double(*)[3])pz, (const double(*)[3])tmp, p); /* J2000 -> date */
+    fsw_m3t_mul_v((const double(*)[3])p, eq, out);
 }
 
 static void sph_to_vec(double lon, double lat, double dist, double out[3])

@@ -8,7 +8,7 @@
  * Conventions (all functions):
  *   - Quaternion (Euler symmetric parameters) q[0..2] = q1..q3 vector part, q[3] = q4 scalar (seed).
  *   - DCM C = EULERC(q) is the Wertz matrix C-1 (transforms reference-frame components into body
- *     components: v_body = C v_ref). Row-major double[3][3], as gro_vec.h.
+ *     components: v_body = C v_ref). Row-major double[3][3], as fsw/lib/fsw_vec.h.
  *   - DGMPRD / DGMTRA keep the seed's FORTRAN storage: column-major linear arrays, element (r, c)
  *     of an m x n matrix at index r + m*c (0-based).
  *   - Angles in rad, distances in km, time in s; TCON time = seconds since 1957-09-01 0h UT.
@@ -118,7 +118,7 @@ int gro_dgmprd(const double *a, const double *b, int m, int n, int p, double *c)
 /* DGMTRA (C.1.6, GRO-C.1.6-R1): AT (n x m) = transpose of A (m x n), column-major. at may alias a. */
 int gro_dgmtra(const double *a, int m, int n, double *at);
 
-/* DUNVEC (C.1.7, GRO-C.1.7-R1): u = v/|v|, *mag = |v| (thin, over gro_v3_unit). Zero vector:
+/* DUNVEC (C.1.7, GRO-C.1.7-R1): u = v/|v|, *mag = |v| (thin, over fsw_v3_unit). Zero vector:
  * u = 0, *mag = 0, ESINGULAR; non-finite: u = 0, *mag = 0, EBADIN (digest C sec 4 C.1.7 REC). */
 int gro_dunvec(const double v[3], double u[3], double *mag);
 

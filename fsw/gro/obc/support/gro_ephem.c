@@ -8,7 +8,7 @@
 #include <math.h>
 #include <stddef.h>
 
-#include "gro_vec.h"
+#include "fsw_vec.h"
 
 /* Meeus eq. 12.4 (IAU 1982), degrees. */
 double gro_gmst_rad(double jd_ut)
@@ -182,7 +182,7 @@ void gro_ephem_step(gro_ephem_state_t *s, double t_s)
     }
     if (gro_smpos(GRO_TCON_EPOCH_JD + t_s / 86400.0, &sm) == GRO_APPC_OK) {
         double u[3];
-        if (gro_v3_unit(sm.sun_eci_km, u) > 0.0) {
+        if (fsw_v3_unit(sm.sun_eci_km, u) > 0.0) {
             v3_copy(u, s->si);
         } else {
             ++s->n_smpos_fail;

@@ -8,7 +8,7 @@
 #include <stddef.h>
 
 #include "gro_appc.h"
-#include "gro_vec.h"
+#include "fsw_vec.h"
 
 void gro_occult_default_params(gro_occult_params_t *p)
 {
@@ -92,12 +92,12 @@ int gro_occult_step(gro_occult_state_t *s, double geoaz_rad, double geoel_rad, c
     }
     ++s->n_step;
     if (!isfinite(geoaz_rad) || !isfinite(geoel_rad) || (geoel_rad < 0.0) || (geoel_rad > GRO_PI) ||
-        (grop_km == NULL) || !gro_v3_finite(grop_km)) {
+        (grop_km == NULL) || !fsw_v3_finite(grop_km)) {
         ++s->n_bad_input;
         fail_safe(s);
         return GRO_APPC_EBADIN;
     }
-    orbrad = gro_v3_norm(grop_km); /* ORBRAD */
+    orbrad = fsw_v3_norm(grop_km); /* ORBRAD */
     if (!isfinite(orbrad)) {
         ++s->n_bad_input;
         fail_safe(s);

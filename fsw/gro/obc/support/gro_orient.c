@@ -8,7 +8,8 @@
 #include <stddef.h>
 
 #include "gro_appc.h"
-#include "gro_vec.h"
+#include "fsw_counts.h"
+#include "fsw_vec.h"
 
 void gro_orient_init(gro_orient_state_t *s)
 {
@@ -28,6 +29,7 @@ void gro_orient_init(gro_orient_state_t *s)
     s->n_bad_input = 0u;
 }
 
+/* 1 if q is finite and | |q| - 1 | <= GRO_ORIENT_QNORM_TOL (local: fsw/lib has no quaternion helpers). */
 static int quat_ok(const double q[4])
 {
     double n;
@@ -47,11 +49,6 @@ static double wrap_2pi(double x)
     return (y >= GRO_TWO_PI) ? 0.0 : y;
 }
 
-static double clamp1(double x)
-{
-    return (x > 1.0) ? 1.0 : ((x < -1.0) ? -1.0 : x);
-}
-
 int gro_orient_step(gro_orient_state_t *s, const double epa[4], const double qoa[4], const double grop_km[3])
 {
     double epo[4], c[3][3], q[3], n, az, el, az_cnt, el_cnt;
@@ -61,8 +58,8 @@ int gro_orient_step(gro_orient_state_t *s, const double epa[4], const double qoa
         return GRO_APPC_EBADIN;
     }
     ++s->n_step;
-    if (!quat_ok(epa) || !quat_ok(qoa) || (grop_km == NULL) || !gro_v3_finite(grop_km) ||
-        !(gro_v3_norm(grop_km) >= GRO_ORIENT_MIN_R_KM)) {
+    if (!quat_ok(epa) || !quat_ok(qoa) || (grop_km == NULL) || !fsw_v3_finite(grop_km) ||
+        !(fsw_v3_norm(grop_km) >= GRO_ORIENT_MIN_R_KM)) {
         ++s->n_bad_input;
         return GRO_APPC_EBADIN;
     }
@@ -75,10 +72,10 @@ int gro_orient_step(gro_orient_state_t *s, const double epa[4], const double qoa
         ++s->n_bad_input;
         return GRO_APPC_EBADIN;
     }
-    gro_m3_mul_v((const double(*)[3])c, grop_km, q); /* R4 */
-    n = gro_v3_norm(q);
+    fsw_m3_mul_v((const double(*)[3])c, grop_km, q); /* R4 */
+    n = fsw_v3_norm(q);
     az = wrap_2pi(atan2(-q[1], -q[0]));  /* R5 */
-    el = acos(clamp1(-q[2] / n));
+    el = acos(fsw_clamp(-q[2] / n, -1.0, 1.0));
     az_cnt = floor(az / GRO_ORIENT_LSB_RAD + 0.5); /* R6 */
     if (az_cnt >= 62832.0) {
         az_cnt = 0.0;
@@ -99,9 +96,9 @@ int gro_orient_step(gro_orient_state_t *s, const double epa[4], const double qoa
     s->geoel_rad = el_cnt * GRO_ORIENT_LSB_RAD;
     /* R2: body +X in ECI = row 1 of C, +Z = row 3. */
     s->ra_x_rad = wrap_2pi(atan2(c[0][1], c[0][0]));
-    s->dec_x_rad = asin(clamp1(c[0][2]));
+    s->dec_x_rad = asin(fsw_clamp(c[0][2], -1.0, 1.0));
     s->ra_z_rad = wrap_2pi(atan2(c[2][1], c[2][0]));
-    s->dec_z_rad = asin(clamp1(c[2][2]));
+    s->dec_z_rad = asin(fsw_clamp(c[2][2], -1.0, 1.0));
     s->valid = 1u;
     return GRO_APPC_OK;
 }
