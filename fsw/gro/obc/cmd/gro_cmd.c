@@ -9,10 +9,7 @@
 #include <math.h>
 #include <string.h>
 
-static uint32_t rd_u32(const uint8_t *p)
-{
-    return (uint32_t)p[0] | ((uint32_t)p[1] << 8) | ((uint32_t)p[2] << 16) | ((uint32_t)p[3] << 24);
-}
+#include "gro_icd.h"
 
 static float bits_to_f32(uint32_t b)
 {
@@ -277,6 +274,7 @@ static gro_cmd_status_t process(gro_cmd_t *c, gro_cmd_vars_t *v, const uint8_t *
                                 const gro_cmd_desc_t **dout)
 {
     const gro_cmd_desc_t *d;
+    struct gro_icd_gnd_cmd_t f;
     uint16_t opcode;
     uint8_t seq, type;
     uint32_t raw;
@@ -293,10 +291,11 @@ static gro_cmd_status_t process(gro_cmd_t *c, gro_cmd_vars_t *v, const uint8_t *
         }
         return GRO_CMD_ST_BAD_LENGTH;
     }
-    opcode = (uint16_t)((uint16_t)frame[0] | (uint16_t)((uint16_t)frame[1] << 8));
-    seq = frame[2];
-    type = frame[3];
-    raw = rd_u32(&frame[4]);
+    (void)gro_icd_gnd_cmd_unpack(&f, frame, len); /* the gro.dbc layout (length checked above) */
+    opcode = f.cmd_opcode;
+    seq = f.cmd_seq;
+    type = f.cmd_type;
+    raw = f.cmd_value;
     d = gro_cmd_desc(opcode);
     *dout = d;
 

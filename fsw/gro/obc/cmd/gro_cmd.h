@@ -25,12 +25,13 @@
 #include <stdint.h>
 
 #include "gro_cmd_table.h"
+#include "gro_icd.h"
 
 #ifdef __cplusplus
 extern "C" {
 #endif
 
-#define GRO_CMD_FRAME_LEN 8u
+#define GRO_CMD_FRAME_LEN GRO_ICD_GND_CMD_LENGTH /* 8 bytes */
 
 /* Acknowledgement status = OBC_CMD_ACK.ACK_STATUS (codes shared with HESSI CMD_ACK where they overlap). */
 typedef enum {

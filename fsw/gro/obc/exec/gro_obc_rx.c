@@ -12,6 +12,7 @@
 #include <string.h>
 
 #include "gro_icd.h"
+#include "gro_icd_scales.h"
 #include "gro_obc_priv.h"
 #include "gro_obc_version.h"
 
@@ -151,7 +152,9 @@ static void rx_sclk(gro_obc_t *obc, const uint8_t *d, uint8_t n)
         obc->sclk_valid = 0u;
         return;
     }
-    obc->sclk_s = (double)m.sclk_s + ldexp((double)m.sclk_frac, -16);
+    /* SCLK_FRAC is a binary fraction of the second: 2^-BITS s per count. gro.dbc prints that scale rounded
+     * (1.525878906e-05 for 2^-16 = 1.52587890625e-05), so the exact power of two is taken from the bit width. */
+    obc->sclk_s = (double)m.sclk_s + ldexp((double)m.sclk_frac, -(int)GRO_ICD_SCLK_SCLK_FRAC_BITS);
     obc->sclk_valid = 1u;
 }
 

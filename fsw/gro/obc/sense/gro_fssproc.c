@@ -7,8 +7,12 @@
 #include <math.h>
 #include <stddef.h>
 
-#define GRO_FSS_TAN_OFFSET (-0.62487) /* AF11 = AF21: tan at count 0 (ACE Table 6-3, D-048 K16) */
-#define GRO_FSS_TAN_LSB 7.628e-5      /* AF12 = AF22: tan per count */
+#include "gro_icd_scales.h"
+
+/* AF11 = AF21: tan at count 0 and AF12 = AF22: tan per count, the nominal bus encoding (ACE Table 6-3, D-048 K16)
+ * as gro.dbc states it for every head and axis (FSS_H1_ALPHA .. FSS_H2_BETA: same scale and offset). */
+#define GRO_FSS_TAN_OFFSET GRO_ICD_FSS_FSS_H1_ALPHA_OFFSET
+#define GRO_FSS_TAN_LSB GRO_ICD_FSS_FSS_H1_ALPHA_SCALE
 
 /* Seed Sec 5.2.1.2; digest C sec 6 item 2 (default coefficients: the bus's tan-linear counts). */
 void gro_fss_cfg_default(gro_fss_cfg_t *cfg)

@@ -30,6 +30,8 @@
 
 #include <stdint.h>
 
+#include "gro_icd_scales.h"
+
 #ifdef __cplusplus
 extern "C" {
 #endif
@@ -38,7 +40,7 @@ extern "C" {
 #define GRO_GYRO_CHANNELS 2
 #define GRO_GYRO_GYROS 3
 #define GRO_GYRO_MAX_SAMPLES 4        /* sample sets buffered per GYROD cycle (64-ms feed = 4) */
-#define GRO_IRU_COUNTER_MODULUS 65536 /* uint16 pulse counters on the bus (D-048, K1)          */
+#define GRO_IRU_COUNTER_MODULUS (1 << GRO_ICD_IRU_A_IRU_CH1_BITS) /* 65536: 16-bit pulse counters on the bus (D-048, K1) */
 
 /* SENSTA, the IRU range status word per gyro (digest F sec 5.1 / digest I K2 polarity conflict).
  * The values are those of the bus bits IRU_LOW_G1..3 (1 = low), which follow Sec 5.2.1.1.2 and

@@ -7,15 +7,19 @@
 #include <math.h>
 #include <stddef.h>
 
+#include "gro_icd_scales.h"
+
 /* Table 5-2 nominal values; KMS and the bus LSBs per K11 / gro.dbc. */
 const gro_magproc_config_t GRO_MAGPROC_CONFIG_DEFAULT = {
     -3.315e-4,
     1.0e4,
-    -3.315e-8,
+    GRO_ICD_TAM1_TAM1_X_SCALE, /* -3.315e-8 T per count, every TAMn_X/Y/Z of gro.dbc */
     0,
     { { -5.662e-5, -4.426e-6, -3.901e-6 }, { 0.0, 1.923e-5, -1.835e-5 }, { 1.656e-5, 2.184e-5, 2.083e-5 } },
     { 1.02228, 1.02228, 1.02228 },
-    0.9782055796846264, /* 1/1.02228: the torque drive A/D count is the dipole times XTDE (sim gro_mta) */
+    /* 1/1.02228: the torque drive A/D count is the dipole times XTDE (sim gro_mta). Not GRO_ICD_MTA_DPM_DPM_X_SCALE:
+     * gro.dbc states the rounded 0.97821 (4.5e-6 relative away), and the flight value stays the exact one. */
+    0.9782055796846264,
     0,
     { 0.0, 0.0, 0.0 },
     GRO_SELMAG_TAM1,

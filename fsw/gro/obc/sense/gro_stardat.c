@@ -8,8 +8,9 @@
 #include <stddef.h>
 
 #include "fsw_vec.h"
+#include "gro_icd_scales.h"
 
-#define GRO_STARDAT_KST_DEFAULT 3.3937e-5 /* 7 arcsec [rad/count] (gro.dbc FHSTn_H/V factor) */
+#define GRO_STARDAT_KST_DEFAULT GRO_ICD_FHST1_FHST1_H_SCALE /* 7 arcsec [rad/count]: gro.dbc FHSTn_H/V (all four equal) */
 #define GRO_STARDAT_INV_SQRT2 0.70710678118654752440
 
 /* Digest C sec 6 item 3: identity BASD sets, App. A.8 axes (sim/devices/gro_fhst.hpp). */

@@ -29,12 +29,14 @@
 
 #include <stdint.h>
 
+#include "gro_icd_scales.h"
+
 #ifdef __cplusplus
 extern "C" {
 #endif
 
 #define GRO_TACH_WHEELS 4
-#define GRO_TACH_MODULUS 4096   /* "total range of the tachometer register plus 1" */
+#define GRO_TACH_MODULUS (1 << GRO_ICD_TACH_TACH1_COUNT_BITS) /* 4096: "total range of the tachometer register plus 1" */
 #define GRO_TACH_NW_LIMIT 2047  /* rollover test limit [counts per 256 ms]          */
 #define GRO_FTLBFS_TO_NMS 1.3558179483314004 /* 1 ft lbf s in N m s (0.3048 m * 4.4482216152605 N) */
 #define GRO_KWS_MAX 10.0        /* ft lbf s per count, load plausibility bound      */

@@ -22,11 +22,13 @@
 
 #include <stdint.h>
 
+#include "gro_icd_scales.h"
+
 #ifdef __cplusplus
 extern "C" {
 #endif
 
-#define GRO_ORIENT_LSB_RAD 1.0e-4  /* GEOAZ / GEOEL LSB (GRO-5.2.2.2-R6) */
+#define GRO_ORIENT_LSB_RAD GRO_ICD_OBC_TLM_ORIENT_GEOAZ_SCALE /* GEOAZ / GEOEL LSB 1e-4 rad (GRO-5.2.2.2-R6; gro.dbc) */
 #define GRO_ORIENT_QNORM_TOL 0.01  /* accepted | |q| - 1 | for EPA and QOA */
 #define GRO_ORIENT_MIN_R_KM 1.0    /* |GROP| below this is rejected */
 

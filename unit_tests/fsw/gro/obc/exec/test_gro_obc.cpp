@@ -12,6 +12,7 @@
 
 extern "C" {
 #include "gro_icd.h"
+#include "gro_icd_scales.h"
 #include "gro_obc.h"
 #include "gro_obc_version.h"
 #include "gro_sched.h"
@@ -224,4 +225,66 @@ TEST(GroObcNode, TelemetryQueueOrderInAFrame) {
   EXPECT_EQ(order[8], f8);
   EXPECT_EQ(order[12], f12);
   EXPECT_EQ(order[256], f256);
+}
+
+// Scales from the dictionary (issue 12): the flight tables whose default is a nominal bus LSB take it from
+// gro.dbc. Expected values: the DBC's own numbers, typed here from fsw/icd/gro.dbc.
+TEST(GroObcNode, TableDefaultsAreTheDbcScales) {
+  // FSSPROC AF11/AF21 = offset, AF12/AF22 = LSB of every head and axis (FSS_Hn_ALPHA/BETA: 7.628e-05, -0.62487)
+  gro_fss_cfg_t fc;
+  gro_fss_cfg_default(&fc);
+  const double fss_scale[2][2] = {{GRO_ICD_FSS_FSS_H1_ALPHA_SCALE, GRO_ICD_FSS_FSS_H1_BETA_SCALE},
+                                  {GRO_ICD_FSS_FSS_H2_ALPHA_SCALE, GRO_ICD_FSS_FSS_H2_BETA_SCALE}};
+  const double fss_offset[2][2] = {{GRO_ICD_FSS_FSS_H1_ALPHA_OFFSET, GRO_ICD_FSS_FSS_H1_BETA_OFFSET},
+                                   {GRO_ICD_FSS_FSS_H2_ALPHA_OFFSET, GRO_ICD_FSS_FSS_H2_BETA_OFFSET}};
+  for (int k = 0; k < 2; ++k) {
+    for (int i = 0; i < 2; ++i) {
+      EXPECT_EQ(fss_scale[k][i], 7.628e-05);
+      EXPECT_EQ(fss_offset[k][i], -0.62487);
+      EXPECT_EQ(fc.af[k][i][1], fss_scale[k][i]);
+      EXPECT_EQ(fc.af[k][i][0], fss_offset[k][i]);
+    }
+  }
+  EXPECT_EQ(fc.a_conv, 7.628e-05);
+  // STARDAT KST = the FHSTn_H/V LSB, 3.3937e-05 rad (7 arcsec)
+  gro_stardat_cfg_t sc;
+  gro_stardat_cfg_default(&sc);
+  for (double lsb : {GRO_ICD_FHST1_FHST1_H_SCALE, GRO_ICD_FHST1_FHST1_V_SCALE, GRO_ICD_FHST2_FHST2_H_SCALE,
+                     GRO_ICD_FHST2_FHST2_V_SCALE})
+    EXPECT_EQ(sc.kst, lsb);
+  EXPECT_EQ(sc.kst, 3.3937e-05);
+  // MAGPROC: TAM LSB -3.315e-08 T; the DPM LSB is 1/1.02228 (the XTDE gain), which gro.dbc prints as 0.97821
+  gro_magproc_state_t ms;
+  gro_magproc_init(&ms);
+  for (double lsb : {GRO_ICD_TAM1_TAM1_X_SCALE, GRO_ICD_TAM1_TAM1_Y_SCALE, GRO_ICD_TAM1_TAM1_Z_SCALE,
+                     GRO_ICD_TAM2_TAM2_X_SCALE, GRO_ICD_TAM2_TAM2_Y_SCALE, GRO_ICD_TAM2_TAM2_Z_SCALE})
+    EXPECT_EQ(ms.cfg.tam_lsb_t, lsb);
+  EXPECT_EQ(ms.cfg.tam_lsb_t, -3.315e-08);
+  EXPECT_DOUBLE_EQ(ms.cfg.dpm_lsb_am2, 1.0 / 1.02228);
+  EXPECT_NEAR(ms.cfg.dpm_lsb_am2, GRO_ICD_MTA_DPM_DPM_X_SCALE, 0.5e-5);  // the DBC's 5 significant digits
+  EXPECT_NE(ms.cfg.dpm_lsb_am2, GRO_ICD_MTA_DPM_DPM_X_SCALE);
+  // ORIENT GEOAZ/GEOEL counts: the OBC_TLM_ORIENT LSB 1e-4 rad
+  EXPECT_EQ(GRO_ORIENT_LSB_RAD, 1e-4);
+  EXPECT_EQ(GRO_ORIENT_LSB_RAD, GRO_ICD_OBC_TLM_ORIENT_GEOEL_SCALE);
+  // GYROD NGS = 2^16, the IRU counters' width; TACPRO modulus 4096 = 2^12, the TACHn_COUNT width
+  EXPECT_EQ(GRO_IRU_COUNTER_MODULUS, 65536);
+  for (unsigned b : {GRO_ICD_IRU_A_IRU_CH1_BITS, GRO_ICD_IRU_A_IRU_CH2_BITS, GRO_ICD_IRU_A_IRU_CH3_BITS,
+                     GRO_ICD_IRU_A_IRU_CH4_BITS, GRO_ICD_IRU_B_IRU_CH5_BITS, GRO_ICD_IRU_B_IRU_CH6_BITS})
+    EXPECT_EQ(b, 16u);
+  EXPECT_EQ(GRO_TACH_MODULUS, 4096);
+  for (unsigned b : {GRO_ICD_TACH_TACH1_COUNT_BITS, GRO_ICD_TACH_TACH2_COUNT_BITS, GRO_ICD_TACH_TACH3_COUNT_BITS,
+                     GRO_ICD_TACH_TACH4_COUNT_BITS})
+    EXPECT_EQ(b, 12u);
+  // SCLK_FRAC: 16 bits of binary fraction, 2^-16 s; gro.dbc prints the scale rounded to 1.525878906e-05
+  EXPECT_EQ(GRO_ICD_SCLK_SCLK_FRAC_BITS, 16u);
+  EXPECT_NEAR(GRO_ICD_SCLK_SCLK_FRAC_SCALE, std::ldexp(1.0, -16), 5e-15);  // half a unit of its 10th digit
+  EXPECT_NE(GRO_ICD_SCLK_SCLK_FRAC_SCALE, std::ldexp(1.0, -16));
+  // STAR2 and FHST2_CMD are packed through the STAR1 / FHST1_CMD structs: same layout and scales
+  EXPECT_EQ(GRO_ICD_OBC_TLM_STAR2_STAR2_FHHA_SCALE, GRO_ICD_OBC_TLM_STAR1_STAR1_FHHA_SCALE);
+  EXPECT_EQ(GRO_ICD_OBC_TLM_STAR2_STAR2_FHVA_SCALE, GRO_ICD_OBC_TLM_STAR1_STAR1_FHVA_SCALE);
+  EXPECT_EQ(GRO_ICD_OBC_TLM_STAR2_STAR2_FHHA_BITS, GRO_ICD_OBC_TLM_STAR1_STAR1_FHHA_BITS);
+  EXPECT_EQ(GRO_ICD_OBC_TLM_STAR2_STAR2_FHVA_BITS, GRO_ICD_OBC_TLM_STAR1_STAR1_FHVA_BITS);
+  EXPECT_EQ(sizeof(gro_icd_obc_tlm_star2_t), sizeof(gro_icd_obc_tlm_star1_t));
+  EXPECT_EQ(GRO_ICD_OBC_FHST2_CMD_SCTHRES_BITS, GRO_ICD_OBC_FHST1_CMD_SCTHRES_BITS);
+  EXPECT_EQ(sizeof(gro_icd_obc_fhst2_cmd_t), sizeof(gro_icd_obc_fhst1_cmd_t));
 }
