@@ -1,7 +1,8 @@
 /*
  * gro_attest.c - GRO OBC attitude estimation ATTEST, filter core (seed Sec 5.2.3.4).
- * Requirements: GRO-5.2.3.4-R1..R11, R13, R14, R35..R41, R43, R44. See gro_attest.h for the
- * algorithm, the storage form, the measurement-model interface and the decisions.
+ * Requirements: GRO-5.2.3.4-R1..R11, R13, R35..R41, R43, R44 (the selection R12..R14 and the
+ * measurement models are gro_attmeas). See gro_attest.h for the algorithm, the storage form, the
+ * measurement-model interface and the decisions.
  */
 #include "gro_attest.h"
 
@@ -70,10 +71,6 @@ void gro_attest_cfg_default(gro_attest_cfg_t *cfg)
     cfg->st[1] = 0u;
     cfg->st[2] = 0u;
     cfg->st[3] = 0u;
-    for (i = 0; i < GRO_ATTEST_NFHST; ++i) {
-        cfg->maxfov[i] = (uint8_t)GRO_ATTEST_MAXFOV_DEFAULT;
-        cfg->nfovo[i] = (uint8_t)GRO_ATTEST_NFOVO_DEFAULT;
-    }
 }
 
 static int var_ok(double v, double lo_excl, double hi)
@@ -122,12 +119,6 @@ gro_attest_cfg_status_t gro_attest_cfg_check(const gro_attest_cfg_t *cfg)
             return GRO_ATTEST_CFG_FLAG;
         }
     }
-    for (i = 0; i < GRO_ATTEST_NFHST; ++i) {
-        if ((cfg->maxfov[i] < 1u) || (cfg->maxfov[i] > GRO_ATTEST_NFOV_MAX) || (cfg->nfovo[i] < 1u) ||
-            (cfg->nfovo[i] > cfg->maxfov[i])) {
-            return GRO_ATTEST_CFG_NFOV;
-        }
-    }
     return GRO_ATTEST_CFG_OK;
 }
 
@@ -163,21 +154,14 @@ static void cov_reset(gro_attest_state_t *s)
     s->pm22[0] = s->pm22[4] = s->pm22[8] = s->cfg.pg0;
 }
 
-/* A-1 (R6). */
+/* A-1 (R6), the filter's part; NFAIL, LSTID, NFOV and FSS are reset by the caller in gro_attmeas
+ * (init_done). */
 static void filter_init(gro_attest_state_t *s, double tu)
 {
-    int i;
-
     cov_reset(s);
     s->tps = 0.0;
     s->fltinit = 0u;
     s->tus = tu - s->cfg.tpsnom;
-    for (i = 0; i < GRO_ATTEST_NFHST; ++i) {
-        s->nfail[i] = 0;
-        s->lstid[i] = 0;
-        s->nfov[i] = s->cfg.nfovo[i];
-    }
-    s->fss = 0u;
     s->n_init++;
 }
 
@@ -216,22 +200,12 @@ void gro_attest_init(gro_attest_state_t *s)
     s->tus = 0.0;
     s->tp = 0.0;
     s->fltinit = 1u;
-    s->fhst = 1u;
-    s->fss = 0u;
     s->ienupd = 0u;
     s->pass = 0u;
-    s->try_ = 0u;
     s->update = 0u;
     s->vsd = 0u;
-    s->isc = 0;
-    s->sel = (uint8_t)GRO_ATTEST_NONE;
     s->running = 0u;
     s->init_done = 0u;
-    for (i = 0; i < GRO_ATTEST_NFHST; ++i) {
-        s->nfail[i] = 0;
-        s->lstid[i] = 0;
-        s->nfov[i] = s->cfg.nfovo[i];
-    }
     s->n_cycles = 0u;
     s->n_init = 0u;
     s->n_stm = 0u;
@@ -259,19 +233,6 @@ void gro_attest_request_init(gro_attest_state_t *s)
     if (s != NULL) {
         s->fltinit = 1u;
     }
-}
-
-int gro_attest_set_fhst(gro_attest_state_t *s, unsigned fhst)
-{
-    if (s == NULL) {
-        return -1;
-    }
-    if ((fhst != 1u) && (fhst != 2u)) {
-        s->n_bad_input++;
-        return -1;
-    }
-    s->fhst = (uint8_t)fhst;
-    return 0;
 }
 
 int gro_attest_set_pm11_diag(gro_attest_state_t *s, unsigned axis, double value)
@@ -324,7 +285,6 @@ void gro_attest_end_nomeas(gro_attest_state_t *s)
     s->n_nomeas++;
     s->vsd = 0u;
     s->running = 0u;
-    s->sel = (uint8_t)GRO_ATTEST_NONE;
 }
 
 /* ------------------------------------------------------------------------- diagnostics */
@@ -395,29 +355,6 @@ int gro_attest_cov_pd(const gro_attest_state_t *s)
         }
     }
     return 1;
-}
-
-int gro_attest_scp11(const gro_attest_state_t *s)
-{
-    int best = -16384;
-    int found = 0;
-    int i;
-
-    if (s == NULL) {
-        return -16384;
-    }
-    for (i = 0; i < 9; ++i) {
-        const double a = fabs(s->pm11[i]);
-        if ((a > 0.0) && isfinite(a)) {
-            int e = 0;
-            (void)frexp(a, &e);
-            if (!found || (e > best)) {
-                best = e;
-                found = 1;
-            }
-        }
-    }
-    return found ? best + 1 : -16384;
 }
 
 /* --------------------------------------------------------------------------- Table 5-3 save */
@@ -601,12 +538,9 @@ gro_attest_begin_t gro_attest_begin(gro_attest_state_t *s, const gro_attest_inpu
     }
     s->n_cycles++;
     s->running = 0u;
-    s->try_ = 0u;
     s->vsd = 0u;
     s->pass = 0u;
     s->ienupd = 0u;
-    s->isc = 0;
-    s->sel = (uint8_t)GRO_ATTEST_NONE;
     s->init_done = 0u;
     if ((in == NULL) || !isfinite(in->tu)) {
         s->n_bad_input++;
@@ -655,78 +589,6 @@ gro_attest_begin_t gro_attest_begin(gro_attest_state_t *s, const gro_attest_inpu
     }
     s->running = 1u;
     return GRO_ATTEST_RUN;
-}
-
-/* ------------------------------------------------------------------ measurement selection */
-
-static gro_attest_sensor_t fhst_ptr(const gro_attest_state_t *s)
-{
-    return (s->fhst == 2u) ? GRO_ATTEST_FHST2 : GRO_ATTEST_FHST1;
-}
-
-static gro_attest_sensor_t other_sensor(const gro_attest_state_t *s, gro_attest_sensor_t x)
-{
-    if (s->cfg.st[0] == 1u) {
-        return (x == GRO_ATTEST_FHST1) ? GRO_ATTEST_FHST2 : GRO_ATTEST_FHST1;
-    }
-    return (x == GRO_ATTEST_FSS) ? fhst_ptr(s) : GRO_ATTEST_FSS;
-}
-
-gro_attest_sensor_t gro_attest_first_sensor(gro_attest_state_t *s)
-{
-    gro_attest_sensor_t x;
-
-    if ((s == NULL) || !s->running || (s->try_ != 0u)) {
-        return GRO_ATTEST_NONE;
-    }
-    if (s->cfg.st[0] == 1u) {
-        x = fhst_ptr(s);
-    } else {
-        x = (s->fss == 1u) ? GRO_ATTEST_FSS : fhst_ptr(s);
-    }
-    s->try_ = 1u;
-    s->sel = (uint8_t)x;
-    return x;
-}
-
-gro_attest_sensor_t gro_attest_next_sensor(gro_attest_state_t *s)
-{
-    gro_attest_sensor_t x;
-
-    if ((s == NULL) || !s->running) {
-        return GRO_ATTEST_NONE;
-    }
-    if (s->try_ != 1u) {
-        /* both tried (or never started): terminate measurement processing (R14) */
-        if (s->try_ == 2u) {
-            s->n_nomeas++;
-        }
-        s->running = 0u;
-        s->sel = (uint8_t)GRO_ATTEST_NONE;
-        return GRO_ATTEST_NONE;
-    }
-    x = other_sensor(s, (gro_attest_sensor_t)s->sel);
-    s->try_ = 2u;
-    s->sel = (uint8_t)x;
-    return x;
-}
-
-int gro_attest_sensor_has_data(const gro_attest_state_t *s, gro_attest_sensor_t sensor)
-{
-    if (s == NULL) {
-        return 0;
-    }
-    switch (sensor) {
-    case GRO_ATTEST_FHST1:
-        return s->saved.staru[0] == 1u;
-    case GRO_ATTEST_FHST2:
-        return s->saved.staru[1] == 1u;
-    case GRO_ATTEST_FSS:
-        return s->saved.sunps == 1u;
-    case GRO_ATTEST_NONE:
-    default:
-        return 0;
-    }
 }
 
 /* ------------------------------------------------------------------ gain, correction, update */
@@ -835,8 +697,7 @@ gro_attest_upd_t gro_attest_update(gro_attest_state_t *s, gro_attest_sensor_t se
         s->n_bad_input++;
         return GRO_ATTEST_UPD_NULL;
     }
-    if (!s->running || ((unsigned)sensor >= (unsigned)GRO_ATTEST_NONE) ||
-        ((s->try_ != 0u) && ((unsigned)sensor != (unsigned)s->sel))) {
+    if (!s->running || ((unsigned)sensor >= (unsigned)GRO_ATTEST_NONE)) {
         s->n_bad_input++;
         return GRO_ATTEST_UPD_BADSENSOR;
     }
@@ -883,13 +744,8 @@ gro_attest_upd_t gro_attest_update(gro_attest_state_t *s, gro_attest_sensor_t se
             s->n_inhibited++;
         }
     }
-    /* measurement processed: the other sensor is now the one longest without an update (R14) */
+    /* measurement processed (the preference for the next cycle is gro_attmeas's, R14) */
     s->vsd = 1u;
-    if (s->cfg.st[0] == 1u) {
-        s->fhst = (uint8_t)((sensor == GRO_ATTEST_FHST1) ? 2u : 1u);
-    } else {
-        s->fss = (uint8_t)((sensor == GRO_ATTEST_FSS) ? 0u : 1u);
-    }
     s->running = 0u;
     return r;
 }

@@ -1,10 +1,11 @@
 /*
  * gro_attest.h - GRO OBC attitude estimation ATTEST, filter core (seed Sec 5.2.3.4, L3749-4356 and
  * L4837-4985; digest D sec 1 (5.2.3.4), 2.4.1-2.4.7, 2.4.12-2.4.17, 2.5, 3 V12-V18, V33, 4).
- * Requirements: GRO-5.2.3.4-R1..R11, R13 (ST flags), R14 (selection order), R35..R41, R43, R44.
- * The measurement models (FHST correction / star identification / offset pointing R15-R27, FSS
- * compensation R28-R34) are NOT here: they produce a gro_attest_meas_t and call
- * gro_attest_update() (see "Measurement-model interface" below).
+ * Requirements: GRO-5.2.3.4-R1..R11, R13 (ST inhibit flags -> IENUPD), R35..R41, R43, R44.
+ * The sensor selection (R12..R14: ST1, the FHST pointer and the FSS flag, TRY), the measurement models
+ * (FHST correction / star identification / offset pointing R15-R27 with NFAIL, LSTID, NFOV, SCP11;
+ * FSS compensation R28-R34) are NOT here: gro_attmeas owns them (D-069), produces a gro_attest_meas_t
+ * for the sensor it selected and calls gro_attest_update() (see "Measurement-model interface" below).
  *
  * State: X = [psi; b], psi = small rotation from the estimated to the true ACAD body frame [rad],
  * b = residual drift in the compensated gyro output [rad/s] (digest D sec 2.4.1 sign note).
@@ -18,11 +19,9 @@
  *   1. gro_attest_begin(st, in)       Table 5-3 save (R4), A-0 AEOFF (R5), A-1 init (R6),
  *                                     A-2 TP/STM/W with the TPD cache (R7-R10), A-3 propagation (R11).
  *                                     Returns GRO_ATTEST_RUN when measurement processing may follow.
- *   2. s = gro_attest_first_sensor(st)       TRY = 1, VSD = 0, the preferred sensor (R13, R14)
- *      if s has valid data: run its measurement model (STARDAT, FHST correction, star ID, or FSS),
- *        then gro_attest_update(st, s, &meas)    two passes (R35-R41), UPDATE = IENUPD (R39)
- *      else s = gro_attest_next_sensor(st)  TRY = 2, the other sensor, or GRO_ATTEST_NONE:
- *        stop (no update this cycle, R14).
+ *   2. gro_attmeas_step selects the sensor and builds its measurement (R12..R34); then
+ *        gro_attest_update(st, sensor, &meas)   two passes (R35-R41), UPDATE = IENUPD (R39), or
+ *        gro_attest_end_nomeas(st)              no usable sensor: no update this cycle (R14).
  *   3. KININT: gro_attest_take(st, se) returns UPDATE and SE1..6, and clears UPDATE (R3, KININT R12).
  *
  * Measurement-model interface (for the FHST / FSS helper):
@@ -33,8 +32,8 @@
  *   (h2, z2, r2). A general h[3..5] != 0 is supported (X1 = PM11 ha + PM12 hb, X2 = PM21 ha + PM22 hb),
  *   which reduces to the seed's G-1/G-4 when hb = 0.
  *   Saved data for the models: st->saved (SEPA, RXS, VXS, VEXS, SIXS, WU, XPC, YPC, HEAD, SUNPS,
- *   STARU, OCSTATS, FHHAS, ..., TU). Star-ID bookkeeping lives here because A-1 resets it:
- *   st->nfail[2], st->lstid[2], st->nfov[2] (FHST 1 = index 0); gro_attest_scp11() gives SCP11 (R20).
+ *   STARU, OCSTATS, FHHAS, ..., TU). A-1 also resets the star-ID bookkeeping of gro_attmeas (NFAIL,
+ *   LSTID, NFOV, FSS): st->init_done tells the caller that it ran.
  *
  * Every bad input is counted in the state and survived: non-finite / out-of-range inputs, a bad
  * propagation interval, a rejected measurement, a covariance that is not positive definite (the
@@ -52,7 +51,6 @@ extern "C" {
 
 #define GRO_ATTEST_PERIOD_MS 32768u /* R1 */
 #define GRO_ATTEST_NFHST 2
-#define GRO_ATTEST_NFOV_MAX 5 /* HRFOV/VRFOV j = 1..5 (digest D sec 2.4.14) */
 
 /* Sensor ids (Table 5-4 FHST pointer 1/2 -> FHST1/FHST2; FSS). */
 typedef enum {
@@ -75,7 +73,7 @@ typedef enum {
     GRO_ATTEST_UPD_OK = 0,       /* both passes done; UPDATE = IENUPD */
     GRO_ATTEST_UPD_BADMEAS = 1,  /* non-finite h/z, r <= 0 / non-finite, U <= 0: rejected, nothing changed */
     GRO_ATTEST_UPD_NOTPD = 2,    /* covariance not PD after a pass: P restored, SE = 0, UPDATE = 0 */
-    GRO_ATTEST_UPD_BADSENSOR = 3,/* sensor id invalid / not the one selected this cycle */
+    GRO_ATTEST_UPD_BADSENSOR = 3,/* sensor id invalid, or no cycle open (begin() did not return RUN, or it ended) */
     GRO_ATTEST_UPD_NULL = 4
 } gro_attest_upd_t;
 
@@ -90,8 +88,7 @@ typedef enum {
     GRO_ATTEST_CFG_TPD = 7,     /* TPD not finite or outside [0, TPSNOM) */
     GRO_ATTEST_CFG_TPMAX = 8,   /* TPMAX not finite or outside [TPSNOM, GRO_ATTEST_TPMAX_MAX] */
     GRO_ATTEST_CFG_TFMOD = 9,   /* TFMOD not finite, negative, or 0 < TFMOD <= TPMAX */
-    GRO_ATTEST_CFG_FLAG = 10,   /* AEOFF, ST1..ST4 not 0/1 */
-    GRO_ATTEST_CFG_NFOV = 11    /* MAXFOV_i outside 1..5 or NFOVO_i outside 1..MAXFOV_i */
+    GRO_ATTEST_CFG_FLAG = 10    /* AEOFF, ST1..ST4 not 0/1 */
 } gro_attest_cfg_status_t;
 
 /* Default DBCs (the seed gives no values; digest D sec 2.4.14; decisions in the report / decisions.md). */
@@ -104,8 +101,6 @@ typedef enum {
 #define GRO_ATTEST_TPD_DEFAULT 0.1           /* s                                                  */
 #define GRO_ATTEST_TPMAX_DEFAULT 655.36      /* s: 20 nominal cycles; longer gaps are clamped      */
 #define GRO_ATTEST_TFMOD_DEFAULT 0.0         /* s: 0 = clock does not wrap (TU is a double [s])    */
-#define GRO_ATTEST_MAXFOV_DEFAULT 5u
-#define GRO_ATTEST_NFOVO_DEFAULT 1u
 
 /* Load limits. */
 #define GRO_ATTEST_P_MAX 1.0e2       /* covariance diagonal limit for PA0, PG0, the PM11 override [rad^2] */
@@ -124,10 +119,9 @@ typedef struct {
     double tpd;       /* TPD max |TP - TPS| that reuses FM/W [s] */
     double tpmax;     /* TPMAX largest TP used (project DBC): longer intervals are clamped [s] */
     double tfmod;     /* TFMOD OBC clock modulus [s]; 0 = no wrap */
-    uint8_t aeoff;    /* AEOFF 1 = ATTEST off */
-    uint8_t st[4];    /* ST1..ST4 (st[0] = ST1: 1 two FHSTs, 0 FSS + one FHST; st[1..3] inhibit FHST1, FHST2, FSS) */
-    uint8_t maxfov[GRO_ATTEST_NFHST]; /* MAXFOV_i */
-    uint8_t nfovo[GRO_ATTEST_NFHST];  /* NFOVO_i */
+    uint8_t aeoff;    /* AEOFF 1 = ATTEST off [-] */
+    uint8_t st[4];    /* ST1..ST4 [-] (st[1..3] inhibit FHST1, FHST2, FSS -> IENUPD; ST1, the sensor configuration,
+                         is the selection's (gro_attmeas, which gets the same ST1..ST4) and is only validated here) */
 } gro_attest_cfg_t;
 
 /* Table 5-3 inputs, sampled by the node after the producing modules ran (R4). */
@@ -191,23 +185,15 @@ typedef struct {
     double tus;       /* TUS TU at the last covariance propagation [s] */
     double tp;        /* TP of this cycle [s] */
     double se[6];     /* SE1..SE6 (rad, rad/s) -> KININT */
-    /* Table 5-4 flags and counters */
+    /* Table 5-4 flags of the filter (the selection's FHST pointer, FSS flag and TRY are gro_attmeas's) */
     uint8_t fltinit;  /* FLTINIT 1 = initialise at next cycle */
-    uint8_t fhst;     /* FHST pointer 1/2 */
-    uint8_t fss;      /* FSS 1 = FSS preferred */
     uint8_t ienupd;   /* IENUPD */
     uint8_t pass;     /* PASS 1/2 (0 = none yet this cycle) */
-    uint8_t try_;     /* TRY 1/2 (0 = no selection this cycle) */
     uint8_t update;   /* UPDATE -> KININT */
     uint8_t vsd;      /* VSD 1 = valid measurement processed this cycle */
-    int8_t isc;       /* ISC (written by the star-ID model; kept for telemetry) */
-    uint8_t sel;      /* sensor selected this cycle (gro_attest_sensor_t) */
     uint8_t running;  /* 1 between gro_attest_begin() == RUN and the end of the cycle */
-    uint8_t init_done; /* 1 if A-1 ran in this cycle's gro_attest_begin() (reset the star-ID bookkeeping
-                          of a measurement module that keeps its own NFAIL/LSTID/NFOV) */
-    int32_t nfail[GRO_ATTEST_NFHST]; /* NFAIL(FHST) */
-    int32_t lstid[GRO_ATTEST_NFHST]; /* LSTID(FHST) */
-    uint8_t nfov[GRO_ATTEST_NFHST];  /* NFOV(FHST) */
+    uint8_t init_done; /* 1 if A-1 ran in this cycle's gro_attest_begin(): the caller resets the star-ID
+                          bookkeeping of gro_attmeas (NFAIL, LSTID, NFOV, FSS; GRO-5.2.3.4-R6) */
     double x1[3], x2[3], u, k[6];    /* last pass: X1, X2, U, K1..6 (telemetry) */
     /* telemetry counters */
     uint32_t n_cycles;       /* gro_attest_begin() calls */
@@ -242,9 +228,6 @@ int gro_attest_mode_runs(int32_t acadm);
 /* FLTINIT = 1 (MODECON on SM/NPM/SRPM/SHM entry, Table 5-6): the next cycle re-initialises (R6). */
 void gro_attest_request_init(gro_attest_state_t *s);
 
-/* FHST pointer (DBC/GND): 1 or 2. Returns 0, or -1 (counted) on another value. */
-int gro_attest_set_fhst(gro_attest_state_t *s, unsigned fhst);
-
 /* Ground override of the PM11 diagonal (App. D PM111/PM115/PM119): axis 0..2, value in
  * (0, GRO_ATTEST_P_MAX] rad^2. The axis' off-diagonal PM11 and PM12 terms are zeroed so that P stays
  * positive definite. Returns 0, or -1 (counted) on a bad axis / value. */
@@ -255,27 +238,16 @@ int gro_attest_set_pm11_diag(gro_attest_state_t *s, unsigned axis, double value)
  * Returns 0, or -1 (counted) on a bad axis. */
 int gro_attest_reset_bias_axis(gro_attest_state_t *s, unsigned axis);
 
-/* The measurement model found no usable sensor this cycle (an external selection such as
- * gro_attmeas drove it): ends the cycle without an update, counted in n_nomeas (R14). */
+/* The measurement processing (gro_attmeas) found no usable sensor this cycle: ends the cycle without an
+ * update, counted in n_nomeas (R14). */
 void gro_attest_end_nomeas(gro_attest_state_t *s);
 
 /* Step 1 of a cycle: R4 save, R5, R6, R7-R11. */
 gro_attest_begin_t gro_attest_begin(gro_attest_state_t *s, const gro_attest_input_t *in);
 
-/* R13/R14 selection: first = TRY 1, the preferred sensor (ST1 = 1: FHST(pointer); ST1 = 0: FSS if the
- * FSS flag is set, else FHST(pointer)). next = TRY 2, the other sensor (ST1 = 1: the other FHST;
- * ST1 = 0: FSS <-> FHST(pointer)), or GRO_ATTEST_NONE when both were tried (the cycle ends with no
- * update, counted). Both return GRO_ATTEST_NONE unless gro_attest_begin() returned RUN. */
-gro_attest_sensor_t gro_attest_first_sensor(gro_attest_state_t *s);
-gro_attest_sensor_t gro_attest_next_sensor(gro_attest_state_t *s);
-
-/* 1 if the saved data of the sensor are present (STARU_i / SUNPS); the model may reject further. */
-int gro_attest_sensor_has_data(const gro_attest_state_t *s, gro_attest_sensor_t sensor);
-
-/* R35-R41: the two passes for the selected sensor (if gro_attest_first_sensor() was not used this cycle,
- * any sensor id is accepted, so that an external selection, e.g. gro_attmeas, can drive the update). IENUPD = 0 if that sensor's ST bit is 1 (R13):
- * SE is computed, P is not reduced, UPDATE = 0. VSD = 1; the other sensor becomes preferred (FHST
- * pointer toggles with ST1 = 1; FSS flag toggles with ST1 = 0). Ends the cycle. */
+/* R35-R41: the two passes for the sensor gro_attmeas selected (FHST1, FHST2 or FSS) while a cycle is open.
+ * IENUPD = 0 if that sensor's ST bit is 1 (R13): SE is computed, P is not reduced, UPDATE = 0. VSD = 1.
+ * Ends the cycle, except on GRO_ATTEST_UPD_BADMEAS (the caller may still end it with end_nomeas). */
 gro_attest_upd_t gro_attest_update(gro_attest_state_t *s, gro_attest_sensor_t sensor, const gro_attest_meas_t *m);
 
 /* One scalar pass (G-1..G-5, C-1/C-2, U-0) on the current P and SE; pass 1 or 2, ienupd 0/1.
@@ -285,10 +257,6 @@ gro_attest_upd_t gro_attest_scalar_pass(gro_attest_state_t *s, unsigned pass, co
 
 /* KININT side: returns UPDATE (1 = se[] holds SE1..6 to apply), copies SE, clears UPDATE. */
 int gro_attest_take(gro_attest_state_t *s, double se[6]);
-
-/* SCP11 = max_i EXPONENT(PM11_i) + 1 (R20): frexp exponent of |PM11_i|, zero elements skipped;
- * all zero -> INT16_MIN/2 sentinel (-16384). */
-int gro_attest_scp11(const gro_attest_state_t *s);
 
 /* Full 6x6 covariance, row-major p[r*6+c], from the storage form (telemetry and tests). */
 void gro_attest_cov6(const gro_attest_state_t *s, double p[36]);

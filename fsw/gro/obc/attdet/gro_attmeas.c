@@ -262,9 +262,30 @@ gro_attmeas_cfg_status_t gro_attmeas_load(gro_attmeas_state_t *s, const gro_attm
 
 /* ---------------------------------------------------------------------------------- star window */
 
-double gro_attmeas_window(const gro_attmeas_cfg_t *cfg, const double pm11[3][3])
+int gro_attmeas_scp11(const double pm11[3][3])
 {
     int r, c, e, have = 0, emax = 0;
+    if (pm11 == NULL) {
+        return GRO_ATTMEAS_SCP11_NONE;
+    }
+    for (c = 0; c < 3; ++c) {
+        for (r = 0; r < 3; ++r) {
+            const double x = fabs(pm11[r][c]);
+            if ((x > 0.0) && isfinite(x)) {
+                (void)frexp(x, &e);
+                if (!have || e > emax) {
+                    emax = e;
+                    have = 1;
+                }
+            }
+        }
+    }
+    return have ? emax + 1 : GRO_ATTMEAS_SCP11_NONE;
+}
+
+double gro_attmeas_window(const gro_attmeas_cfg_t *cfg, const double pm11[3][3])
+{
+    int r, c, scp11;
     double vs;
     if (cfg == NULL) {
         return 0.0;
@@ -274,24 +295,17 @@ double gro_attmeas_window(const gro_attmeas_cfg_t *cfg, const double pm11[3][3])
     }
     for (c = 0; c < 3; ++c) {
         for (r = 0; r < 3; ++r) {
-            const double x = pm11[r][c];
-            if (!isfinite(x)) {
+            if (!isfinite(pm11[r][c])) {
                 return cfg->vhigh;
-            }
-            if (fabs(x) > 0.0) {
-                (void)frexp(fabs(x), &e);
-                if (!have || e > emax) {
-                    emax = e;
-                    have = 1;
-                }
             }
         }
     }
-    if (!have) {
+    scp11 = gro_attmeas_scp11(pm11);
+    if (scp11 == GRO_ATTMEAS_SCP11_NONE) {
         return cfg->vlow;
     }
-    /* SCP11 = EXPONENT_max + 1; VS1 = KS 2^((SCP11 - SCP11I)/2), real halving (decision). */
-    vs = cfg->ks * pow(2.0, 0.5 * (double)((emax + 1) - cfg->scp11i));
+    /* VS1 = KS 2^((SCP11 - SCP11I)/2), real halving (decision). */
+    vs = cfg->ks * pow(2.0, 0.5 * (double)(scp11 - cfg->scp11i));
     if (!(vs >= cfg->vlow)) { /* also catches an underflow to 0 */
         vs = cfg->vlow;
     }
@@ -596,6 +610,35 @@ int gro_attmeas_fss(gro_attmeas_state_t *s, const gro_attmeas_input_t *in, gro_a
 
 /* ------------------------------------------------------------------------------------- selection */
 
+/* This cycle's candidates (GRO-5.2.3.4-R13, R14; digest D 2.4.8 [RECON], decision): ST1 = 1: FHST(ptr), then the
+ * other FHST; ST1 = 0: FSS then FHST(ptr) if the FSS flag is set, else FHST(ptr) then FSS. */
+static void candidates(const gro_attmeas_state_t *s, unsigned ptr, unsigned cand[2])
+{
+    if (s->cfg.st[0] != 0u) { /* ST1 = 1: two FHSTs */
+        cand[0] = ptr;
+        cand[1] = 1u - ptr;
+    } else if (s->fss != 0u) {
+        cand[0] = GRO_ATTMEAS_FSS;
+        cand[1] = ptr;
+    } else {
+        cand[0] = ptr;
+        cand[1] = GRO_ATTMEAS_FSS;
+    }
+}
+
+int gro_attmeas_set_fhst(gro_attmeas_state_t *s, unsigned fhst)
+{
+    if (s == NULL) {
+        return -1;
+    }
+    if ((fhst != 1u) && (fhst != 2u)) {
+        s->n_bad_input = fsw_inc_sat_u32(s->n_bad_input);
+        return -1;
+    }
+    s->fhst = (uint8_t)(fhst - 1u);
+    return 0;
+}
+
 int gro_attmeas_process(gro_attmeas_state_t *s, const gro_attmeas_input_t *in, gro_stardat_state_t *sd,
                         const gro_stardat_input_t *sdin, gro_attmeas_meas_t *out)
 {
@@ -615,16 +658,7 @@ int gro_attmeas_process(gro_attmeas_state_t *s, const gro_attmeas_input_t *in, g
     s->fhst = (uint8_t)ptr;
     s->n_cycles = fsw_inc_sat_u32(s->n_cycles);
     meas_clear(out);
-    if (s->cfg.st[0] != 0u) { /* ST1 = 1: two FHSTs */
-        cand[0] = ptr;
-        cand[1] = 1u - ptr;
-    } else if (s->fss != 0u) {
-        cand[0] = GRO_ATTMEAS_FSS;
-        cand[1] = ptr;
-    } else {
-        cand[0] = ptr;
-        cand[1] = GRO_ATTMEAS_FSS;
-    }
+    candidates(s, ptr, cand);
     for (t = 0u; t < 2u; ++t) {
         const unsigned sn = cand[t];
         gro_attmeas_reason_t why;

@@ -12,6 +12,9 @@
  * Sign convention (digest D sec 2.4.1 [CHK]): psi = small rotation from the estimated to the true body
  * frame; z ~= h . (psi, b).
  *
+ * This module is the one owner of ATTEST's sensor selection (ST1, the FHST pointer of Table 5-4, the FSS flag,
+ * TRY) and of the star-identification bookkeeping (NFAIL, LSTID, NFOV, SCP11); gro_attest is the filter core
+ * only and takes the measurement of the sensor chosen here (D-069).
  * Sensor selection (2.4.8 [RECON], decision): candidates = (FHST(ptr), other FHST) if ST1 = 1, else
  * (FSS, FHST(ptr)) if FSS = 1 else (FHST(ptr), FSS). The first is the one that has gone longest without
  * providing data (the preferred sensor flag toggles whenever a sensor gives a valid measurement); the
@@ -221,7 +224,13 @@ gro_attmeas_cfg_status_t gro_attmeas_load(gro_attmeas_state_t *s, const gro_attm
 /* The FLTINIT part of eq. A-1 (GRO-5.2.3.4-R6): NFAIL = 0, LSTID = 0, NFOV = NFOVO, FSS = 0. */
 void gro_attmeas_reset(gro_attmeas_state_t *s);
 
-/* Acceptance window VS1 from PM11 (GRO-5.2.3.4-R20). Non-finite PM11 -> VHIGH. */
+/* SCP11 = max EXPONENT(PM11_ij) + 1 (GRO-5.2.3.4-R20): frexp exponent of |PM11_ij|, zero and non-finite
+ * elements skipped; none (or NULL) -> GRO_ATTMEAS_SCP11_NONE. */
+#define GRO_ATTMEAS_SCP11_NONE (-16384)
+int gro_attmeas_scp11(const double pm11[3][3]);
+
+/* Acceptance window VS1 from PM11 (GRO-5.2.3.4-R20): KS 2^((SCP11 - SCP11I)/2) clamped to [VLOW, VHIGH];
+ * every PM11 element zero -> VLOW; a non-finite PM11 -> VHIGH. */
 double gro_attmeas_window(const gro_attmeas_cfg_t *cfg, const double pm11[3][3]);
 
 /* FHST m (0/1) data correction + identification + offset pointing on STARDAT output st
@@ -242,6 +251,10 @@ void gro_attmeas_offset(gro_attmeas_state_t *s, const gro_attmeas_input_t *in, u
  * update) or EBADIN (out zeroed, state unchanged). */
 int gro_attmeas_process(gro_attmeas_state_t *s, const gro_attmeas_input_t *in, gro_stardat_state_t *sd,
                         const gro_stardat_input_t *sdin, gro_attmeas_meas_t *out);
+
+/* FHST pointer of Table 5-4 (DBC/GND): fhst 1 or 2 (the tracker tried first next cycle with ST1 = 1, the
+ * one paired with the FSS with ST1 = 0). Returns 0, or -1 (counted in n_bad_input) for another value. */
+int gro_attmeas_set_fhst(gro_attmeas_state_t *s, unsigned fhst);
 
 /* Caller sent CBT for FHST m: clears cbt[m].pending. */
 void gro_attmeas_cbt_ack(gro_attmeas_state_t *s, unsigned m);

@@ -155,11 +155,9 @@ static void apply_dbc_patch(gro_obc_t *obc)
     } else if (id >= GRO_OBC_PATCH_MAXFOV && id < GRO_OBC_PATCH_MAXFOV + 2) {
         ok = patch_int(x, 1.0, (double)GRO_ATTMEAS_NFOV, &n);
         cm.maxfov[id - GRO_OBC_PATCH_MAXFOV] = (uint8_t)n;
-        ca.maxfov[id - GRO_OBC_PATCH_MAXFOV] = (uint8_t)n;
     } else if (id >= GRO_OBC_PATCH_NFOVO && id < GRO_OBC_PATCH_NFOVO + 2) {
         ok = patch_int(x, 1.0, (double)GRO_ATTMEAS_NFOV, &n);
         cm.nfovo[id - GRO_OBC_PATCH_NFOVO] = (uint8_t)n;
-        ca.nfovo[id - GRO_OBC_PATCH_NFOVO] = (uint8_t)n;
     } else if (id >= GRO_OBC_PATCH_OVRFOV && id < GRO_OBC_PATCH_OVRFOV + 2) {
         ok = patch_int(x, 0.0, 1.0, &n);
         cm.ovrfov[id - GRO_OBC_PATCH_OVRFOV] = (uint8_t)n;

@@ -1,4 +1,5 @@
-// GRO OBC ATTEST filter core (fsw/gro/obc/gro_attest.[ch]), seed Sec 5.2.3.4, digest D sec 2.4.
+// GRO OBC ATTEST filter core (fsw/gro/obc/attdet/gro_attest.[ch]), seed Sec 5.2.3.4, digest D sec 2.4.
+// The sensor selection and the star-identification bookkeeping are gro_attmeas's (test_gro_attmeas.cpp).
 // Reference values: the seed's closed forms written out by hand, and an independent Eigen Kalman filter
 // (P' = Phi P Phi^T + Q; K = P H^T (H P H^T + R)^-1; P+ = (I - K H) P) built in this file.
 #include <gtest/gtest.h>
@@ -128,8 +129,7 @@ TEST_F(GroObcAttest, DefaultsValidAndLoadRejectsBadSets) {
       {[](gro_attest_cfg_t& x) { x.tfmod = 100.0; }, GRO_ATTEST_CFG_TFMOD},
       {[](gro_attest_cfg_t& x) { x.st[2] = 2; }, GRO_ATTEST_CFG_FLAG},
       {[](gro_attest_cfg_t& x) { x.aeoff = 7; }, GRO_ATTEST_CFG_FLAG},
-      {[](gro_attest_cfg_t& x) { x.maxfov[0] = 6; }, GRO_ATTEST_CFG_NFOV},
-      {[](gro_attest_cfg_t& x) { x.nfovo[1] = 0; }, GRO_ATTEST_CFG_NFOV},
+      // MAXFOV / NFOVO are the owner's (gro_attmeas): ConfigLoadValidation there
   };
   for (const auto& b : bad) {
     gro_attest_cfg_t x = c;
@@ -163,20 +163,12 @@ TEST_F(GroObcAttest, R6_R7_R9_R10_FirstCycleHandValues) {
     c.vg[i] = vg[i];
     c.vr[i] = vr[i];
   }
-  c.nfovo[0] = 3;
   ASSERT_EQ(gro_attest_load(&s, &c), GRO_ATTEST_CFG_OK);
-  s.nfail[0] = 9;
-  s.lstid[1] = 4;
-  s.fss = 1;
   gro_attest_input_t in = goodInput(5000.0);
   ASSERT_EQ(gro_attest_begin(&s, &in), GRO_ATTEST_RUN);
   EXPECT_EQ(s.fltinit, 0);
   EXPECT_EQ(s.n_init, 1u);
-  EXPECT_EQ(s.init_done, 1);
-  EXPECT_EQ(s.nfail[0], 0);
-  EXPECT_EQ(s.lstid[1], 0);
-  EXPECT_EQ(s.nfov[0], 3);
-  EXPECT_EQ(s.fss, 0);
+  EXPECT_EQ(s.init_done, 1);  // the caller resets gro_attmeas' NFAIL, LSTID, NFOV, FSS (its ResetR6)
   const double tp = 32.768;  // TUS = TU - TPSNOM, so TP = TPSNOM
   EXPECT_DOUBLE_EQ(s.tp, tp);
   EXPECT_DOUBLE_EQ(s.tps, tp);
@@ -345,8 +337,7 @@ TEST_F(GroObcAttest, R35_R38_R41_TwoPassesEqualBatch) {
     m.z2 = 1e-5 * n(rng);
     m.r1 = 2.35e-9;
     m.r2 = 5.29e-9;
-    const gro_attest_sensor_t sen = gro_attest_first_sensor(&s);
-    ASSERT_EQ(gro_attest_update(&s, sen, &m), GRO_ATTEST_UPD_OK);
+    ASSERT_EQ(gro_attest_update(&s, GRO_ATTEST_FHST1, &m), GRO_ATTEST_UPD_OK);
     Eigen::Matrix2d rm = Eigen::Matrix2d::Zero();
     rm(0, 0) = m.r1;
     rm(1, 1) = m.r2;
@@ -411,7 +402,8 @@ TEST_F(GroObcAttest, R2_LongRunMatchesReferenceAndStaysPD) {
   for (int cyc = 0; cyc < 3000; ++cyc) {
     ASSERT_EQ(gro_attest_begin(&s, &in), GRO_ATTEST_RUN);
     pref = phi * pref * phi.transpose() + q;
-    const gro_attest_sensor_t sen = gro_attest_first_sensor(&s);
+    // the trackers alternate as gro_attmeas selects them when both give data (R14, its AlternatesR14)
+    const gro_attest_sensor_t sen = (cyc % 2 == 0) ? GRO_ATTEST_FHST1 : GRO_ATTEST_FHST2;
     ASSERT_TRUE(sen == GRO_ATTEST_FHST1 || sen == GRO_ATTEST_FHST2);
     const Eigen::Vector3d z = zt[sen];
     const Eigen::Vector3d x = Eigen::Vector3d::UnitZ();
@@ -454,69 +446,49 @@ TEST_F(GroObcAttest, R2_LongRunMatchesReferenceAndStaysPD) {
 
 // ------------------------------------------------------------------- selection, flags, counters
 
-// GRO-5.2.3.4-R13, R14, R44: ST1 = 1 alternates FHST1/FHST2; an invalid preferred sensor -> TRY 2;
-// neither -> no update (counted).
-TEST_F(GroObcAttest, R13_R14_SelectionTwoFhsts) {
+// GRO-5.2.3.4-R13, R14, R44 (the filter's side; the selection order is gro_attmeas's: its
+// SelectionOrderTwoFhstsR13R14 and SelectionOrderFssAndOneFhstR13R14): the measurement of whichever sensor
+// was selected (FHST1, FHST2, FSS) is taken while a cycle is open; neither valid -> the cycle ends with no
+// update (counted), and a late measurement is refused.
+TEST_F(GroObcAttest, R13_R14_MeasurementOfTheSelectedSensor) {
   gro_attest_input_t in = goodInput(0.0);
   gro_attest_meas_t m{};
   m.h1[0] = 1.0;
   m.h2[1] = 1.0;
   m.r1 = m.r2 = 2.35e-9;
   ASSERT_EQ(gro_attest_begin(&s, &in), GRO_ATTEST_RUN);
-  EXPECT_EQ(gro_attest_first_sensor(&s), GRO_ATTEST_FHST1);
-  EXPECT_EQ(s.try_, 1);
   ASSERT_EQ(gro_attest_update(&s, GRO_ATTEST_FHST1, &m), GRO_ATTEST_UPD_OK);
-  EXPECT_EQ(s.fhst, 2);
-  // next cycle: FHST2 preferred; say it has no valid data -> the other (FHST1), TRY = 2
+  EXPECT_EQ(s.vsd, 1);
+  EXPECT_EQ(gro_attest_update(&s, GRO_ATTEST_FHST2, &m), GRO_ATTEST_UPD_BADSENSOR);  // one per cycle
+  // next cycle: FHST2 (TRY 2 after the preferred one had no valid data)
   in.tu += 32.768;
   ASSERT_EQ(gro_attest_begin(&s, &in), GRO_ATTEST_RUN);
   EXPECT_EQ(s.vsd, 0);
-  EXPECT_EQ(gro_attest_first_sensor(&s), GRO_ATTEST_FHST2);
-  EXPECT_EQ(gro_attest_next_sensor(&s), GRO_ATTEST_FHST1);
-  EXPECT_EQ(s.try_, 2);
-  EXPECT_EQ(gro_attest_update(&s, GRO_ATTEST_FHST2, &m), GRO_ATTEST_UPD_BADSENSOR);  // not the selected one
-  ASSERT_EQ(gro_attest_update(&s, GRO_ATTEST_FHST1, &m), GRO_ATTEST_UPD_OK);
-  EXPECT_EQ(s.fhst, 2);  // FHST2 still the one longest without an update
+  ASSERT_EQ(gro_attest_update(&s, GRO_ATTEST_FHST2, &m), GRO_ATTEST_UPD_OK);
   // third cycle: neither valid
   EXPECT_EQ(gro_attest_take(&s, m.h1), 1);
   m.h1[0] = 1.0;
   in.tu += 32.768;
   ASSERT_EQ(gro_attest_begin(&s, &in), GRO_ATTEST_RUN);
-  EXPECT_EQ(gro_attest_first_sensor(&s), GRO_ATTEST_FHST2);
-  EXPECT_EQ(gro_attest_next_sensor(&s), GRO_ATTEST_FHST1);
-  EXPECT_EQ(gro_attest_next_sensor(&s), GRO_ATTEST_NONE);
+  gro_attest_end_nomeas(&s);
   EXPECT_EQ(s.n_nomeas, 1u);
   EXPECT_EQ(s.update, 0);
   EXPECT_EQ(s.vsd, 0);
   EXPECT_EQ(gro_attest_update(&s, GRO_ATTEST_FHST1, &m), GRO_ATTEST_UPD_BADSENSOR);  // cycle over
-}
-
-// GRO-5.2.3.4-R13, R14: ST1 = 0 (FSS + FHST(pointer)); the FSS flag toggles.
-TEST_F(GroObcAttest, R13_SelectionFssAndOneFhst) {
+  // ST1 = 0 (FSS + FHST(pointer)): the FSS measurement goes through the same two passes
   gro_attest_cfg_t c = s.cfg;
   c.st[0] = 0;
   ASSERT_EQ(gro_attest_load(&s, &c), GRO_ATTEST_CFG_OK);
-  ASSERT_EQ(gro_attest_set_fhst(&s, 2), 0);
-  gro_attest_input_t in = goodInput(0.0);
-  gro_attest_meas_t m{};
+  m.h1[0] = 0.0;
   m.h1[2] = 1.0;
+  m.h2[1] = 0.0;
   m.h2[0] = 1.0;
   m.r1 = m.r2 = 1.1e-7;
-  ASSERT_EQ(gro_attest_begin(&s, &in), GRO_ATTEST_RUN);
-  EXPECT_EQ(gro_attest_first_sensor(&s), GRO_ATTEST_FHST2);  // FSS = 0 after init
-  ASSERT_EQ(gro_attest_update(&s, GRO_ATTEST_FHST2, &m), GRO_ATTEST_UPD_OK);
-  EXPECT_EQ(s.fss, 1);
-  EXPECT_EQ(s.fhst, 2);  // the pointer does not move with ST1 = 0
   in.tu += 32.768;
   ASSERT_EQ(gro_attest_begin(&s, &in), GRO_ATTEST_RUN);
-  EXPECT_EQ(gro_attest_first_sensor(&s), GRO_ATTEST_FSS);
-  EXPECT_EQ(gro_attest_next_sensor(&s), GRO_ATTEST_FHST2);
-  EXPECT_EQ(gro_attest_next_sensor(&s), GRO_ATTEST_NONE);
-  in.tu += 32.768;
-  ASSERT_EQ(gro_attest_begin(&s, &in), GRO_ATTEST_RUN);
-  EXPECT_EQ(gro_attest_first_sensor(&s), GRO_ATTEST_FSS);
   ASSERT_EQ(gro_attest_update(&s, GRO_ATTEST_FSS, &m), GRO_ATTEST_UPD_OK);
-  EXPECT_EQ(s.fss, 0);
+  EXPECT_EQ(s.update, 1);
+  EXPECT_EQ(s.pass, 2);
 }
 
 // GRO-5.2.3.4-R13, R39, R40 (V17): an inhibited sensor (ST2 = 1 for FHST1): SE computed, P unchanged,
@@ -534,15 +506,14 @@ TEST_F(GroObcAttest, R13_R39_InhibitedSensor) {
   m.z1 = 1e-4;
   m.z2 = -1e-4;
   m.r1 = m.r2 = 2.35e-9;
-  ASSERT_EQ(gro_attest_update(&s, gro_attest_first_sensor(&s), &m), GRO_ATTEST_UPD_OK);
+  ASSERT_EQ(gro_attest_update(&s, GRO_ATTEST_FHST1, &m), GRO_ATTEST_UPD_OK);
   EXPECT_EQ(s.ienupd, 0);
   EXPECT_EQ(s.update, 0);
   EXPECT_TRUE(getP(s) == before);
   // SE1 = P11 Z1 / (P11 + R) with the un-updated P (hand)
   EXPECT_NEAR(s.se[0], before(0, 0) * 1e-4 / (before(0, 0) + 2.35e-9), 1e-16);
   EXPECT_NEAR(s.se[1], -before(1, 1) * 1e-4 / (before(1, 1) + 2.35e-9), 1e-16);
-  EXPECT_EQ(s.n_inhibited, 1u);
-  EXPECT_EQ(s.fhst, 2);
+  EXPECT_EQ(s.n_inhibited, 1u);  // the turn still passes to FHST2: gro_attmeas' SelectionOrderTwoFhstsR13R14
   double se[6];
   EXPECT_EQ(gro_attest_take(&s, se), 0);
   EXPECT_EQ(se[0], 0.0);
@@ -557,7 +528,7 @@ TEST_F(GroObcAttest, R3_TakeClearsUpdate) {
   m.h2[1] = 1.0;
   m.z1 = 2e-4;
   m.r1 = m.r2 = 2.35e-9;
-  ASSERT_EQ(gro_attest_update(&s, gro_attest_first_sensor(&s), &m), GRO_ATTEST_UPD_OK);
+  ASSERT_EQ(gro_attest_update(&s, GRO_ATTEST_FHST1, &m), GRO_ATTEST_UPD_OK);
   double se[6] = {0};
   EXPECT_EQ(gro_attest_take(&s, se), 1);
   EXPECT_GT(se[0], 1.9e-4);  // P11 >> R: nearly the full residual
@@ -576,10 +547,9 @@ TEST_F(GroObcAttest, R5_R6_AeoffAndReinit) {
   m.r1 = m.r2 = 2.35e-9;
   for (int i = 0; i < 3; ++i) {
     ASSERT_EQ(gro_attest_begin(&s, &in), GRO_ATTEST_RUN);
-    ASSERT_EQ(gro_attest_update(&s, gro_attest_first_sensor(&s), &m), GRO_ATTEST_UPD_OK);
+    ASSERT_EQ(gro_attest_update(&s, GRO_ATTEST_FHST1, &m), GRO_ATTEST_UPD_OK);
     in.tu += 32.768;
   }
-  s.nfail[1] = 5;
   const Mat6 before = getP(s);
   const double tus = s.tus;
   gro_attest_cfg_t c = s.cfg;
@@ -589,14 +559,14 @@ TEST_F(GroObcAttest, R5_R6_AeoffAndReinit) {
   EXPECT_EQ(s.fltinit, 1);
   EXPECT_TRUE(getP(s) == before);
   EXPECT_EQ(s.tus, tus);
-  EXPECT_EQ(s.nfail[1], 5);
-  EXPECT_EQ(gro_attest_first_sensor(&s), GRO_ATTEST_NONE);
+  EXPECT_EQ(s.init_done, 0);  // NFAIL etc. kept while off (the node: GroObcAttdetNode AeoffKeepsStarIdBookkeeping)
+  EXPECT_EQ(gro_attest_update(&s, GRO_ATTEST_FHST1, &m), GRO_ATTEST_UPD_BADSENSOR);  // no measurement processing
   c.aeoff = 0;
   ASSERT_EQ(gro_attest_load(&s, &c), GRO_ATTEST_CFG_OK);
   in.tu += 500.0;
   ASSERT_EQ(gro_attest_begin(&s, &in), GRO_ATTEST_RUN);
   EXPECT_EQ(s.n_init, 2u);
-  EXPECT_EQ(s.nfail[1], 0);
+  EXPECT_EQ(s.init_done, 1);  // the caller resets NFAIL
   EXPECT_DOUBLE_EQ(s.tp, 32.768);  // TUS = TU - TPSNOM, not the 500 s gap
   const double tp = 32.768;
   EXPECT_NEAR(s.pm11[0], s.cfg.pa0 + tp * tp * s.cfg.pg0 + s.cfg.vg[0] * tp + s.cfg.vr[0] * tp * tp * tp / 3,
@@ -630,9 +600,9 @@ TEST_F(GroObcAttest, R4_SavedDataAndBadItems) {
   // changing the live input after the save does not change the saved copy
   in.fhha[0] = 99.0;
   EXPECT_EQ(s.saved.fhhas[0], 10.0);
-  EXPECT_TRUE(gro_attest_sensor_has_data(&s, GRO_ATTEST_FHST1));
-  EXPECT_TRUE(gro_attest_sensor_has_data(&s, GRO_ATTEST_FSS));
-  EXPECT_FALSE(gro_attest_sensor_has_data(&s, GRO_ATTEST_NONE));
+  // the sensors' data as the measurement processing sees them: STARU_1 and SUNPS present
+  EXPECT_EQ(s.saved.staru[0], 1);
+  EXPECT_EQ(s.saved.sunps, 1);
 
   in = goodInput(42.768);
   in.fhha[1] = kNaN;  // FHST2 data bad
@@ -659,7 +629,11 @@ TEST_F(GroObcAttest, R4_SavedDataAndBadItems) {
   EXPECT_EQ(gro_attest_begin(&s, &in), GRO_ATTEST_NOMEAS);
   EXPECT_EQ(s.n_nomeas, nn + 1);
   EXPECT_EQ(s.saved.sepa[3], 1.0);
-  EXPECT_EQ(gro_attest_first_sensor(&s), GRO_ATTEST_NONE);
+  gro_attest_meas_t m{};
+  m.h1[0] = 1.0;
+  m.h2[1] = 1.0;
+  m.r1 = m.r2 = 2.35e-9;
+  EXPECT_EQ(gro_attest_update(&s, GRO_ATTEST_FHST1, &m), GRO_ATTEST_UPD_BADSENSOR);  // no measurement this cycle
   EXPECT_DOUBLE_EQ(s.tus, 108.304);
 }
 
@@ -697,7 +671,7 @@ TEST_F(GroObcAttest, R7_BadPropagationInterval) {
 TEST_F(GroObcAttest, BadMeasurementsRejected) {
   gro_attest_input_t in = goodInput(0.0);
   ASSERT_EQ(gro_attest_begin(&s, &in), GRO_ATTEST_RUN);
-  const gro_attest_sensor_t sen = gro_attest_first_sensor(&s);
+  const gro_attest_sensor_t sen = GRO_ATTEST_FHST1;
   const Mat6 before = getP(s);
   gro_attest_meas_t good{};
   good.h1[0] = 1.0;
@@ -733,7 +707,6 @@ TEST_F(GroObcAttest, BadMeasurementsRejected) {
 TEST_F(GroObcAttest, NonPositiveDefiniteSurvived) {
   gro_attest_input_t in = goodInput(0.0);
   ASSERT_EQ(gro_attest_begin(&s, &in), GRO_ATTEST_RUN);
-  (void)gro_attest_first_sensor(&s);
   // corrupt P (e.g. an SEU): |PM12| > sqrt(PM11 PM22) on axis 2
   s.pm12[4] = 1e-3;
   const Mat6 bad = getP(s);
@@ -768,7 +741,7 @@ TEST_F(GroObcAttest, NonPositiveDefiniteSurvived) {
   EXPECT_EQ(s.n_reinit, 3u);
 }
 
-// App. D PM111/PM115/PM119 override and the FHST pointer setter.
+// App. D PM111/PM115/PM119 override (the FHST pointer setter is gro_attmeas': SetFhstPointer).
 TEST_F(GroObcAttest, OverridesValidated) {
   gro_attest_input_t in = goodInput(0.0);
   ASSERT_EQ(gro_attest_begin(&s, &in), GRO_ATTEST_RUN);
@@ -779,9 +752,7 @@ TEST_F(GroObcAttest, OverridesValidated) {
   EXPECT_EQ(gro_attest_set_pm11_diag(&s, 1, -1e-6), -1);
   EXPECT_EQ(gro_attest_set_pm11_diag(&s, 1, kNaN), -1);
   EXPECT_EQ(gro_attest_set_pm11_diag(&s, 1, 1e3), -1);
-  EXPECT_EQ(gro_attest_set_fhst(&s, 0), -1);
-  EXPECT_EQ(gro_attest_set_fhst(&s, 3), -1);
-  EXPECT_EQ(s.n_bad_input, 7u);
+  EXPECT_EQ(s.n_bad_input, 5u);
   EXPECT_EQ(gro_attest_set_pm11_diag(&s, 1, 4e-6), 0);
   const Mat6 p = getP(s);
   EXPECT_EQ(p(1, 1), 4e-6);
@@ -792,21 +763,6 @@ TEST_F(GroObcAttest, OverridesValidated) {
     }
   EXPECT_TRUE(gro_attest_cov_pd(&s));
   EXPECT_EQ(s.n_override, 1u);
-  EXPECT_EQ(gro_attest_set_fhst(&s, 2), 0);
-  EXPECT_EQ(s.fhst, 2);
-}
-
-// GRO-5.2.3.4-R20 helper: SCP11 = max frexp exponent of |PM11_i| + 1.
-TEST_F(GroObcAttest, R20_Scp11) {
-  // PM11 diag 1e-6: 1e-6 = m 2^e with m in [0.5, 1) -> e = floor(log2 1e-6) + 1 = -20 + 1 = -19 -> SCP11 = -18
-  for (int k = 0; k < 9; ++k) s.pm11[k] = (k % 4 == 0) ? 1e-6 : 0.0;
-  EXPECT_EQ(gro_attest_scp11(&s), std::ilogb(1e-6) + 2);
-  EXPECT_EQ(gro_attest_scp11(&s), -18);
-  s.pm11[3] = -3e-3;  // negative off-diagonal counts by magnitude: ilogb(3e-3) = -9 -> -7
-  EXPECT_EQ(gro_attest_scp11(&s), -7);
-  for (double& v : s.pm11) v = 0.0;
-  EXPECT_EQ(gro_attest_scp11(&s), -16384);
-  EXPECT_EQ(gro_attest_scp11(nullptr), -16384);
 }
 
 TEST_F(GroObcAttest, NullSafety) {
@@ -815,16 +771,17 @@ TEST_F(GroObcAttest, NullSafety) {
   gro_attest_request_init(nullptr);
   EXPECT_EQ(gro_attest_cfg_check(nullptr), GRO_ATTEST_CFG_NULL);
   EXPECT_EQ(gro_attest_begin(nullptr, nullptr), GRO_ATTEST_SKIP);
-  EXPECT_EQ(gro_attest_first_sensor(nullptr), GRO_ATTEST_NONE);
-  EXPECT_EQ(gro_attest_next_sensor(nullptr), GRO_ATTEST_NONE);
   EXPECT_EQ(gro_attest_update(nullptr, GRO_ATTEST_FHST1, nullptr), GRO_ATTEST_UPD_NULL);
-  EXPECT_EQ(gro_attest_set_fhst(nullptr, 1), -1);
   EXPECT_EQ(gro_attest_set_pm11_diag(nullptr, 0, 1e-6), -1);
   EXPECT_EQ(gro_attest_cov_pd(nullptr), 0);
-  EXPECT_EQ(gro_attest_sensor_has_data(nullptr, GRO_ATTEST_FSS), 0);
   gro_attest_cov6(nullptr, nullptr);
-  // before any begin(): no selection
-  EXPECT_EQ(gro_attest_first_sensor(&s), GRO_ATTEST_NONE);
+  gro_attest_end_nomeas(nullptr);
+  // before any begin(): no cycle open, no measurement taken
+  gro_attest_meas_t m{};
+  m.h1[0] = 1.0;
+  m.h2[1] = 1.0;
+  m.r1 = m.r2 = 2.35e-9;
+  EXPECT_EQ(gro_attest_update(&s, GRO_ATTEST_FHST1, &m), GRO_ATTEST_UPD_BADSENSOR);
 }
 
 }  // namespace

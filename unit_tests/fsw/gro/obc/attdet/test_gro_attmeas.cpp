@@ -1,5 +1,7 @@
 // Unit tests: GRO OBC ATTEST measurement processing (seed Sec 5.2.3.4, L4358-4835; digest D sec 2.4.8-2.4.11,
-// sec 3 V19-V27). Requirements: GRO-5.2.3.4-R6 (reset part), -R12..R34.
+// sec 3 V19-V27). Requirements: GRO-5.2.3.4-R6 (reset part), -R12..R34. gro_attmeas is the one owner of the sensor
+// selection (ST1, the FHST pointer, the FSS flag, TRY) and of the star-identification bookkeeping (NFAIL, LSTID,
+// NFOV, SCP11); the selection tests that were gro_attest's are here (same assertions, same requirement IDs).
 // Expected values: closed forms and hand calculations written out in the comments, independent Eigen geometry
 // (attitude matrix of digest D sec 0 written out here, exact aberration u' = (u + v/c)/|u + v/c|), central
 // differences of the residual for the sensitivity rows, and the real BSC5 stars of the generated table.
@@ -611,6 +613,101 @@ TEST_F(GroObcAttmeas, SensorSelectionFssAndTrackerR13)
     EXPECT_EQ(s.fss, 0);
 }
 
+// GRO-5.2.3.4-R13, R14, R44 (was gro_attest's R13_R14_SelectionTwoFhsts, R13_R39_InhibitedSensor and the
+// alternation of R2_LongRunMatchesReferenceAndStaysPD): ST1 = 1 alternates FHST1/FHST2; an invalid preferred
+// sensor -> TRY 2; neither -> no update (counted); an inhibited sensor (ST2) still takes its turn.
+TEST_F(GroObcAttmeas, SelectionOrderTwoFhstsR13R14)
+{
+    SelFixture f;
+    gro_attmeas_cfg_t c = s.cfg;
+    c.cat = f.cat;
+    c.ncamax = 2;
+    ASSERT_EQ(gro_attmeas_load(&s, &c), GRO_ATTMEAS_CFG_OK);
+    gro_attmeas_input_t in = BaseInput(M3::Identity());
+    in.pm11[0][0] = 1e-6;
+    s.lstid[0] = 1;  // both stars already known: a valid tracker gives a measurement (ISC = 1)
+    s.lstid[1] = 2;
+    // cycle 1: FHST1 first (TRY 1), valid -> FHST2 preferred next
+    ASSERT_EQ(gro_attmeas_process(&s, &in, &f.sd, &f.sdin, &out), GRO_ATTMEAS_OK);
+    EXPECT_EQ(out.tried[0], GRO_ATTMEAS_FHST1);
+    EXPECT_EQ(out.tries, 1);
+    EXPECT_EQ(out.sensor, GRO_ATTMEAS_FHST1);
+    EXPECT_EQ(s.fhst, 1);
+    // cycle 2: FHST2 preferred but without valid data -> the other (FHST1), TRY = 2
+    in.staru[1] = 0;
+    ASSERT_EQ(gro_attmeas_process(&s, &in, &f.sd, &f.sdin, &out), GRO_ATTMEAS_OK);
+    EXPECT_EQ(out.vsd, 1);
+    EXPECT_EQ(out.tried[0], GRO_ATTMEAS_FHST2);
+    EXPECT_EQ(out.tried[1], GRO_ATTMEAS_FHST1);
+    EXPECT_EQ(out.tries, 2);
+    EXPECT_EQ(out.sensor, GRO_ATTMEAS_FHST1);  // the measurement handed to the filter is the selected one
+    EXPECT_EQ(s.fhst, 1);  // FHST2 still the one longest without an update
+    // cycle 3: neither valid
+    in.staru[0] = 0;
+    const uint32_t nn = s.n_no_sensor;
+    ASSERT_EQ(gro_attmeas_process(&s, &in, &f.sd, &f.sdin, &out), GRO_ATTMEAS_OK);
+    EXPECT_EQ(out.tried[0], GRO_ATTMEAS_FHST2);
+    EXPECT_EQ(out.tried[1], GRO_ATTMEAS_FHST1);
+    EXPECT_EQ(out.vsd, 0);
+    EXPECT_EQ(out.sensor, GRO_ATTMEAS_NONE);
+    EXPECT_EQ(s.n_no_sensor, nn + 1u);
+    // both valid from now on: FHST2, FHST1, FHST2, ... (the other one has gone longer without an update)
+    in.staru[0] = in.staru[1] = 1;
+    for (int k = 0; k < 10; ++k) {
+        ASSERT_EQ(gro_attmeas_process(&s, &in, &f.sd, &f.sdin, &out), GRO_ATTMEAS_OK);
+        EXPECT_EQ(out.sensor, (k % 2 == 0) ? GRO_ATTMEAS_FHST2 : GRO_ATTMEAS_FHST1) << k;
+        EXPECT_EQ(out.tries, 1) << k;
+    }
+    // ST2 = 1 (FHST1 inhibited): its measurement is produced with IENUPD = 0 and the turn passes to FHST2
+    c.st[1] = 1;
+    ASSERT_EQ(gro_attmeas_load(&s, &c), GRO_ATTMEAS_CFG_OK);
+    ASSERT_EQ(gro_attmeas_set_fhst(&s, 1), 0);
+    ASSERT_EQ(gro_attmeas_process(&s, &in, &f.sd, &f.sdin, &out), GRO_ATTMEAS_OK);
+    EXPECT_EQ(out.sensor, GRO_ATTMEAS_FHST1);
+    EXPECT_EQ(out.ienupd, 0);
+    EXPECT_EQ(s.fhst, 1);
+}
+
+// GRO-5.2.3.4-R13, R14 (was gro_attest's R13_SelectionFssAndOneFhst): ST1 = 0 (FSS + FHST(pointer)); the FSS
+// flag toggles, the FHST pointer does not move.
+TEST_F(GroObcAttmeas, SelectionOrderFssAndOneFhstR13R14)
+{
+    SelFixture f;
+    gro_attmeas_cfg_t c = s.cfg;
+    c.cat = f.cat;
+    c.ncamax = 2;
+    c.st[0] = 0;
+    ASSERT_EQ(gro_attmeas_load(&s, &c), GRO_ATTMEAS_CFG_OK);
+    ASSERT_EQ(gro_attmeas_set_fhst(&s, 2), 0);
+    gro_attmeas_input_t in = BaseInput(M3::Identity());
+    in.sixs[0] = 0.5;  // Sun in head 1's field: ZF1 = (0.5, 0, 0.866)
+    in.sixs[2] = std::sqrt(0.75);
+    in.sunps = 1;
+    in.head = 0;
+    in.pm11[0][0] = 1e-6;
+    s.lstid[1] = 2;  // FHST2's star already known
+    ASSERT_EQ(gro_attmeas_process(&s, &in, &f.sd, &f.sdin, &out), GRO_ATTMEAS_OK);
+    EXPECT_EQ(out.tried[0], GRO_ATTMEAS_FHST2);  // FSS = 0 after init
+    EXPECT_EQ(out.sensor, GRO_ATTMEAS_FHST2);
+    EXPECT_EQ(s.fss, 1);
+    EXPECT_EQ(s.fhst, 1);  // the pointer does not move with ST1 = 0
+    // next: FSS first, FHST2 second; neither valid -> none
+    in.sunps = 0;
+    in.staru[1] = 0;
+    ASSERT_EQ(gro_attmeas_process(&s, &in, &f.sd, &f.sdin, &out), GRO_ATTMEAS_OK);
+    EXPECT_EQ(out.tried[0], GRO_ATTMEAS_FSS);
+    EXPECT_EQ(out.tried[1], GRO_ATTMEAS_FHST2);
+    EXPECT_EQ(out.tries, 2);
+    EXPECT_EQ(out.sensor, GRO_ATTMEAS_NONE);
+    // next: FSS first, valid -> FSS = 0
+    in.sunps = 1;
+    ASSERT_EQ(gro_attmeas_process(&s, &in, &f.sd, &f.sdin, &out), GRO_ATTMEAS_OK);
+    EXPECT_EQ(out.tried[0], GRO_ATTMEAS_FSS);
+    EXPECT_EQ(out.sensor, GRO_ATTMEAS_FSS);
+    EXPECT_EQ(s.fss, 0);
+    EXPECT_EQ(s.fhst, 1);
+}
+
 // ------------------------------------------------------------------------------------- offset pointing
 
 // GRO-5.2.3.4-R25..R27: NFOV advances from NFOVO = 1 and wraps at MAXFOV = 5; CBT carries HRFOV/VRFOV(NFOV)
@@ -690,6 +787,49 @@ TEST_F(GroObcAttmeas, ResetR6)
     EXPECT_EQ(s.lstid[1], 0);
     EXPECT_EQ(s.nfov[0], 1);
     EXPECT_EQ(s.fss, 0);
+    // with a loaded NFOVO_1 = 3 (was gro_attest's R6_R7_R9_R10_FirstCycleHandValues)
+    gro_attmeas_cfg_t c = s.cfg;
+    c.nfovo[0] = 3;
+    ASSERT_EQ(gro_attmeas_load(&s, &c), GRO_ATTMEAS_CFG_OK);
+    s.nfail[0] = 9;
+    s.lstid[1] = 4;
+    s.fss = 1;
+    gro_attmeas_reset(&s);
+    EXPECT_EQ(s.nfail[0], 0);
+    EXPECT_EQ(s.lstid[1], 0);
+    EXPECT_EQ(s.nfov[0], 3);
+    EXPECT_EQ(s.fss, 0);
+}
+
+// GRO-5.2.3.4-R20: SCP11 = max frexp exponent of |PM11_ij| + 1 (was gro_attest's R20_Scp11).
+TEST_F(GroObcAttmeas, Scp11R20)
+{
+    // PM11 diag 1e-6: 1e-6 = m 2^e with m in [0.5, 1) -> e = floor(log2 1e-6) + 1 = -20 + 1 = -19 -> SCP11 = -18
+    double p[3][3] = {{1e-6, 0, 0}, {0, 1e-6, 0}, {0, 0, 1e-6}};
+    EXPECT_EQ(gro_attmeas_scp11(p), std::ilogb(1e-6) + 2);
+    EXPECT_EQ(gro_attmeas_scp11(p), -18);
+    p[0][1] = -3e-3;  // negative off-diagonal counts by magnitude: ilogb(3e-3) = -9 -> -7
+    EXPECT_EQ(gro_attmeas_scp11(p), -7);
+    for (auto &row : p)
+        for (double &v : row) v = 0.0;
+    EXPECT_EQ(gro_attmeas_scp11(p), -16384);
+    EXPECT_EQ(gro_attmeas_scp11(p), GRO_ATTMEAS_SCP11_NONE);
+    EXPECT_EQ(gro_attmeas_scp11(nullptr), -16384);
+}
+
+// Table 5-4 FHST pointer (DBC/GND), 1 or 2 (was gro_attest's OverridesValidated / NullSafety part).
+TEST_F(GroObcAttmeas, SetFhstPointer)
+{
+    const uint32_t bad = s.n_bad_input;
+    EXPECT_EQ(gro_attmeas_set_fhst(&s, 0), -1);
+    EXPECT_EQ(gro_attmeas_set_fhst(&s, 3), -1);
+    EXPECT_EQ(s.n_bad_input, bad + 2u);
+    EXPECT_EQ(s.fhst, 0);
+    EXPECT_EQ(gro_attmeas_set_fhst(&s, 2), 0);
+    EXPECT_EQ(s.fhst, 1);  // FHST 2 (0-based pointer)
+    EXPECT_EQ(gro_attmeas_set_fhst(&s, 1), 0);
+    EXPECT_EQ(s.fhst, 0);
+    EXPECT_EQ(gro_attmeas_set_fhst(nullptr, 1), -1);
 }
 
 // ------------------------------------------------------------------------------------------ bad input
@@ -792,6 +932,8 @@ TEST_F(GroObcAttmeas, ConfigLoadValidation)
         {[](gro_attmeas_cfg_t &c, gro_star_t *a, gro_star_t *) { c.cat = a; c.ncamax = 1; }, GRO_ATTMEAS_CFG_CATALOG},
         {[](gro_attmeas_cfg_t &c, gro_star_t *, gro_star_t *b) { c.cat = b; c.ncamax = 1; }, GRO_ATTMEAS_CFG_CATALOG},
         {[](gro_attmeas_cfg_t &c, gro_star_t *, gro_star_t *) { c.maxfov[1] = 6; }, GRO_ATTMEAS_CFG_FOV},
+        {[](gro_attmeas_cfg_t &c, gro_star_t *, gro_star_t *) { c.maxfov[0] = 6; }, GRO_ATTMEAS_CFG_FOV},
+        {[](gro_attmeas_cfg_t &c, gro_star_t *, gro_star_t *) { c.nfovo[1] = 0; }, GRO_ATTMEAS_CFG_FOV},
         {[](gro_attmeas_cfg_t &c, gro_star_t *, gro_star_t *) { c.maxfov[0] = 0; }, GRO_ATTMEAS_CFG_FOV},
         {[](gro_attmeas_cfg_t &c, gro_star_t *, gro_star_t *) { c.maxfov[0] = 2; c.nfovo[0] = 3; }, GRO_ATTMEAS_CFG_FOV},
         {[](gro_attmeas_cfg_t &c, gro_star_t *, gro_star_t *) { c.hrfov[0][4] = 3000; }, GRO_ATTMEAS_CFG_FOV},

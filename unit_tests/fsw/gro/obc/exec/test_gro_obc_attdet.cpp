@@ -361,7 +361,6 @@ TEST(GroObcAttdetAttest, EndNomeasEndsCycleWithoutUpdate) {
   EXPECT_EQ(s.n_nomeas, nomeas + 1u);
   EXPECT_EQ(s.running, 0u);
   EXPECT_EQ(s.vsd, 0u);
-  EXPECT_EQ(s.sel, uint8_t(GRO_ATTEST_NONE));
   EXPECT_EQ(s.n_updates, nupd);
   double se2[6] = {1, 1, 1, 1, 1, 1};
   EXPECT_EQ(gro_attest_take(&s, se2), 0);
@@ -441,6 +440,23 @@ TEST(GroObcAttdetNode, AttstAndAeoffCommands) {
   EXPECT_EQ(n.obc->att.n_init, 2u);
   EXPECT_EQ(n.obc->att.fltinit, 0u);
   EXPECT_EQ(n.obc->err.att_load_rejected, 0u);
+}
+
+// GRO-5.2.3.4-R5, R6 (V18) through the node (was gro_attest's R5_R6_AeoffAndReinit, NFAIL part): the star-ID
+// bookkeeping lives in gro_attmeas; AEOFF = 1 leaves it alone, the A-1 of the next cycle with ATTEST on resets it.
+TEST(GroObcAttdetNode, AeoffKeepsStarIdBookkeeping) {
+  Node n;
+  n.run(0, 2);  // frame 0: SM entry and the first ATTEST cycle
+  ASSERT_EQ(n.obc->att.n_init, 1u);
+  n.obc->attm.nfail[1] = 5;
+  n.cmd(GRO_CMD_AEOFF, kL1, 1u);
+  n.run(2, 257);  // frame 256 with AEOFF = 1: A-0 only
+  EXPECT_EQ(n.obc->att.fltinit, 1u);
+  EXPECT_EQ(n.obc->attm.nfail[1], 5);
+  n.cmd(GRO_CMD_AEOFF, kL1, 0u);
+  n.run(257, 513);  // frame 512: A-1 (R6) resets NFAIL with the filter
+  EXPECT_EQ(n.obc->att.n_init, 2u);
+  EXPECT_EQ(n.obc->attm.nfail[1], 0);
 }
 
 // D-069 staged DBC load: A083..A097 only stage, ATTLOAD commits the whole set through the two modules'
@@ -688,10 +704,9 @@ TEST(GroObcAttdetNode, DbcPatchAttestItems) {
   // HRFOV(1, 2) = 100 KST counts
   patch(622, 100.0f, 5);
   EXPECT_EQ(n.obc->attm.cfg.hrfov[0][1], 100);
-  // NFOVO_1 = 5 (<= MAXFOV_1 = 5 by default): both modules take it
+  // NFOVO_1 = 5 (<= MAXFOV_1 = 5 by default): gro_attmeas takes it
   patch(613, 5.0f, 6);
-  EXPECT_EQ(n.obc->attm.cfg.nfovo[0], 5u);
-  EXPECT_EQ(n.obc->att.cfg.nfovo[0], 5u);
+  EXPECT_EQ(n.obc->attm.cfg.nfovo[0], 5u);  // the owner of NFOV (D-069)
   EXPECT_EQ(n.obc->err.att_load_rejected, rej0);
   // refused, each counted, tables unchanged: MAXFOV_1 = 3 < NFOVO_1 = 5 (whole-table check), a
   // non-integral MAXFOV, NCAMAX beyond the ROM catalogue (3616 entries), CI <= 0
