@@ -57,7 +57,7 @@ hessi_sense_t Sense(double beta, double omega, uint8_t omega_valid = 1u, uint8_t
 
 struct Ctl {
     hessi_params_t p{};
-    hessi_ctrl_t c{};
+    hessi_ctrl_state_t c{};
     double m[3] = {0, 0, 0};
     double i[3] = {0, 0, 0};
     Ctl()
@@ -153,7 +153,7 @@ TEST(HessiCtrl, T09_PowerOnDefaults_HESSI_5_1_R1_HESSI_7_2_R2)
     ASSERT_EQ(hessi_params_set(&p, HESSI_P_POINT_CHECK, 0.0), HESSI_PARAM_OK);
     ASSERT_EQ(hessi_params_set(&p, HESSI_P_SPIN_CHECK, 0.0), HESSI_PARAM_OK);
     ASSERT_EQ(hessi_params_set(&p, HESSI_P_MODE_COMMAND, 5.0), HESSI_PARAM_OK);
-    hessi_ctrl_t c;
+    hessi_ctrl_state_t c;
     hessi_ctrl_init(&c, &p);
     EXPECT_EQ(c.point_check, 0u);
     EXPECT_EQ(c.spin_check, 0u);
@@ -458,7 +458,7 @@ TEST(HessiCtrl, T08_GroundPaths_P20_HESSI_6_6_R8_HESSI_7_2_R2)
                 k.Step(Sense(10 * kDeg, 1.5708, 1u, 0u));  // no exit condition in any mode
             }
             ASSERT_EQ(k.c.mode, from);
-            const hessi_ctrl_t before = k.c;
+            const hessi_ctrl_state_t before = k.c;
             const bool allowed = (to == from) || (to == 5u) || (from == 5u);
             const int rc = k.Ground(to);
             if (allowed) {

@@ -17,7 +17,7 @@ constexpr double kH = 0.125;  // 8 Hz cycle [s], digest Sec 0
 // U-02, HESSI-4.1.1-R4: unit step from rest, a = 15.708 rad/s -> digest values (6 decimals).
 TEST(HessiFilt, U02_StepResponseA15708_HESSI_4_1_1_R4)
 {
-    hessi_lp_t f;
+    hessi_lp_state_t f;
     hessi_lp_preset(&f, 0.0);
     const double expect[] = {0.662561, 0.886135, 0.961578, 0.987035};
     const double pole = 1.0 / (1.0 + 15.708 * kH);  // closed form: y_n = 1 - pole^n
@@ -40,7 +40,7 @@ TEST(HessiFilt, U02_StepResponseA10AndA1_HESSI_4_1_1_R4)
         {1.0, {0.111111, 0.209877, 0.297668, 0.375705}},
     };
     for (const Case &c : cases) {
-        hessi_lp_t f;
+        hessi_lp_state_t f;
         hessi_lp_preset(&f, 0.0);
         for (int n = 0; n < 4; ++n) {
             EXPECT_NEAR(hessi_lp_step(&f, c.a, kH, 1.0), c.v[n], 6e-7) << c.a << " " << n;
@@ -52,7 +52,7 @@ TEST(HessiFilt, U02_StepResponseA10AndA1_HESSI_4_1_1_R4)
 TEST(HessiFilt, U02_UnityDcGain_OCR02_HESSI_6_1_R2)
 {
     for (double a : {0.5, 1.0, 10.0, 15.708, 25.0}) {
-        hessi_lp_t f;
+        hessi_lp_state_t f;
         hessi_lp_preset(&f, 0.0);
         double y = 0.0;
         for (int n = 0; n < 2000; ++n) {
@@ -65,7 +65,7 @@ TEST(HessiFilt, U02_UnityDcGain_OCR02_HESSI_6_1_R2)
 // P-16: after reset the first output equals the input (state initialised to x).
 TEST(HessiFilt, LpFirstSampleInitialises_P16)
 {
-    hessi_lp_t f;
+    hessi_lp_state_t f;
     hessi_lp_reset(&f);
     EXPECT_DOUBLE_EQ(hessi_lp_step(&f, 15.708, kH, -2.5e-5), -2.5e-5);
     // next sample follows the difference equation
@@ -76,7 +76,7 @@ TEST(HessiFilt, LpFirstSampleInitialises_P16)
 // LP robustness: NaN input or invalid h holds the state.
 TEST(HessiFilt, LpHoldsOnBadInput)
 {
-    hessi_lp_t f;
+    hessi_lp_state_t f;
     hessi_lp_preset(&f, 0.3);
     EXPECT_DOUBLE_EQ(hessi_lp_step(&f, 1.0, kH, std::numeric_limits<double>::quiet_NaN()), 0.3);
     EXPECT_DOUBLE_EQ(hessi_lp_step(&f, 1.0, 0.0, 1.0), 0.3);
@@ -87,8 +87,8 @@ TEST(HessiFilt, LpHoldsOnBadInput)
 // 3-vector LP equals three scalar LPs (and first sample initialises, P-16).
 TEST(HessiFilt, Lp3MatchesScalar_HESSI_4_1_1_R4)
 {
-    hessi_lp3_t f3;
-    hessi_lp_t f[3];
+    hessi_lp3_state_t f3;
+    hessi_lp_state_t f[3];
     hessi_lp3_reset(&f3);
     for (auto &g : f) {
         hessi_lp_reset(&g);
@@ -118,7 +118,7 @@ TEST(HessiFilt, Lp3MatchesScalar_HESSI_4_1_1_R4)
 // U-05, HESSI-6.1-R2: BDF2 is exact for quadratics: x = 2t^2 + 3t, dx/dt(1) = 4*1 + 3 = 7.
 TEST(HessiFilt, U05_Bdf2ExactOnQuadratic_HESSI_6_1_R2)
 {
-    hessi_d_t d;
+    hessi_d_state_t d;
     hessi_d_reset(&d);
     auto x = [](double t) { return 2.0 * t * t + 3.0 * t; };
     double y = 0.0;
@@ -136,7 +136,7 @@ TEST(HessiFilt, U05_Bdf2ExactOnQuadratic_HESSI_6_1_R2)
 // U-05 / P-16: first sample gives derivative 0; a constant input stays 0.
 TEST(HessiFilt, U05_ConstantGivesZero_P16)
 {
-    hessi_d_t d;
+    hessi_d_state_t d;
     hessi_d_reset(&d);
     for (int n = 0; n < 5; ++n) {
         EXPECT_DOUBLE_EQ(hessi_d_step(&d, kH, 4.2e-5), 0.0) << n;
@@ -151,8 +151,8 @@ TEST(HessiFilt, U05_ConstantGivesZero_P16)
 // 3-vector BDF2 matches the scalar form; invalid h gives 0.
 TEST(HessiFilt, D3MatchesScalar_HESSI_6_1_R2)
 {
-    hessi_d3_t d3;
-    hessi_d_t d[3];
+    hessi_d3_state_t d3;
+    hessi_d_state_t d[3];
     hessi_d3_reset(&d3);
     for (auto &g : d) {
         hessi_d_reset(&g);

@@ -49,7 +49,6 @@ public:
     explicit MagRunner(const Scenario &sc) : sc_(sc), rng_(sc.seed)
     {
         hessi_params_init(&p_);
-        hessi_mag_cal_default(&cal_);
         hessi_mag_init(&s_);
     }
     // One cycle at t = kT0 + k*h
@@ -63,7 +62,7 @@ public:
             v[i] = (b[i] + (sc_.sigma > 0.0 ? sc_.sigma * rng_.Gauss() : 0.0)) / kF;
         }
         const double ip[3] = {0.0, 0.0, 0.0};
-        hessi_mag_step(&s_, &p_, &cal_, v, ip, kT0 + t, kH);
+        hessi_mag_step(&s_, &p_, v, ip, kT0 + t, kH);
         ++k_;
     }
     void Run(long n)
@@ -73,7 +72,6 @@ public:
         }
     }
     hessi_params_t p_;
-    hessi_mag_cal_t cal_;
     hessi_mag_state_t s_;
     Scenario sc_;
     Rng rng_;
@@ -94,12 +92,12 @@ TEST(HessiMag, U01_Conversion_HESSI_4_1_1_R1)
 {
     hessi_params_t p;
     hessi_params_init(&p);
-    hessi_mag_cal_t cal;
-    hessi_mag_cal_default(&cal);
+    hessi_mag_cfg_t cfg;
+    hessi_mag_cfg_default(&cfg);
     const double v[3] = {1.0, -2.0, 0.5};
     const double i0[3] = {0.0, 0.0, 0.0};
     double b[3];
-    hessi_mag_field(&p, &cal, v, i0, b);
+    hessi_mag_field(&p, &cfg, v, i0, b);
     EXPECT_NEAR(b[0], 1.2e-5, 1e-18);
     EXPECT_NEAR(b[1], -2.4e-5, 1e-18);
     EXPECT_NEAR(b[2], 6.0e-6, 1e-18);
@@ -113,12 +111,12 @@ TEST(HessiMag, U01_TqrCompensation_HESSI_4_1_1_R3)
     ASSERT_EQ(hessi_params_set(&p, HESSI_P_TQR_COMP11, 4.0), HESSI_PARAM_OK);
     ASSERT_EQ(hessi_params_set(&p, HESSI_P_TQR_COMP22, 4.0), HESSI_PARAM_OK);
     ASSERT_EQ(hessi_params_set(&p, HESSI_P_TQR_COMP33, 4.0), HESSI_PARAM_OK);
-    hessi_mag_cal_t cal;
-    hessi_mag_cal_default(&cal);
+    hessi_mag_cfg_t cfg;
+    hessi_mag_cfg_default(&cfg);
     const double v[3] = {1.0, -2.0, 0.5};
     const double ip[3] = {0.1, 0.0, 0.0};
     double b[3];
-    hessi_mag_field(&p, &cal, v, ip, b);
+    hessi_mag_field(&p, &cfg, v, ip, b);
     EXPECT_NEAR(b[0], 1.2e-5 - 4.8e-6, 1e-18);
     EXPECT_NEAR(b[1], -2.4e-5, 1e-18);
     EXPECT_NEAR(b[2], 6.0e-6, 1e-18);
@@ -131,17 +129,17 @@ TEST(HessiMag, TqrCompIndexOrder_HESSI_4_1_1_R2)
     hessi_params_init(&p);
     ASSERT_EQ(hessi_params_set(&p, HESSI_P_TQR_COMP12, 2.0), HESSI_PARAM_OK);   // C(1,2)
     ASSERT_EQ(hessi_params_set(&p, HESSI_P_TQR_COMP31, -5.0), HESSI_PARAM_OK);  // C(3,1)
-    hessi_mag_cal_t cal;
-    hessi_mag_cal_default(&cal);
+    hessi_mag_cfg_t cfg;
+    hessi_mag_cfg_default(&cfg);
     const double v[3] = {0.0, 0.0, 0.0};
     double b[3];
     const double iy[3] = {0.0, 0.1, 0.0};
-    hessi_mag_field(&p, &cal, v, iy, b);
+    hessi_mag_field(&p, &cfg, v, iy, b);
     EXPECT_NEAR(b[0], -2.0 * 0.1 * kF, 1e-20);
     EXPECT_NEAR(b[1], 0.0, 1e-20);
     EXPECT_NEAR(b[2], 0.0, 1e-20);
     const double ix[3] = {0.2, 0.0, 0.0};
-    hessi_mag_field(&p, &cal, v, ix, b);
+    hessi_mag_field(&p, &cfg, v, ix, b);
     EXPECT_NEAR(b[0], 0.0, 1e-20);
     EXPECT_NEAR(b[2], 5.0 * 0.2 * kF, 1e-20);
 }
@@ -154,12 +152,12 @@ TEST(HessiMag, U01_BiasInTesla_OCR07_HESSI_4_1_1_R1)
     ASSERT_EQ(hessi_params_set(&p, HESSI_P_MAG_BIAS_X, 1e-6), HESSI_PARAM_OK);
     ASSERT_EQ(hessi_params_set(&p, HESSI_P_MAG_BIAS_Y, -2e-6), HESSI_PARAM_OK);
     ASSERT_EQ(hessi_params_set(&p, HESSI_P_MAG_BIAS_Z, 3e-6), HESSI_PARAM_OK);
-    hessi_mag_cal_t cal;
-    hessi_mag_cal_default(&cal);
+    hessi_mag_cfg_t cfg;
+    hessi_mag_cfg_default(&cfg);
     const double v[3] = {1.0, -2.0, 0.5};
     const double i0[3] = {0.0, 0.0, 0.0};
     double b[3];
-    hessi_mag_field(&p, &cal, v, i0, b);
+    hessi_mag_field(&p, &cfg, v, i0, b);
     EXPECT_NEAR(b[0], 1.2e-5 - 1e-6, 1e-18);
     EXPECT_NEAR(b[1], -2.4e-5 + 2e-6, 1e-18);
     EXPECT_NEAR(b[2], 6.0e-6 - 3e-6, 1e-18);
@@ -170,14 +168,55 @@ TEST(HessiMag, AlignmentAndScale_HESSI_4_1_1_R2)
 {
     hessi_params_t p;
     hessi_params_init(&p);
-    hessi_mag_cal_t cal = {{{0.0, -1.0, 0.0}, {1.0, 0.0, 0.0}, {0.0, 0.0, 1.0}}, {1.0e-5, 2.0e-5, 3.0e-5}};
+    hessi_mag_cfg_t cfg = {{{0.0, -1.0, 0.0}, {1.0, 0.0, 0.0}, {0.0, 0.0, 1.0}}, {1.0e-5, 2.0e-5, 3.0e-5}};
     const double v[3] = {1.0, 2.0, 3.0};
     const double i0[3] = {0.0, 0.0, 0.0};
     double b[3];
-    hessi_mag_field(&p, &cal, v, i0, b);
+    hessi_mag_field(&p, &cfg, v, i0, b);
     EXPECT_NEAR(b[0], -4.0e-5, 1e-18);  // -F_y V_y
     EXPECT_NEAR(b[1], 1.0e-5, 1e-18);   //  F_x V_x
     EXPECT_NEAR(b[2], 9.0e-5, 1e-18);   //  F_z V_z
+}
+
+// DESIGN.md Sec 7, P-07: the calibration is a validated table; a bad load is rejected whole and
+// counted, and the step then runs on the calibration that was in effect (here A = rotation, F given).
+TEST(HessiMag, CalibrationLoadValidatedWhole_HESSI_4_1_1_R2)
+{
+    hessi_mag_state_t s;
+    hessi_mag_init(&s);
+    EXPECT_EQ(hessi_mag_cfg_check(&s.cfg), HESSI_MAG_OK);
+    EXPECT_DOUBLE_EQ(s.cfg.F[0], 1.2e-5);  // P-07 default
+    EXPECT_DOUBLE_EQ(s.cfg.A[1][1], 1.0);
+    EXPECT_EQ(hessi_mag_cfg_check(nullptr), HESSI_MAG_EINVAL);
+
+    const hessi_mag_cfg_t rot = {{{0.0, -1.0, 0.0}, {1.0, 0.0, 0.0}, {0.0, 0.0, 1.0}}, {1.0e-5, 2.0e-5, 3.0e-5}};
+    hessi_mag_cfg_t bad = rot;
+    bad.A[2][0] = std::numeric_limits<double>::quiet_NaN();
+    EXPECT_EQ(hessi_mag_load(&s, &bad), HESSI_MAG_EINVAL);
+    bad = rot;
+    bad.F[1] = 0.0;  // F must be > 0
+    EXPECT_EQ(hessi_mag_load(&s, &bad), HESSI_MAG_EINVAL);
+    bad = rot;
+    bad.A[1][0] = 0.0;  // row 1 (the body y axis) zero: det A = 0
+    bad.A[1][1] = 0.0;
+    EXPECT_EQ(hessi_mag_load(&s, &bad), HESSI_MAG_EINVAL);
+    EXPECT_EQ(s.n_rejected_loads, 3u);
+    EXPECT_DOUBLE_EQ(s.cfg.F[1], 1.2e-5);  // nothing changed
+
+    EXPECT_EQ(hessi_mag_load(&s, &rot), HESSI_MAG_OK);
+    EXPECT_EQ(s.n_rejected_loads, 3u);
+    hessi_params_t p;
+    hessi_params_init(&p);
+    const double v[3] = {1.0, 2.0, 3.0};
+    const double i0[3] = {0.0, 0.0, 0.0};
+    hessi_mag_step(&s, &p, v, i0, 0.0, kH);
+    EXPECT_NEAR(s.b[0], -4.0e-5, 1e-18);  // hand calculation as in AlignmentAndScale
+    EXPECT_NEAR(s.b[1], 1.0e-5, 1e-18);
+    EXPECT_NEAR(s.b[2], 9.0e-5, 1e-18);
+    hessi_mag_reset(&s);  // processing reset keeps the calibration and the load counter
+    EXPECT_DOUBLE_EQ(s.cfg.F[2], 3.0e-5);
+    EXPECT_EQ(s.n_rejected_loads, 3u);
+    EXPECT_EQ(s.n_cycles, 0u);
 }
 
 // HESSI-4.1.1-R4/R5: B_f is LP_{A_LP_MAG}(B); first sample initialises (P-16).
@@ -185,19 +224,17 @@ TEST(HessiMag, FilterOnField_HESSI_4_1_1_R4)
 {
     hessi_params_t p;
     hessi_params_init(&p);
-    hessi_mag_cal_t cal;
-    hessi_mag_cal_default(&cal);
     hessi_mag_state_t s;
-    hessi_mag_init(&s);
+    hessi_mag_init(&s);  // default calibration (P-07)
     const double i0[3] = {0.0, 0.0, 0.0};
     const double v1[3] = {1.0, 2.0, 3.0};
-    hessi_mag_step(&s, &p, &cal, v1, i0, 0.0, kH);
+    hessi_mag_step(&s, &p, v1, i0, 0.0, kH);
     for (int i = 0; i < 3; ++i) {
         EXPECT_DOUBLE_EQ(s.bf[i], s.b[i]);
         EXPECT_NEAR(s.b[i], v1[i] * kF, 1e-18);
     }
     const double v2[3] = {-1.0, 0.0, 4.0};
-    hessi_mag_step(&s, &p, &cal, v2, i0, kH, kH);
+    hessi_mag_step(&s, &p, v2, i0, kH, kH);
     const double ah = 15.708 * kH;  // P-02 default
     for (int i = 0; i < 3; ++i) {
         EXPECT_NEAR(s.bf[i], (v1[i] * kF + ah * v2[i] * kF) / (1.0 + ah), 1e-18);
@@ -216,16 +253,16 @@ TEST(HessiMag, NonFiniteInputSkipsCycle)
     hessi_mag_init(&s);
     const double i0[3] = {0.0, 0.0, 0.0};
     const double v1[3] = {1.0, 2.0, 3.0};
-    hessi_mag_step(&s, &p, &HESSI_MAG_CAL_DEFAULT, v1, i0, 0.0, kH);
+    hessi_mag_step(&s, &p, v1, i0, 0.0, kH);
     const hessi_mag_state_t before = s;
     const double vbad[3] = {1.0, std::numeric_limits<double>::quiet_NaN(), 3.0};
-    hessi_mag_step(&s, &p, &HESSI_MAG_CAL_DEFAULT, vbad, i0, kH, kH);
+    hessi_mag_step(&s, &p, vbad, i0, kH, kH);
     EXPECT_EQ(s.n_bad_input, 1u);
     EXPECT_EQ(s.n_cycles, before.n_cycles);
     for (int i = 0; i < 3; ++i) {
         EXPECT_DOUBLE_EQ(s.bf[i], before.bf[i]);
     }
-    hessi_mag_step(&s, &p, &HESSI_MAG_CAL_DEFAULT, v1, i0, 2 * kH, 0.0);  // h = 0
+    hessi_mag_step(&s, &p, v1, i0, 2 * kH, 0.0);  // h = 0
     EXPECT_EQ(s.n_bad_input, 2u);
 }
 

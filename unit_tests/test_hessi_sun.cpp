@@ -92,12 +92,12 @@ protected:
     void SetUp() override
     {
         hessi_params_init(&p_);
-        hessi_css_cal_default(&cal_);
+        hessi_css_cfg_default(&cal_);
         hessi_css_init(&st_);
     }
-    void Step(const double cur[8]) { hessi_css_step(&st_, &p_, &cal_, cur); }
+    void Step(const double cur[8]) { hessi_css_step(&st_, &p_, cur); }
     hessi_params_t p_;
-    hessi_css_cal_t cal_;
+    hessi_css_cfg_t cal_;  // the P-05 table (hessi_css_init loads the same into st_.cfg)
     hessi_css_state_t st_;
 };
 
@@ -376,12 +376,13 @@ TEST_F(HessiSunCss, BadInputCountedNoNaN_HESSI_4_2_R3)
 // (|det N| = 0) fall back to the brightest lit boresight and are counted.
 TEST_F(HessiSunCss, DegenerateGeometryFallsBack_HESSI_4_2_R6)
 {
-    hessi_css_cal_t cal = cal_;
+    hessi_css_cfg_t cal = cal_;
     for (int c = 0; c < 3; c++) {
         cal.n[1][c] = cal.n[0][c];  // CSS2 parallel to CSS1
     }
+    ASSERT_EQ(hessi_css_load(&st_, &cal), HESSI_SUN_OK);  // unit boresights: a valid table
     double cur[8] = {0.9e-3, 1.1e-3, 0, 0, 0, 0, 0, 0};
-    hessi_css_step(&st_, &p_, &cal, cur);
+    hessi_css_step(&st_, &p_, cur);
     EXPECT_EQ(st_.k, 2u);
     EXPECT_EQ(st_.n_degenerate, 1u);
     EXPECT_EQ(st_.fallback, 1u);
@@ -393,24 +394,64 @@ TEST_F(HessiSunCss, DegenerateGeometryFallsBack_HESSI_4_2_R6)
     cal.n[2][0] = 0.0;
     cal.n[2][1] = 0.0;
     cal.n[2][2] = 1.0;
+    ASSERT_EQ(hessi_css_load(&st_, &cal), HESSI_SUN_OK);
     double cur3[8] = {0.8e-3, 0, 1.2e-3, 0, 0.7e-3, 0, 0, 0};
-    hessi_css_step(&st_, &p_, &cal, cur3);
+    hessi_css_step(&st_, &p_, cur3);
     EXPECT_EQ(st_.k, 3u);
     EXPECT_EQ(st_.n_degenerate, 2u);
     EXPECT_NEAR(st_.s[2], 1.0, 1e-12);
 
-    // a calibration full of NaN: no NaN out, SPI dropped
+    // a calibration full of NaN: the validated load rejects it whole (counted, nothing changed) ...
     for (int i = 0; i < 8; i++) {
         for (int c = 0; c < 3; c++) {
             cal.n[i][c] = kNan;
         }
     }
+    EXPECT_EQ(hessi_css_load(&st_, &cal), HESSI_SUN_EINVAL);
+    EXPECT_EQ(st_.n_rejected_loads, 1u);
+    EXPECT_DOUBLE_EQ(st_.cfg.n[2][2], 1.0);
+    // ... and a RAM table corrupted to NaN behind the load's back: no NaN out, SPI dropped
+    st_.cfg = cal;
     const double s_before[3] = {st_.s[0], st_.s[1], st_.s[2]};
-    hessi_css_step(&st_, &p_, &cal, cur3);
+    hessi_css_step(&st_, &p_, cur3);
     EXPECT_EQ(st_.spi, 0u);
     for (int i = 0; i < 3; i++) {
         EXPECT_EQ(st_.s[i], s_before[i]);
     }
+}
+
+// DESIGN.md Sec 7, P-05: the boresight table is validated whole (finite unit vectors); a rejected load
+// is counted and leaves the table in effect unchanged; reset keeps the table.
+TEST_F(HessiSunCss, BoresightLoadValidatedWhole_HESSI_4_2_R1)
+{
+    EXPECT_EQ(hessi_css_cfg_check(&cal_), HESSI_SUN_OK);
+    EXPECT_EQ(hessi_css_cfg_check(nullptr), HESSI_SUN_EINVAL);
+    hessi_css_cfg_t bad = cal_;
+    bad.n[4][0] = 2.0 * bad.n[4][0];  // not a unit vector
+    EXPECT_EQ(hessi_css_cfg_check(&bad), HESSI_SUN_EINVAL);
+    EXPECT_EQ(hessi_css_load(&st_, &bad), HESSI_SUN_EINVAL);
+    bad = cal_;
+    bad.n[7][1] = kNan;
+    EXPECT_EQ(hessi_css_load(&st_, &bad), HESSI_SUN_EINVAL);
+    EXPECT_EQ(st_.n_rejected_loads, 2u);
+    for (int i = 0; i < 8; i++) {
+        for (int c = 0; c < 3; c++) {
+            EXPECT_EQ(st_.cfg.n[i][c], cal_.n[i][c]);
+        }
+    }
+    hessi_css_cfg_t swapped = cal_;  // CSS1 and CSS2 exchanged: still a valid table
+    for (int c = 0; c < 3; c++) {
+        swapped.n[0][c] = cal_.n[1][c];
+        swapped.n[1][c] = cal_.n[0][c];
+    }
+    EXPECT_EQ(hessi_css_load(&st_, &swapped), HESSI_SUN_OK);
+    double cur[8] = {1.0e-3, 0, 0, 0, 0, 0, 0, 0};  // only CSS1 lit: S = its (new) boresight
+    Step(cur);
+    EXPECT_NEAR(st_.s[2], cal_.n[1][2], 1e-12);
+    hessi_css_reset(&st_);
+    EXPECT_EQ(st_.cfg.n[0][2], cal_.n[1][2]);
+    EXPECT_EQ(st_.n_rejected_loads, 2u);
+    EXPECT_EQ(st_.n_cycles, 0u);
 }
 
 // 4 pi coverage sweep, HESSI-3.2-R8, HESSI-3.3-R1, HESSI-4.2-R2 (0.45 mA and 0.5 mA, OCR-14),
@@ -535,6 +576,45 @@ V3 FromAngles(double a, double b) { return Unit({std::tan(a), std::tan(b), 1.0})
 // Independent binary -> Gray (b XOR b>>1).
 uint8_t ToGray(int b) { return static_cast<uint8_t>(b ^ (b >> 1)); }
 
+// Seed Sec 4.3 steps 4-5: the reticle constants are a validated table (defaults = the seed's
+// numbers); a rejected load is counted and changes nothing; reset keeps the table.
+TEST(HessiSunFss, ReticleConstantsValidatedWhole_HESSI_4_3_R5)
+{
+    hessi_fss_state_t st;
+    hessi_fss_init(&st);
+    EXPECT_DOUBLE_EQ(st.cfg.pitch, 0.011);
+    EXPECT_DOUBLE_EQ(st.cfg.offset, 0.176);
+    EXPECT_DOUBLE_EQ(st.cfg.t2, 0.202644);
+    EXPECT_DOUBLE_EQ(st.cfg.n2m1, 1.117898);
+    EXPECT_DOUBLE_EQ(st.cfg.n, 1.4553);
+    EXPECT_EQ(hessi_fss_cfg_check(&st.cfg), HESSI_SUN_OK);
+    EXPECT_EQ(hessi_fss_cfg_check(nullptr), HESSI_SUN_EINVAL);
+    hessi_fss_cfg_t c = st.cfg;
+    c.pitch = 0.0;
+    EXPECT_EQ(hessi_fss_load(&st, &c), HESSI_SUN_EINVAL);
+    c = st.cfg;
+    c.t2 = kNan;
+    EXPECT_EQ(hessi_fss_load(&st, &c), HESSI_SUN_EINVAL);
+    c = st.cfg;
+    c.n = 1.5;  // n^2 - 1 = 1.25, not 1.117898
+    EXPECT_EQ(hessi_fss_load(&st, &c), HESSI_SUN_EINVAL);
+    EXPECT_EQ(st.n_rejected_loads, 3u);
+    EXPECT_DOUBLE_EQ(st.cfg.n, 1.4553);
+    c = st.cfg;
+    c.offset = 0.17;  // a valid table: N = 16 now decodes to X = 0.176 - 0.17
+    EXPECT_EQ(hessi_fss_load(&st, &c), HESSI_SUN_OK);
+    hessi_params_t p;
+    hessi_params_init(&p);
+    const double v[4] = {0.0, 4.0, 0.0, 4.0};  // N_f = 0 -> Nbar = N_d + 1 = 33 -> N = 16
+    hessi_fss_step(&st, &p, ToGray(32), ToGray(32), v);
+    ASSERT_EQ(st.valid, 1u);
+    EXPECT_NEAR(st.xy[0], 0.011 * 16.0 - 0.17, 1e-15);
+    hessi_fss_reset(&st);
+    EXPECT_EQ(st.valid, 0u);
+    EXPECT_DOUBLE_EQ(st.cfg.offset, 0.17);
+    EXPECT_EQ(st.n_rejected_loads, 3u);
+}
+
 // U-09, HESSI-4.3-R3, OCR-08: the digest Gray -> binary pairs, and the full 6-bit bijection.
 TEST(HessiSunFss, U09_GrayToBinary_HESSI_4_3_R3)
 {
@@ -582,8 +662,9 @@ TEST(HessiSunFss, U09_GoldenTable_HESSI_4_3_R6)
         // (2) from the table's numbers
         const double v[4] = {kFssAmp * std::sin(2 * kPi * r.nx), kFssAmp * std::cos(2 * kPi * r.nx),
                              kFssAmp * std::sin(2 * kPi * r.ny), kFssAmp * std::cos(2 * kPi * r.ny)};
-        hessi_fss_out_t out;
-        hessi_fss_decode(&p, static_cast<uint8_t>(r.gx), static_cast<uint8_t>(r.gy), v, &out);
+        hessi_fss_state_t out;
+        hessi_fss_init(&out);
+        hessi_fss_step(&out, &p, static_cast<uint8_t>(r.gx), static_cast<uint8_t>(r.gy), v);
         ASSERT_EQ(out.valid, 1u);
         EXPECT_EQ(out.nd[0], r.ndx);
         EXPECT_EQ(out.nd[1], r.ndy);
@@ -595,7 +676,7 @@ TEST(HessiSunFss, U09_GoldenTable_HESSI_4_3_R6)
         EXPECT_NEAR(out.beta / kDeg, r.b, 2e-5);
 
         // (3) from the exact forward model
-        hessi_fss_decode(&p, in.gx, in.gy, in.v, &out);
+        hessi_fss_step(&out, &p, in.gx, in.gy, in.v);
         ASSERT_EQ(out.valid, 1u);
         EXPECT_NEAR(out.alpha / kDeg, r.a, 1e-5);
         EXPECT_NEAR(out.beta / kDeg, r.b, 1e-5);
@@ -626,8 +707,9 @@ TEST(HessiSunFss, U09_RoundTripFovGridWithMisregistration_HESSI_4_3_R3)
                     continue;
                 }
                 n_in++;
-                hessi_fss_out_t out;
-                hessi_fss_decode(&p, in.gx, in.gy, in.v, &out);
+                hessi_fss_state_t out;
+        hessi_fss_init(&out);
+                hessi_fss_step(&out, &p, in.gx, in.gy, in.v);
                 ASSERT_EQ(out.valid, 1u) << "a " << a / kDeg << " b " << b / kDeg << " mis " << m;
                 const double ea = std::fabs(out.alpha - a) / kDeg;
                 const double eb = std::fabs(out.beta - b) / kDeg;
@@ -652,8 +734,9 @@ TEST(HessiSunFss, OffsetsApplied_HESSI_4_3_R6)
     const double b = -12.0 * kDeg;
     const V3 s = FromAngles(a, b);
     const FssIn in = FssForward(s, 0.005, -0.003, 0);
-    hessi_fss_out_t out;
-    hessi_fss_decode(&p, in.gx, in.gy, in.v, &out);
+    hessi_fss_state_t out;
+        hessi_fss_init(&out);
+    hessi_fss_step(&out, &p, in.gx, in.gy, in.v);
     ASSERT_EQ(out.valid, 1u);
     EXPECT_NEAR(out.alpha, a, 1e-5 * kDeg);
     EXPECT_NEAR(out.beta, b, 1e-5 * kDeg);
@@ -666,8 +749,9 @@ TEST(HessiSunFss, U09_FineFractionWrap_HESSI_4_3_R2)
     hessi_params_t p;
     hessi_params_init(&p);
     const double v[4] = {-0.01, 4.0, 0.0, 4.0};
-    hessi_fss_out_t out;
-    hessi_fss_decode(&p, ToGray(33), ToGray(32), v, &out);
+    hessi_fss_state_t out;
+        hessi_fss_init(&out);
+    hessi_fss_step(&out, &p, ToGray(33), ToGray(32), v);
     EXPECT_NEAR(out.nf[0], 0.9996, 1e-5);
     EXPECT_NEAR(out.nf[0], 1.0 - std::atan2(0.01, 4.0) / (2 * kPi), 1e-13);
     EXPECT_EQ(out.nf[1], 0.0);
@@ -684,14 +768,15 @@ TEST(HessiSunFss, U09_MergeBoundaries_HESSI_4_3_R3)
 {
     hessi_params_t p;
     hessi_params_init(&p);
-    hessi_fss_out_t out;
+    hessi_fss_state_t out;
+        hessi_fss_init(&out);
     const double q1[4] = {4.0, 0.0, 0.0, 4.0};   // N_f,x = 0.25
-    hessi_fss_decode(&p, ToGray(33), ToGray(32), q1, &out);
+    hessi_fss_step(&out, &p, ToGray(33), ToGray(32), q1);
     ASSERT_EQ(out.valid, 1u);
     EXPECT_EQ(out.nf[0], 0.25);
     EXPECT_EQ(out.n[0], 16.25);  // Nbar = 33 -> N_i = 16
     const double q3[4] = {-4.0, 0.0, 0.0, 4.0};  // N_f,x = 0.75
-    hessi_fss_decode(&p, ToGray(32), ToGray(32), q3, &out);
+    hessi_fss_step(&out, &p, ToGray(32), ToGray(32), q3);
     ASSERT_EQ(out.valid, 1u);
     EXPECT_EQ(out.nf[0], 0.75);
     EXPECT_EQ(out.n[0], 15.75);  // Nbar = 31 -> N_i = 15
@@ -703,7 +788,8 @@ TEST(HessiSunFss, InvalidInputs_OCR11_HESSI_4_3_R3)
 {
     hessi_params_t p;
     hessi_params_init(&p);
-    hessi_fss_out_t out;
+    hessi_fss_state_t out;
+        hessi_fss_init(&out);
     auto expect_invalid = [&out](uint8_t status) {
         EXPECT_EQ(out.valid, 0u);
         EXPECT_EQ(out.status, status);
@@ -713,32 +799,32 @@ TEST(HessiSunFss, InvalidInputs_OCR11_HESSI_4_3_R3)
     };
     const double ok[4] = {0.0, 4.0, 0.0, 4.0};   // N_f = 0
     const double f08[4] = {-4.0 * std::sin(0.4 * kPi), 4.0 * std::cos(0.4 * kPi), 0.0, 4.0};  // N_f = 0.8
-    hessi_fss_decode(&p, ToGray(0), ToGray(32), f08, &out);  // Nbar = -1
+    hessi_fss_step(&out, &p, ToGray(0), ToGray(32), f08);  // Nbar = -1
     expect_invalid(HESSI_FSS_NBAR_RANGE);
-    hessi_fss_decode(&p, ToGray(63), ToGray(32), ok, &out);  // Nbar = 64
+    hessi_fss_step(&out, &p, ToGray(63), ToGray(32), ok);  // Nbar = 64
     expect_invalid(HESSI_FSS_NBAR_RANGE);
-    hessi_fss_decode(&p, ToGray(32), ToGray(63), ok, &out);  // y axis Nbar = 64
+    hessi_fss_step(&out, &p, ToGray(32), ToGray(63), ok);  // y axis Nbar = 64
     expect_invalid(HESSI_FSS_NBAR_RANGE);
-    hessi_fss_decode(&p, 64u, ToGray(32), ok, &out);
+    hessi_fss_step(&out, &p, 64u, ToGray(32), ok);
     expect_invalid(HESSI_FSS_BAD_CODE);
-    hessi_fss_decode(&p, 255u, ToGray(32), ok, &out);
+    hessi_fss_step(&out, &p, 255u, ToGray(32), ok);
     expect_invalid(HESSI_FSS_BAD_CODE);
     const double vnan[4] = {kNan, 4.0, 0.0, 4.0};
-    hessi_fss_decode(&p, ToGray(32), ToGray(32), vnan, &out);
+    hessi_fss_step(&out, &p, ToGray(32), ToGray(32), vnan);
     expect_invalid(HESSI_FSS_BAD_INPUT);
     const double vinf[4] = {0.0, 4.0, kInf, 4.0};
-    hessi_fss_decode(&p, ToGray(32), ToGray(32), vinf, &out);
+    hessi_fss_step(&out, &p, ToGray(32), ToGray(32), vinf);
     expect_invalid(HESSI_FSS_BAD_INPUT);
     const double vzero[4] = {0.0, 0.0, 0.0, 4.0};
-    hessi_fss_decode(&p, ToGray(32), ToGray(32), vzero, &out);
+    hessi_fss_step(&out, &p, ToGray(32), ToGray(32), vzero);
     expect_invalid(HESSI_FSS_LOW_SIGNAL);
-    hessi_fss_decode(&p, ToGray(32), ToGray(32), nullptr, &out);
+    hessi_fss_step(&out, &p, ToGray(32), ToGray(32), nullptr);
     expect_invalid(HESSI_FSS_BAD_INPUT);
     p.v[HESSI_P_FSS_ALPHA0] = kNan;
-    hessi_fss_decode(&p, ToGray(32), ToGray(32), ok, &out);
+    hessi_fss_step(&out, &p, ToGray(32), ToGray(32), ok);
     expect_invalid(HESSI_FSS_BAD_PARAM);
     p.v[HESSI_P_FSS_ALPHA0] = 0.0;
-    hessi_fss_decode(&p, ToGray(32), ToGray(32), ok, &out);
+    hessi_fss_step(&out, &p, ToGray(32), ToGray(32), ok);
     EXPECT_EQ(out.valid, 1u);
     EXPECT_EQ(out.status, HESSI_FSS_OK);
     EXPECT_NEAR(out.s[2], 1.0, 1e-15);
@@ -747,7 +833,7 @@ TEST(HessiSunFss, InvalidInputs_OCR11_HESSI_4_3_R3)
         for (int q = 0; q < 8; q++) {
             const double ang = q * kPi / 4 + 0.1;
             const double v[4] = {4 * std::sin(ang), 4 * std::cos(ang), 4 * std::cos(ang), 4 * std::sin(ang)};
-            hessi_fss_decode(&p, static_cast<uint8_t>(g), static_cast<uint8_t>(63 - (g & 63)), v, &out);
+            hessi_fss_step(&out, &p, static_cast<uint8_t>(g), static_cast<uint8_t>(63 - (g & 63)), v);
             ASSERT_TRUE(AllFinite(out.s, 3));
             ASSERT_TRUE(std::isfinite(out.alpha) && std::isfinite(out.beta));
             if (out.valid) {
@@ -998,6 +1084,36 @@ TEST_F(HessiSunSas, BadInputCountedNoNaN_HESSI_4_4_R4)
     hessi_sas_step(nullptr, &p_, 1.0, 1.0);
     hessi_sas_step(&st_, nullptr, 1.0, 1.0);
     EXPECT_EQ(st_.spi, 0u);
+}
+
+// Seed Sec 4.4: the packet timing is a validated table (defaults 0.125 s and 5 s); a rejected load
+// is counted and changes nothing.
+TEST_F(HessiSunSas, TimingValidatedWhole_HESSI_4_4_R5)
+{
+    EXPECT_DOUBLE_EQ(st_.cfg.h_s, 0.125);
+    EXPECT_DOUBLE_EQ(st_.cfg.stale_s, 5.0);
+    EXPECT_EQ(hessi_sas_cfg_check(&st_.cfg), HESSI_SUN_OK);
+    EXPECT_EQ(hessi_sas_cfg_check(nullptr), HESSI_SUN_EINVAL);
+    hessi_sas_cfg_t c = st_.cfg;
+    c.h_s = -0.125;
+    EXPECT_EQ(hessi_sas_load(&st_, &c), HESSI_SUN_EINVAL);
+    c = st_.cfg;
+    c.stale_s = kNan;
+    EXPECT_EQ(hessi_sas_load(&st_, &c), HESSI_SUN_EINVAL);
+    EXPECT_EQ(st_.n_rejected_loads, 2u);
+    EXPECT_DOUBLE_EQ(st_.cfg.h_s, 0.125);
+    c = st_.cfg;
+    c.stale_s = 1.0;  // valid: a packet read 1.5 s ago is now stale
+    EXPECT_EQ(hessi_sas_load(&st_, &c), HESSI_SUN_OK);
+    x_[0] = 10;
+    y_[0] = 10;
+    hessi_sas_packet(&st_, x_, y_, 100.0, 102.5);
+    hessi_sas_step(&st_, &p_, 0.0, 104.0);
+    EXPECT_EQ(st_.stale, 1u);
+    EXPECT_EQ(st_.spi, 0u);
+    hessi_sas_reset(&st_);
+    EXPECT_EQ(st_.have, 0u);
+    EXPECT_DOUBLE_EQ(st_.cfg.stale_s, 1.0);
 }
 
 }  // namespace

@@ -21,6 +21,12 @@ static void hessi_acq_zero3(double v[3])
     }
 }
 
+/* Seed Sec 5.1 (power-on), Sec 6.1; HESSI-5.1-R1, HESSI-6.1-R2; P-16. */
+void hessi_acq_init(hessi_acq_state_t *s)
+{
+    hessi_acq_reset(s);
+}
+
 /* Seed Sec 6.1, Sec 6.6 (mode entry); HESSI-6.1-R2, HESSI-5.1-R1; P-16. */
 void hessi_acq_reset(hessi_acq_state_t *s)
 {

@@ -10,6 +10,10 @@
  * TQR_I_MAX (55). B_xf, B_yf in the feed-forward terms are the MAG-filtered field as printed in the seed.
  *
  * Mode entry (and first use) resets the derivative and filter (P-16): the first derivative is 0.
+ * Module shape (issue 12): every number the law uses is a Table 7-1 parameter (hessi_params_t, the
+ * one validated table, passed to every step), so there is no hessi_acq_cfg_t; caller-owned
+ * hessi_acq_state_t, hessi_acq_init (power-on) / hessi_acq_reset (mode entry), one hessi_acq_step
+ * per 8 Hz cycle.
  * All state is in hessi_acq_state_t (caller owned); no statics, no heap, no I/O.
  */
 #ifndef HESSI_ACQ_H
@@ -25,8 +29,8 @@ extern "C" {
 #endif
 
 typedef struct {
-    hessi_d3_t deriv;     /* BDF2 taps on B_f */
-    hessi_lp3_t lp;       /* a_f_low low-pass on the derivative */
+    hessi_d3_state_t deriv;     /* BDF2 taps on B_f */
+    hessi_lp3_state_t lp;       /* a_f_low low-pass on the derivative */
     double bdot_raw[3];   /* d[k], BDF2 output [T/s] */
     double bdot_f[3];     /* filtered field rate Bdot_f [T/s] */
     double m_unsat[3];    /* -k_A * (...) before the limit [A*m^2] */
@@ -39,6 +43,10 @@ typedef struct {
     uint32_t n_clip;      /* telemetry: cycles with a current clipped */
     uint32_t n_bad_input; /* telemetry: cycles with non-finite B_f or h <= 0 (outputs 0) */
 } hessi_acq_state_t;
+
+/* Power-on: as hessi_acq_reset (the law keeps no configuration of its own). Seed Sec 5.1, 6.1;
+ * HESSI-5.1-R1, HESSI-6.1-R2. */
+void hessi_acq_init(hessi_acq_state_t *s);
 
 /* Mode entry / first use: derivative and filter uninitialised (P-16), outputs and flags zero,
  * counters zero. Seed Sec 6.1, 6.6; HESSI-6.1-R2. */

@@ -125,10 +125,9 @@ void hessi_acs_init(hessi_acs_t *acs)
     memset(acs, 0, sizeof(*acs));
     hessi_params_init(&acs->params);
     acs->candidate = acs->params;
-    hessi_mag_cal_default(&acs->mag_cal);
-    hessi_mag_init(&acs->mag);
-    hessi_css_cal_default(&acs->css_cal);
-    hessi_css_init(&acs->css);
+    hessi_mag_init(&acs->mag); /* default calibration (P-07) */
+    hessi_css_init(&acs->css); /* P-05 boresights */
+    hessi_fss_init(&acs->fss); /* seed Sec 4.3 reticle constants */
     hessi_sas_init(&acs->sas);
     /* HESSI-5.1-R1, HESSI-7.2-R2 (T-09): power-on mode is MODE_COMMAND (default 1 = Acquisition) */
     hessi_ctrl_init(&acs->ctrl, &acs->params);
@@ -655,13 +654,13 @@ static void sun_processing(hessi_acs_t *acs, double t_c)
     for (i = 0u; i < 8u; ++i) {
         css_a[i] = (double)acs->in.css_counts[i] * CSS_LSB_A;
     }
-    hessi_css_step(&acs->css, &acs->params, &acs->css_cal, css_a);
+    hessi_css_step(&acs->css, &acs->params, css_a);
 
     /* HESSI-4.3-R1..R8: FSS Gray codes and sin/cos volts -> aspect angles -> Sun vector */
     for (i = 0u; i < 4u; ++i) {
         fss_v[i] = (double)acs->in.fss_ana_counts[i] * FSS_LSB_V;
     }
-    hessi_fss_decode(&acs->params, acs->in.coarse_gray[0], acs->in.coarse_gray[1], fss_v, &acs->fss);
+    hessi_fss_step(&acs->fss, &acs->params, acs->in.coarse_gray[0], acs->in.coarse_gray[1], fss_v);
 
     /* HESSI-4.4-R1..R6: a packet completed since the last cycle, read now; propagate every cycle */
     if (acs->in.sas_packet_pending) {
@@ -728,7 +727,7 @@ static void run_cycle(hessi_acs_t *acs, uint32_t tick)
         volts[i] = (double)acs->in.mag_counts[i] * MAG_LSB_V;
     }
     if (acs->in.mag_ever) {
-        hessi_mag_step(&acs->mag, &acs->params, &acs->mag_cal, volts, acs->i_prev, t_c, HESSI_TICK_S);
+        hessi_mag_step(&acs->mag, &acs->params, volts, acs->i_prev, t_c, HESSI_TICK_S);
     }
     sun_processing(acs, t_c);
 

@@ -118,17 +118,15 @@ typedef struct {
     uint8_t staged_count;
     bool staging;
 
-    hessi_mag_cal_t mag_cal;
     hessi_mag_state_t mag;
-    hessi_css_cal_t css_cal;
     hessi_css_state_t css;
-    hessi_fss_out_t fss;
+    hessi_fss_state_t fss;
     hessi_sas_state_t sas;
     hessi_sense_t sense; /* this cycle's processed sensor picture (sec 4 -> sec 5-6) */
     hessi_inputs_t in;
 
     /* mode control and laws (sec 5-6): mode, to_idle_flag, ground_mode, timers, commands */
-    hessi_ctrl_t ctrl;
+    hessi_ctrl_state_t ctrl;
     uint8_t sun_sensor_toggle; /* Table 7-2: 0 = FSS, 1 = SAS */
 
     /* actuator commands */

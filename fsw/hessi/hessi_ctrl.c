@@ -420,7 +420,7 @@ static void ctrl_fine_init(hessi_fine_state_t *f, const hessi_params_t *p, doubl
  * cycle's (mode entry, SPI 0->1, FSS<->SAS switch: P-16). Requires in->fine_spi = 1.
  * HESSI-6.2.2-R1, -R2, -R3, HESSI-6.4.1-R1, -R2, -R6, HESSI-4.4-R6; OCR-21, OCR-03.
  * Units: S [-], S-dot [1/s], omega [rad/s], tau [N*m], gamma [rad]. */
-static void ctrl_fine_run(hessi_ctrl_t *c, const hessi_params_t *p, const hessi_ctrl_in_t *in, double h)
+static void ctrl_fine_run(hessi_ctrl_state_t *c, const hessi_params_t *p, const hessi_ctrl_in_t *in, double h)
 {
     hessi_fine_state_t *f = &c->fine;
     double a_hi = p->v[HESSI_P_A_F_HIGH];
@@ -476,7 +476,7 @@ static void ctrl_fine_run(hessi_ctrl_t *c, const hessi_params_t *p, const hessi_
 /* Mode entry (any cause): P-19 step 5 - the new mode's timers and filters reset (P-16),
  * point_check = POINT_CHECK, spin_check = SPIN_CHECK; leaving Idle clears to_idle_flag.
  * Returns 1 if the mode changed. Seed Sec 6.6; HESSI-6.6-R8, HESSI-7.3-R1, HESSI-6.4.1-R3, HESSI-6.4.2-R1. */
-static uint8_t ctrl_enter_mode(hessi_ctrl_t *c, const hessi_params_t *p, uint8_t mode)
+static uint8_t ctrl_enter_mode(hessi_ctrl_state_t *c, const hessi_params_t *p, uint8_t mode)
 {
     if (mode == c->mode) {
         return 0u;
@@ -500,7 +500,7 @@ static uint8_t ctrl_enter_mode(hessi_ctrl_t *c, const hessi_params_t *p, uint8_t
 
 /* Seed Sec 5.1 (wake-up mode), Sec 7.1 (MODE_COMMAND, POINT_CHECK, SPIN_CHECK defaults), Sec 7.2;
  * HESSI-5.1-R1, HESSI-7.2-R2; T-09. */
-void hessi_ctrl_init(hessi_ctrl_t *c, const hessi_params_t *p)
+void hessi_ctrl_init(hessi_ctrl_state_t *c, const hessi_params_t *p)
 {
     double mc;
 
@@ -521,14 +521,14 @@ void hessi_ctrl_init(hessi_ctrl_t *c, const hessi_params_t *p)
     }
     c->to_idle_flag = 0u;
     c->ground_mode = 0u;
-    hessi_acq_reset(&c->acq);
+    hessi_acq_init(&c->acq);
     ctrl_fine_reset(&c->fine);
     ctrl_coarse_reset(&c->coarse);
 }
 
 /* Seed Sec 5.5, Sec 6.6 (Table 6-1 ground paths), Sec 7.2 (ground_mode holds the mode);
  * HESSI-5.5-R1, HESSI-6.6-R4, -R5, -R7, -R8, HESSI-7.2-R2, HESSI-7.3-R1; P-20. */
-int hessi_ctrl_ground_mode(hessi_ctrl_t *c, const hessi_params_t *p, uint8_t ground_mode)
+int hessi_ctrl_ground_mode(hessi_ctrl_state_t *c, const hessi_params_t *p, uint8_t ground_mode)
 {
     if ((c == NULL) || (p == NULL)) {
         return HESSI_CTRL_NOT_ALLOWED;
@@ -559,7 +559,7 @@ int hessi_ctrl_ground_mode(hessi_ctrl_t *c, const hessi_params_t *p, uint8_t gro
 
 /* Seed Sec 7.1 (MODE_COMMAND*), Sec 7.2 ("mode_command simply initializes the mode");
  * HESSI-7.2-R2, HESSI-7.3-R1. */
-void hessi_ctrl_mode_command(hessi_ctrl_t *c, const hessi_params_t *p, uint8_t mode)
+void hessi_ctrl_mode_command(hessi_ctrl_state_t *c, const hessi_params_t *p, uint8_t mode)
 {
     if ((c == NULL) || (p == NULL)) {
         return;
@@ -580,7 +580,7 @@ void hessi_ctrl_mode_command(hessi_ctrl_t *c, const hessi_params_t *p, uint8_t m
 /* Validate this cycle's sensor picture (seed Sec 4 -> Sec 6, Table 7-2) and pick the fine sensor
  * (sun_sensor_toggle: HESSI-4.4-R6, HESSI-6.4.1-R6, HESSI-7.2-R3). Counts bad inputs; P-17.
  * Units: B [T], Omega [rad/s], S [-]. */
-static void ctrl_inputs(hessi_ctrl_t *c, const hessi_sense_t *s, uint8_t toggle, hessi_ctrl_in_t *in)
+static void ctrl_inputs(hessi_ctrl_state_t *c, const hessi_sense_t *s, uint8_t toggle, hessi_ctrl_in_t *in)
 {
     const double *sv;
     uint8_t spi;
@@ -633,7 +633,7 @@ static void ctrl_inputs(hessi_ctrl_t *c, const hessi_sense_t *s, uint8_t toggle,
  * definitions and precedence. Returns the next mode (= current if none) and *flag (Table 7-4).
  * Seed Sec 6.6, Table 6-1, Table 7-4; HESSI-6.6-R1..R9, HESSI-7.3-R1; OCR-15, OCR-16, OCR-23,
  * OCR-24, OCR-37; P-15. Units: beta [rad], Omega [rad/s], t [s]. */
-static uint8_t ctrl_transitions(hessi_ctrl_t *c, const hessi_params_t *p, const hessi_ctrl_in_t *in,
+static uint8_t ctrl_transitions(hessi_ctrl_state_t *c, const hessi_params_t *p, const hessi_ctrl_in_t *in,
                                 double h, uint8_t *flag)
 {
     uint8_t next = c->mode;
@@ -726,7 +726,7 @@ static uint8_t ctrl_transitions(hessi_ctrl_t *c, const hessi_params_t *p, const 
 /* P-19 step 6: the control law of the current mode into m[3] [A*m^2]. Seed Sec 6.1-6.5;
  * HESSI-5-R2..R8, HESSI-6.1-R1..R3, HESSI-6.2-R1, HESSI-6.2.1-R1, HESSI-6.2.2-R1..R4, HESSI-6.3-R1,
  * HESSI-6.4-R1, HESSI-6.4.1-R1..R6, HESSI-6.4.2-R1, HESSI-6.5-R1; OCR-04, OCR-31; P-12, P-17, P-18. */
-static void ctrl_law(hessi_ctrl_t *c, const hessi_params_t *p, const hessi_sense_t *s,
+static void ctrl_law(hessi_ctrl_state_t *c, const hessi_params_t *p, const hessi_sense_t *s,
                      const hessi_ctrl_in_t *in, double h, double m[3])
 {
     double m_high = p->v[HESSI_P_TQR_SAT_HIGH];
@@ -834,7 +834,7 @@ static void ctrl_law(hessi_ctrl_t *c, const hessi_params_t *p, const hessi_sense
 /* One 8 Hz cycle: P-19 steps 4 (transitions), 5 (mode-entry resets), 6 (law), then the current
  * scaling and clip. Seed Sec 6.1-6.6; requirements as listed in hessi_ctrl.h.
  * Units: h [s], m_out [A*m^2], i_out [A]. */
-void hessi_ctrl_step(hessi_ctrl_t *c, const hessi_params_t *p, const hessi_sense_t *s,
+void hessi_ctrl_step(hessi_ctrl_state_t *c, const hessi_params_t *p, const hessi_sense_t *s,
                      uint8_t sun_sensor_toggle, double h, double m_out[3], double i_out[3])
 {
     hessi_ctrl_in_t in;

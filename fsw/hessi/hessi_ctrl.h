@@ -20,7 +20,7 @@
  *   6. the control law of the (new) mode, then I = SF_TQR * M clipped per rod to +-TQR_I_MAX.
  *
  * Units: SI throughout - T, T/s, rad, rad/s, s, A*m^2 (dipole), N*m (torque), A (current).
- * All state is in hessi_ctrl_t (caller owned); no statics, no heap, no I/O, no recursion.
+ * All state is in hessi_ctrl_state_t (caller owned); no statics, no heap, no I/O, no recursion.
  */
 #ifndef HESSI_CTRL_H
 #define HESSI_CTRL_H
@@ -70,10 +70,10 @@ extern "C" {
  * and on an FSS<->SAS switch, at the steady state of a pure spin at Omega_hat through the first
  * sample (equal to the literal P-16 start when Omega_hat = 0). */
 typedef struct {
-    hessi_lp_t lp_s[2];   /* a_f_high low-pass on S_x, S_y (HESSI-6.2.2-R1) */
-    hessi_d_t d_s[2];     /* BDF2 on S_xf, S_yf (HESSI-6.2.2-R1) */
-    hessi_lp_t lp_w[2];   /* a_f_low low-pass on omega_x, omega_y (HESSI-6.2.2-R2) */
-    hessi_lp_t lp_gamma;  /* a_f_low low-pass on gamma, Normal only (HESSI-6.4.1-R2) */
+    hessi_lp_state_t lp_s[2];   /* a_f_high low-pass on S_x, S_y (HESSI-6.2.2-R1) */
+    hessi_d_state_t d_s[2];     /* BDF2 on S_xf, S_yf (HESSI-6.2.2-R1) */
+    hessi_lp_state_t lp_w[2];   /* a_f_low low-pass on omega_x, omega_y (HESSI-6.2.2-R2) */
+    hessi_lp_state_t lp_gamma;  /* a_f_low low-pass on gamma, Normal only (HESSI-6.4.1-R2) */
     double s_in[2];       /* S_x, S_y fed to the chain this cycle (bias removed in Normal) [-] */
     double s_f[2];        /* S_xf, S_yf [-] */
     double s_dot[2];      /* dS_xf/dt, dS_yf/dt [1/s] */
@@ -88,12 +88,12 @@ typedef struct {
 
 /* Coarse precession B-dot_z filter of seed Sec 6.2.1 (E-PREC-C): BDF2 then a_f_low low-pass. */
 typedef struct {
-    hessi_d_t d_bz;       /* BDF2 on B_zf */
-    hessi_lp_t lp_bz;     /* a_f_low low-pass (unity DC gain, OCR-02) */
+    hessi_d_state_t d_bz;       /* BDF2 on B_zf */
+    hessi_lp_state_t lp_bz;     /* a_f_low low-pass (unity DC gain, OCR-02) */
     double bdot_zf;       /* filtered dB_z/dt [T/s] */
 } hessi_coarse_state_t;
 
-typedef struct hessi_ctrl_s {
+typedef struct hessi_ctrl_state_s {
     uint8_t mode;            /* current mode, P-01 (Table 7-3 "mode") */
     uint8_t to_idle_flag;    /* Table 7-4: 0, 2..5 (never 1) */
     uint8_t ground_mode;     /* Table 7-2: 0 = no hold, else the held mode (P-20) */
@@ -125,12 +125,12 @@ typedef struct hessi_ctrl_s {
     hessi_acq_state_t acq;      /* Acquisition law state (seed Sec 6.1) */
     hessi_fine_state_t fine;    /* fine precession / nutation chain (seed Sec 6.2.2, 6.4.1) */
     hessi_coarse_state_t coarse;/* coarse precession B-dot_z (seed Sec 6.2.1) */
-} hessi_ctrl_t;
+} hessi_ctrl_state_t;
 
 /* Power-on (T-09): mode = MODE_COMMAND (default 1 = Acquisition, HESSI-5.1-R1), point_check =
  * POINT_CHECK, spin_check = SPIN_CHECK, to_idle_flag = 0, no ground hold, every filter reset (P-16),
  * counters zero. Seed Sec 5.1, Sec 7.1-7.2; HESSI-5.1-R1, HESSI-7.2-R2. */
-void hessi_ctrl_init(hessi_ctrl_t *c, const hessi_params_t *p);
+void hessi_ctrl_init(hessi_ctrl_state_t *c, const hessi_params_t *p);
 
 /* Ground command ground_mode (Table 7-2, 0-5). P-20: 0 releases the hold (mode unchanged); 1-5 is
  * accepted only on a Table 6-1 ground path - any mode -> Idle, Idle -> any mode, or the current mode
@@ -138,13 +138,13 @@ void hessi_ctrl_init(hessi_ctrl_t *c, const hessi_params_t *p);
  * HESSI_CTRL_ACCEPTED (0) or HESSI_CTRL_NOT_ALLOWED (7: nothing changed, n_ground_rejected counted).
  * A ground-commanded Idle entry sets to_idle_flag = 0; any exit from Idle sets it to 0.
  * Seed Sec 5.5, 6.6 (Table 6-1), 7.2; HESSI-5.5-R1, HESSI-6.6-R4, -R5, -R7, -R8, HESSI-7.2-R2, HESSI-7.3-R1. */
-int hessi_ctrl_ground_mode(hessi_ctrl_t *c, const hessi_params_t *p, uint8_t ground_mode);
+int hessi_ctrl_ground_mode(hessi_ctrl_state_t *c, const hessi_params_t *p, uint8_t ground_mode);
 
 /* MODE_COMMAND uplink (Table 7-1 row 1, already range-checked 1-5): sets the mode once
  * (HESSI-7.2-R2), with the mode-entry resets when the mode changes. Ignored (counted) while a
  * ground hold is active ("ground_mode holds the mode until it is reset to zero") or if not 1-5.
  * Seed Sec 7.1, 7.2; HESSI-7.2-R2, HESSI-7.3-R1. */
-void hessi_ctrl_mode_command(hessi_ctrl_t *c, const hessi_params_t *p, uint8_t mode);
+void hessi_ctrl_mode_command(hessi_ctrl_state_t *c, const hessi_params_t *p, uint8_t mode);
 
 /* One 8 Hz cycle, P-19 steps 4-6 (see the file comment). s = this cycle's processed sensors,
  * sun_sensor_toggle (Table 7-2: 0 = FSS, 1 = SAS), h = cycle period [s]. Outputs m_out [A*m^2]
@@ -154,7 +154,7 @@ void hessi_ctrl_mode_command(hessi_ctrl_t *c, const hessi_params_t *p, uint8_t m
  * Seed Sec 6.1-6.6; HESSI-5-R2..R8, HESSI-6.1-R1..R3, HESSI-6.2-R1, HESSI-6.2.1-R1,
  * HESSI-6.2.2-R1..R4, HESSI-6.3-R1, HESSI-6.4-R1, HESSI-6.4.1-R1..R6, HESSI-6.4.2-R1, HESSI-6.5-R1,
  * HESSI-6.6-R1..R9, HESSI-7.3-R1, HESSI-4.4-R6. */
-void hessi_ctrl_step(hessi_ctrl_t *c, const hessi_params_t *p, const hessi_sense_t *s,
+void hessi_ctrl_step(hessi_ctrl_state_t *c, const hessi_params_t *p, const hessi_sense_t *s,
                      uint8_t sun_sensor_toggle, double h, double m_out[3], double i_out[3]);
 
 /* ---- pure helpers (exposed for unit tests; used by hessi_ctrl_step) ---- */

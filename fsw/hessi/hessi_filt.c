@@ -15,7 +15,7 @@ static int hessi_lp_coeff_ok(double a, double h)
 }
 
 /* Seed Sec 4.1.1; HESSI-4.1.1-R4; P-16. */
-void hessi_lp_reset(hessi_lp_t *f)
+void hessi_lp_reset(hessi_lp_state_t *f)
 {
     if (f != NULL) {
         f->y = 0.0;
@@ -24,7 +24,7 @@ void hessi_lp_reset(hessi_lp_t *f)
 }
 
 /* Seed Sec 4.1.1; HESSI-4.1.1-R4; explicit state, used for step responses from rest (U-02). */
-void hessi_lp_preset(hessi_lp_t *f, double y0)
+void hessi_lp_preset(hessi_lp_state_t *f, double y0)
 {
     if (f != NULL) {
         f->y = y0;
@@ -34,7 +34,7 @@ void hessi_lp_preset(hessi_lp_t *f, double y0)
 
 /* LP_a: y[k] = (y[k-1] + a*h*x[k]) / (1 + a*h). Seed Sec 4.1.1, Sec 6.1 (OCR-02 unity DC gain);
  * HESSI-4.1.1-R4, HESSI-6.1-R2; P-16 first-sample initialisation. Units: a [rad/s], h [s]. */
-double hessi_lp_step(hessi_lp_t *f, double a, double h, double x)
+double hessi_lp_step(hessi_lp_state_t *f, double a, double h, double x)
 {
     double ah;
 
@@ -54,7 +54,7 @@ double hessi_lp_step(hessi_lp_t *f, double a, double h, double x)
 }
 
 /* Seed Sec 4.1.1; HESSI-4.1.1-R4; P-16. */
-void hessi_lp3_reset(hessi_lp3_t *f)
+void hessi_lp3_reset(hessi_lp3_state_t *f)
 {
     int i;
 
@@ -67,7 +67,7 @@ void hessi_lp3_reset(hessi_lp3_t *f)
 }
 
 /* Seed Sec 4.1.1; HESSI-4.1.1-R4; explicit state. */
-void hessi_lp3_preset(hessi_lp3_t *f, const double y0[3])
+void hessi_lp3_preset(hessi_lp3_state_t *f, const double y0[3])
 {
     int i;
 
@@ -80,7 +80,7 @@ void hessi_lp3_preset(hessi_lp3_t *f, const double y0[3])
 }
 
 /* 3-vector LP_a. Seed Sec 4.1.1 (B_f), Sec 6.1 (B-dot_f); HESSI-4.1.1-R4, HESSI-6.1-R2; P-16. */
-void hessi_lp3_step(hessi_lp3_t *f, double a, double h, const double x[3], double y[3])
+void hessi_lp3_step(hessi_lp3_state_t *f, double a, double h, const double x[3], double y[3])
 {
     double xin[3];
     double ah;
@@ -117,7 +117,7 @@ void hessi_lp3_step(hessi_lp3_t *f, double a, double h, const double x[3], doubl
 }
 
 /* Seed Sec 6.1; HESSI-6.1-R2; P-16. */
-void hessi_d_reset(hessi_d_t *d)
+void hessi_d_reset(hessi_d_state_t *d)
 {
     if (d != NULL) {
         d->x1 = 0.0;
@@ -128,7 +128,7 @@ void hessi_d_reset(hessi_d_t *d)
 
 /* BDF2: y[k] = (3 x[k] - 4 x[k-1] + x[k-2]) / (2h). Seed Sec 6.1, 6.2.2; HESSI-6.1-R2; P-16.
  * Units: h [s]; output [unit of x per s]. */
-double hessi_d_step(hessi_d_t *d, double h, double x)
+double hessi_d_step(hessi_d_state_t *d, double h, double x)
 {
     double y;
 
@@ -152,7 +152,7 @@ double hessi_d_step(hessi_d_t *d, double h, double x)
 }
 
 /* Seed Sec 6.1; HESSI-6.1-R2; P-16. */
-void hessi_d3_reset(hessi_d3_t *d)
+void hessi_d3_reset(hessi_d3_state_t *d)
 {
     int i;
 
@@ -166,7 +166,7 @@ void hessi_d3_reset(hessi_d3_t *d)
 }
 
 /* 3-vector BDF2. Seed Sec 6.1 (B-dot of B_f); HESSI-6.1-R2; P-16. */
-void hessi_d3_step(hessi_d3_t *d, double h, const double x[3], double y[3])
+void hessi_d3_step(hessi_d3_state_t *d, double h, const double x[3], double y[3])
 {
     double xin[3];
     int i;

@@ -9,20 +9,64 @@
 #include <math.h>
 #include <stddef.h>
 
+#include "fsw_vec.h"
+
 #define HESSI_MAG_TWO_PI 6.283185307179586476925 /* [rad] */
 
 /* P-07: A = I, F = 1.2e-5 T/V on each axis. Seed Sec 4.1.1 (A, F from the Ithaco ADP). */
-const hessi_mag_cal_t HESSI_MAG_CAL_DEFAULT = {
+const hessi_mag_cfg_t HESSI_MAG_CFG_DEFAULT = {
     { { 1.0, 0.0, 0.0 }, { 0.0, 1.0, 0.0 }, { 0.0, 0.0, 1.0 } },
     { 1.2e-5, 1.2e-5, 1.2e-5 }
 };
 
 /* Seed Sec 4.1.1; HESSI-4.1.1-R2; P-07. */
-void hessi_mag_cal_default(hessi_mag_cal_t *cal)
+void hessi_mag_cfg_default(hessi_mag_cfg_t *cfg)
 {
-    if (cal != NULL) {
-        *cal = HESSI_MAG_CAL_DEFAULT;
+    if (cfg != NULL) {
+        *cfg = HESSI_MAG_CFG_DEFAULT;
     }
+}
+
+/* Finite A and F, F_j > 0 [T/V], |det A| >= HESSI_MAG_DET_A_MIN. Seed Sec 4.1.1; HESSI-4.1.1-R2;
+ * P-07; DESIGN.md Sec 7. */
+int hessi_mag_cfg_check(const hessi_mag_cfg_t *cfg)
+{
+    double det;
+    int i;
+    int j;
+
+    if (cfg == NULL) {
+        return HESSI_MAG_EINVAL;
+    }
+    for (i = 0; i < 3; i++) {
+        for (j = 0; j < 3; j++) {
+            if (!isfinite(cfg->A[i][j])) {
+                return HESSI_MAG_EINVAL;
+            }
+        }
+        if (!isfinite(cfg->F[i]) || !(cfg->F[i] > 0.0)) {
+            return HESSI_MAG_EINVAL;
+        }
+    }
+    det = fsw_m3_det(cfg->A);
+    if (!isfinite(det) || !(fabs(det) >= HESSI_MAG_DET_A_MIN)) {
+        return HESSI_MAG_EINVAL;
+    }
+    return HESSI_MAG_OK;
+}
+
+/* Seed Sec 4.1.1; HESSI-4.1.1-R2; DESIGN.md Sec 7 (reject the whole load on any error). */
+int hessi_mag_load(hessi_mag_state_t *s, const hessi_mag_cfg_t *cfg)
+{
+    if (s == NULL) {
+        return HESSI_MAG_EINVAL;
+    }
+    if (hessi_mag_cfg_check(cfg) != HESSI_MAG_OK) {
+        s->n_rejected_loads++;
+        return HESSI_MAG_EINVAL;
+    }
+    s->cfg = *cfg;
+    return HESSI_MAG_OK;
 }
 
 /* Zero one axis completely (estimate invalid). Seed Sec 4.1.2; HESSI-4.1.2-R6 (validity, P-14). */
@@ -44,9 +88,20 @@ static void hessi_spin_axis_reset(hessi_spin_axis_t *ax)
     ax->n_reject = 0u;
 }
 
+/* Seed Sec 4.1, Sec 5.1 (reboot); HESSI-4.1.1-R2, HESSI-5.1-R1; P-07. */
+void hessi_mag_init(hessi_mag_state_t *s)
+{
+    if (s == NULL) {
+        return;
+    }
+    s->cfg = HESSI_MAG_CFG_DEFAULT;
+    s->n_rejected_loads = 0u;
+    hessi_mag_reset(s);
+}
+
 /* Seed Sec 4.1, Sec 5.1 (reboot); HESSI-4.1.1-R4, HESSI-4.1.2-R6, HESSI-5.1-R1; P-16 (filters start
  * uninitialised). */
-void hessi_mag_init(hessi_mag_state_t *s)
+void hessi_mag_reset(hessi_mag_state_t *s)
 {
     int i;
 
@@ -76,7 +131,7 @@ void hessi_mag_init(hessi_mag_state_t *s)
  * OCR-07: Table 7-1 MAG_BIAS_* are tesla, so the bias is subtracted after scaling
  * (equivalent to V_bias = (A*F)^-1 * b_T). P-22: MAG_BIAS_Z (id 48) completes the vector.
  * C_TQR(i,j) = param HESSI_P_TQR_COMP11 + 3*i + j (row i = MAG axis, column j = rod, 0-based). */
-void hessi_mag_field(const hessi_params_t *p, const hessi_mag_cal_t *cal, const double volts[3],
+void hessi_mag_field(const hessi_params_t *p, const hessi_mag_cfg_t *cfg, const double volts[3],
                      const double i_prev[3], double b_out[3])
 {
     double u[3];    /* TQR-compensated MAG voltage [V] */
@@ -84,7 +139,7 @@ void hessi_mag_field(const hessi_params_t *p, const hessi_mag_cal_t *cal, const 
     int i;
     int j;
 
-    if ((p == NULL) || (cal == NULL) || (volts == NULL) || (i_prev == NULL) || (b_out == NULL)) {
+    if ((p == NULL) || (cfg == NULL) || (volts == NULL) || (i_prev == NULL) || (b_out == NULL)) {
         return;
     }
     for (i = 0; i < 3; i++) {
@@ -100,7 +155,7 @@ void hessi_mag_field(const hessi_params_t *p, const hessi_mag_cal_t *cal, const 
     for (i = 0; i < 3; i++) {
         double acc = 0.0; /* [T] */
         for (j = 0; j < 3; j++) {
-            acc += cal->A[i][j] * cal->F[j] * u[j];
+            acc += cfg->A[i][j] * cfg->F[j] * u[j];
         }
         b_out[i] = acc - bias[i];
     }
@@ -239,8 +294,8 @@ static void hessi_mag_combine(hessi_mag_state_t *s, double t_c)
 /* One MAG cycle. Seed Sec 4.1.1, 4.1.2; HESSI-4.1.1-R1..R5 (A_LP_MAG = id 43, P-02),
  * HESSI-4.1.2-R1..R6 (SPIN_EST_HYST = id 50, SPIN_EST_BPERP_MIN = id 51, P-14).
  * Units: volts [V], i_prev [A], t_c [s], h [s]. */
-void hessi_mag_step(hessi_mag_state_t *s, const hessi_params_t *p, const hessi_mag_cal_t *cal,
-                    const double volts[3], const double i_prev[3], double t_c, double h)
+void hessi_mag_step(hessi_mag_state_t *s, const hessi_params_t *p, const double volts[3],
+                    const double i_prev[3], double t_c, double h)
 {
     double b[3];
     double hys;
@@ -250,7 +305,7 @@ void hessi_mag_step(hessi_mag_state_t *s, const hessi_params_t *p, const hessi_m
     int i;
     int ok = 1;
 
-    if ((s == NULL) || (p == NULL) || (cal == NULL) || (volts == NULL) || (i_prev == NULL)) {
+    if ((s == NULL) || (p == NULL) || (volts == NULL) || (i_prev == NULL)) {
         return;
     }
     for (i = 0; i < 3; i++) {
@@ -268,7 +323,7 @@ void hessi_mag_step(hessi_mag_state_t *s, const hessi_params_t *p, const hessi_m
     s->n_cycles++;
 
     /* (a) E-MAG, (b) LP with a_LP_MAG; P-16: the first sample initialises the filter */
-    hessi_mag_field(p, cal, volts, i_prev, b);
+    hessi_mag_field(p, &s->cfg, volts, i_prev, b);
     hessi_lp3_step(&s->lp, p->v[HESSI_P_A_LP_MAG], h, b, s->bf);
     for (i = 0; i < 3; i++) {
         s->b[i] = b[i];

@@ -23,6 +23,9 @@
  *       - B_cf_old = B_cf every cycle (R4).
  *     Omega_hat = mean of the valid axes, or the one valid axis (R5, P-14 validity).
  *
+ * Module shape (issue 12): hessi_mag_cfg_t (calibration A, F) with hessi_mag_cfg_default /
+ * hessi_mag_cfg_check / hessi_mag_load, caller-owned hessi_mag_state_t, hessi_mag_init /
+ * hessi_mag_reset, one hessi_mag_step per 8 Hz cycle.
  * All state lives in hessi_mag_state_t (caller owned); no statics, no heap, no I/O.
  */
 #ifndef HESSI_MAG_H
@@ -40,14 +43,20 @@ extern "C" {
 #define HESSI_SPIN_EST_MAX_RADPS 2.0   /* plausibility upper bound [rad/s] (P-14, Table 7-3)      */
 #define HESSI_SPIN_EST_STALE_S 600.0   /* no accepted update for longer -> stale flag [s] (E-SPIN) */
 
-/* MAG calibration (P-07; Ithaco ADP values, build-time, not uplinked). */
+#define HESSI_MAG_OK 0         /* hessi_mag_cfg_check / hessi_mag_load: table accepted */
+#define HESSI_MAG_EINVAL (-1)  /* table rejected (nothing changed) */
+#define HESSI_MAG_DET_A_MIN 0.5 /* |det A| below this is not an alignment (a rotation has det 1) [-] */
+
+/* MAG configuration: the calibration table (P-07; Ithaco ADP values, build-time, not uplinked;
+ * digest H Sec 3 "(cfg)"). The Table 7-1 values the module uses (MAG_BIAS_*, TQR_COMPij, A_LP_MAG,
+ * SPIN_EST_*) stay in hessi_params_t, passed to every step. */
 typedef struct {
     double A[3][3]; /* alignment matrix, row = body axis, column = MAG axis [-] */
     double F[3];    /* diagonal scale factor per MAG axis [T/V] */
-} hessi_mag_cal_t;
+} hessi_mag_cfg_t;
 
 /* Default calibration: A = I, F = 1.2e-5 T/V per axis (+-600 mG over +-5 V, P-07). */
-extern const hessi_mag_cal_t HESSI_MAG_CAL_DEFAULT;
+extern const hessi_mag_cfg_t HESSI_MAG_CFG_DEFAULT;
 
 /* Per-axis zero-crossing estimator state (seed Sec 4.1.2). */
 typedef struct {
@@ -69,7 +78,9 @@ typedef struct {
 
 /* MAG processing state (seed Sec 4.1) - one per node. */
 typedef struct {
-    hessi_lp3_t lp;             /* E-MAG low-pass state */
+    hessi_mag_cfg_t cfg;        /* calibration in effect (RAM copy; changed only by hessi_mag_load) */
+    uint32_t n_rejected_loads;  /* calibration loads rejected whole by hessi_mag_cfg_check [-] */
+    hessi_lp3_state_t lp;       /* E-MAG low-pass state */
     double b[3];                /* B, calibrated field, body frame [T] */
     double bf[3];               /* B_f, filtered field [T] (Table 7-3 MAGx/y/z) */
     double b_perp;              /* |B_perp_f| = sqrt(B_xf^2 + B_yf^2) [T] */
@@ -85,16 +96,32 @@ typedef struct {
     uint32_t n_bad_input;       /* telemetry: cycles skipped for non-finite input or h <= 0 */
 } hessi_mag_state_t;
 
-/* Copy HESSI_MAG_CAL_DEFAULT into a RAM calibration struct. Seed Sec 4.1.1; HESSI-4.1.1-R2; P-07. */
-void hessi_mag_cal_default(hessi_mag_cal_t *cal);
+/* Copy HESSI_MAG_CFG_DEFAULT into a calibration table. Seed Sec 4.1.1; HESSI-4.1.1-R2; P-07. */
+void hessi_mag_cfg_default(hessi_mag_cfg_t *cfg);
 
-/* Power-on / reset: all zero, filters uninitialised (P-16), estimate invalid. Seed Sec 4.1, 5.1. */
+/* Validate a calibration table: every element finite, F_j > 0, |det A| >= HESSI_MAG_DET_A_MIN.
+ * Returns HESSI_MAG_OK or HESSI_MAG_EINVAL (also for NULL). Seed Sec 4.1.1; HESSI-4.1.1-R2; P-07;
+ * DESIGN.md Sec 7 (validated load). */
+int hessi_mag_cfg_check(const hessi_mag_cfg_t *cfg);
+
+/* Whole-table calibration load: validated by hessi_mag_cfg_check, then copied into s->cfg; on any
+ * error nothing changes and n_rejected_loads is counted. Returns HESSI_MAG_OK / HESSI_MAG_EINVAL.
+ * Seed Sec 4.1.1; HESSI-4.1.1-R2; DESIGN.md Sec 7. */
+int hessi_mag_load(hessi_mag_state_t *s, const hessi_mag_cfg_t *cfg);
+
+/* Power-on: default calibration (HESSI_MAG_CFG_DEFAULT), n_rejected_loads = 0, then hessi_mag_reset.
+ * Seed Sec 4.1, 5.1; HESSI-4.1.1-R2, HESSI-5.1-R1. */
 void hessi_mag_init(hessi_mag_state_t *s);
 
-/* E-MAG field determination, pure: b_out = A*F*(volts - C_TQR*i_prev) - b_T [T].
+/* Reset the processing: outputs and counters zero, filters uninitialised (P-16), estimate invalid;
+ * the calibration in effect and n_rejected_loads are kept. Seed Sec 4.1, 5.1; HESSI-4.1.1-R4,
+ * HESSI-4.1.2-R6. */
+void hessi_mag_reset(hessi_mag_state_t *s);
+
+/* E-MAG field determination, pure: b_out = A*F*(volts - C_TQR*i_prev) - b_T [T], A and F from cfg.
  * volts [V] (MAG1..3), i_prev [A] (previous-cycle TQR commands, P-13). Seed Sec 4.1.1;
  * HESSI-4.1.1-R1, HESSI-4.1.1-R2, HESSI-4.1.1-R3; OCR-07, P-22. */
-void hessi_mag_field(const hessi_params_t *p, const hessi_mag_cal_t *cal, const double volts[3],
+void hessi_mag_field(const hessi_params_t *p, const hessi_mag_cfg_t *cfg, const double volts[3],
                      const double i_prev[3], double b_out[3]);
 
 /* Spec interpolation of the zero-crossing time, pure: t_c - b*h/(b - b_old) [s].
@@ -109,12 +136,12 @@ void hessi_spin_axis_clear_history(hessi_spin_axis_t *ax);
  * Seed Sec 4.1.2; HESSI-4.1.2-R1, -R2, -R3, -R4, -R6; OCR-01. */
 void hessi_spin_axis_step(hessi_spin_axis_t *ax, double b, double t_c, double h, double hys);
 
-/* One 8 Hz MAG cycle: E-MAG, LP, field gate, E-SPIN on x and y, combined estimate.
- * volts [V], i_prev [A], t_c = SC_time of this sample [s] (double, OCR-26), h [s].
+/* One 8 Hz MAG cycle: E-MAG (calibration s->cfg), LP, field gate, E-SPIN on x and y, combined
+ * estimate. volts [V], i_prev [A], t_c = SC_time of this sample [s] (double, OCR-26), h [s].
  * Non-finite input or h <= 0: the cycle is skipped (state held) and n_bad_input counted.
  * Seed Sec 4.1.1, 4.1.2; HESSI-4.1.1-R1..R5, HESSI-4.1.2-R1..R6. */
-void hessi_mag_step(hessi_mag_state_t *s, const hessi_params_t *p, const hessi_mag_cal_t *cal,
-                    const double volts[3], const double i_prev[3], double t_c, double h);
+void hessi_mag_step(hessi_mag_state_t *s, const hessi_params_t *p, const double volts[3],
+                    const double i_prev[3], double t_c, double h);
 
 #ifdef __cplusplus
 }

@@ -18,12 +18,11 @@
 #define HESSI_CSS_SIN_E 0.57735026918962576451
 
 /* E-FSS constants of seed Sec 4.3 steps 4-5 [-] (reticle units; 1.4553 = n, 1.117898 = n^2 - 1,
- * 0.202644 = t^2, digest E-FSS). */
-#define HESSI_FSS_SCALE 0.011
-#define HESSI_FSS_OFFSET 0.176
-#define HESSI_FSS_T2 0.202644
-#define HESSI_FSS_N2M1 1.117898
-#define HESSI_FSS_N 1.4553
+ * 0.202644 = t^2, digest E-FSS): the defaults of hessi_fss_cfg_t. */
+static const hessi_fss_cfg_t HESSI_FSS_CFG_DEFAULT = { 0.011, 0.176, 0.202644, 1.117898, 1.4553 };
+
+/* The seed Sec 4.4 packet timing: the defaults of hessi_sas_cfg_t. */
+static const hessi_sas_cfg_t HESSI_SAS_CFG_DEFAULT = { HESSI_SAS_H_S, HESSI_SAS_STALE_S };
 
 /* ---------------------------------------------------------------------------------------------
  * small vector helpers (no state)
@@ -110,28 +109,71 @@ static int hessi_sun_solve3(const hessi_sun_m3_t *a, const double b[3], double x
 
 /* P-05 table: CSS 2j+1 / 2j+2 on array j at psi_j = j * 90 deg, n = (cos e cos psi, cos e sin psi,
  * +-sin e). Seed Sec 3.1, 4.2; HESSI-3.1-R3, HESSI-4.2-R1, HESSI-3.2-R8; P-05. */
-void hessi_css_cal_default(hessi_css_cal_t *cal)
+void hessi_css_cfg_default(hessi_css_cfg_t *cfg)
 {
     /* cos psi, sin psi for psi = 0, 90, 180, 270 deg, exact */
     static const double cpsi[4] = { 1.0, 0.0, -1.0, 0.0 };
     static const double spsi[4] = { 0.0, 1.0, 0.0, -1.0 };
     int j;
 
-    if (cal == NULL) {
+    if (cfg == NULL) {
         return;
     }
     for (j = 0; j < 4; j++) {
-        cal->n[2 * j][0] = HESSI_CSS_COS_E * cpsi[j];
-        cal->n[2 * j][1] = HESSI_CSS_COS_E * spsi[j];
-        cal->n[2 * j][2] = HESSI_CSS_SIN_E;
-        cal->n[2 * j + 1][0] = HESSI_CSS_COS_E * cpsi[j];
-        cal->n[2 * j + 1][1] = HESSI_CSS_COS_E * spsi[j];
-        cal->n[2 * j + 1][2] = -HESSI_CSS_SIN_E;
+        cfg->n[2 * j][0] = HESSI_CSS_COS_E * cpsi[j];
+        cfg->n[2 * j][1] = HESSI_CSS_COS_E * spsi[j];
+        cfg->n[2 * j][2] = HESSI_CSS_SIN_E;
+        cfg->n[2 * j + 1][0] = HESSI_CSS_COS_E * cpsi[j];
+        cfg->n[2 * j + 1][1] = HESSI_CSS_COS_E * spsi[j];
+        cfg->n[2 * j + 1][2] = -HESSI_CSS_SIN_E;
     }
 }
 
-/* Seed Sec 4.2, Sec 5.1 (reboot); HESSI-4.2-R5 (no previous vector), HESSI-4.2-R8. */
+/* Every component finite, every boresight a unit vector within HESSI_CSS_UNIT_TOL. Seed Sec 4.2;
+ * HESSI-4.2-R1; P-05; DESIGN.md Sec 7. */
+int hessi_css_cfg_check(const hessi_css_cfg_t *cfg)
+{
+    int i;
+
+    if (cfg == NULL) {
+        return HESSI_SUN_EINVAL;
+    }
+    for (i = 0; i < HESSI_CSS_COUNT; i++) {
+        double len = hessi_sun_norm(cfg->n[i]);
+        if (!isfinite(len) || !(fabs(len - 1.0) <= HESSI_CSS_UNIT_TOL)) {
+            return HESSI_SUN_EINVAL; /* a non-finite component makes len non-finite */
+        }
+    }
+    return HESSI_SUN_OK;
+}
+
+/* Seed Sec 4.2; HESSI-4.2-R1; DESIGN.md Sec 7 (reject the whole load on any error). */
+int hessi_css_load(hessi_css_state_t *st, const hessi_css_cfg_t *cfg)
+{
+    if (st == NULL) {
+        return HESSI_SUN_EINVAL;
+    }
+    if (hessi_css_cfg_check(cfg) != HESSI_SUN_OK) {
+        st->n_rejected_loads++;
+        return HESSI_SUN_EINVAL;
+    }
+    st->cfg = *cfg;
+    return HESSI_SUN_OK;
+}
+
+/* Seed Sec 4.2, Sec 5.1 (reboot); HESSI-4.2-R1, HESSI-5.1-R1; P-05. */
 void hessi_css_init(hessi_css_state_t *st)
+{
+    if (st == NULL) {
+        return;
+    }
+    hessi_css_cfg_default(&st->cfg);
+    st->n_rejected_loads = 0u;
+    hessi_css_reset(st);
+}
+
+/* Seed Sec 4.2, Sec 5.1 (reboot); HESSI-4.2-R5 (no previous vector), HESSI-4.2-R8. */
+void hessi_css_reset(hessi_css_state_t *st)
 {
     int i;
 
@@ -221,9 +263,9 @@ static int hessi_css_two(hessi_css_state_t *st, const double n1[3], const double
 /* Seed Sec 4.2; HESSI-4.2-R1..R9 (R3 strict threshold, R4 k = 1, R5 k = 2, R6 k = 3, R7 k >= 4,
  * R8 k = 0 hold), HESSI-3.2-R8, HESSI-3.3-R1; OCR-12, OCR-13; P-04 (sf_CSS), P-05 (geometry).
  * Units: current_a [A], CSS_THRESH [A], SF_CSS [A]. */
-void hessi_css_step(hessi_css_state_t *st, const hessi_params_t *p, const hessi_css_cal_t *cal,
-                    const double current_a[8])
+void hessi_css_step(hessi_css_state_t *st, const hessi_params_t *p, const double current_a[8])
 {
+    const hessi_css_cfg_t *cfg; /* boresights in effect */
     uint8_t idx[HESSI_CSS_COUNT]; /* lit sensor indices, 0-based, in sensor order */
     double cur[HESSI_CSS_COUNT];  /* their currents [A] */
     double thresh;                /* I_threshold [A] */
@@ -239,9 +281,10 @@ void hessi_css_step(hessi_css_state_t *st, const hessi_params_t *p, const hessi_
     int r;
     int c;
 
-    if ((st == NULL) || (p == NULL) || (cal == NULL) || (current_a == NULL)) {
+    if ((st == NULL) || (p == NULL) || (current_a == NULL)) {
         return;
     }
+    cfg = &st->cfg;
     st->n_cycles++;
     st->sign_choice = HESSI_CSS_SIGN_NONE;
     st->fallback = 0u;
@@ -286,24 +329,24 @@ void hessi_css_step(hessi_css_state_t *st, const hessi_params_t *p, const hessi_
         return;
     }
     st->spi = 1u;
-    s_ref = st->s_prev; /* (0, 0, 1) until the first valid vector (set in hessi_css_init) */
+    s_ref = st->s_prev; /* (0, 0, 1) until the first valid vector (set in hessi_css_reset) */
 
     if (k == 1u) {
         /* HESSI-4.2-R4 */
         for (i = 0; i < 3; i++) {
-            raw[i] = cal->n[idx[0]][i];
+            raw[i] = cfg->n[idx[0]][i];
         }
         ok = 1;
     } else if (k == 2u) {
         /* HESSI-4.2-R5, E-CSS-2 */
-        ok = hessi_css_two(st, cal->n[idx[0]], cal->n[idx[1]], cur[0], cur[1], sf, s_ref, raw);
+        ok = hessi_css_two(st, cfg->n[idx[0]], cfg->n[idx[1]], cur[0], cur[1], sf, s_ref, raw);
     } else if (k == 3u) {
         /* HESSI-4.2-R6: S = N^-1 I / sf */
         hessi_sun_m3_t nm;
         double b[3];
         for (r = 0; r < 3; r++) {
             for (c = 0; c < 3; c++) {
-                nm.m[r][c] = cal->n[idx[r]][c];
+                nm.m[r][c] = cfg->n[idx[r]][c];
             }
             b[r] = cur[r] / sf;
         }
@@ -314,7 +357,7 @@ void hessi_css_step(hessi_css_state_t *st, const hessi_params_t *p, const hessi_
         double atb[3] = { 0.0, 0.0, 0.0 };
         uint8_t m;
         for (m = 0u; m < k; m++) {
-            const double *nv = cal->n[idx[m]];
+            const double *nv = cfg->n[idx[m]];
             for (r = 0; r < 3; r++) {
                 for (c = 0; c < 3; c++) {
                     ata.m[r][c] += nv[r] * nv[c];
@@ -330,7 +373,7 @@ void hessi_css_step(hessi_css_state_t *st, const hessi_params_t *p, const hessi_
         st->n_degenerate++;
         st->fallback = 1u;
         st->sign_choice = HESSI_CSS_SIGN_NONE;
-        if (hessi_sun_normalise(cal->n[idx[bright]], unit) == 0) {
+        if (hessi_sun_normalise(cfg->n[idx[bright]], unit) == 0) {
             /* unusable calibration: nothing trustworthy to output, hold S and drop the SPI */
             st->spi = 0u;
             return;
@@ -407,7 +450,7 @@ static hessi_fss_status_t hessi_fss_axis(uint8_t gray, double v_sin, double v_co
 }
 
 /* Invalid FSS output: zero vector and angles (consumers gate on valid / SPI_FSS). Seed Sec 4.3. */
-static void hessi_fss_invalidate(hessi_fss_out_t *out, hessi_fss_status_t status)
+static void hessi_fss_invalidate(hessi_fss_state_t *out, hessi_fss_status_t status)
 {
     out->alpha = 0.0;
     out->beta = 0.0;
@@ -418,11 +461,89 @@ static void hessi_fss_invalidate(hessi_fss_out_t *out, hessi_fss_status_t status
     out->status = (uint8_t)status;
 }
 
+/* Seed Sec 4.3 steps 4-5; HESSI-4.3-R5, HESSI-4.3-R6. */
+void hessi_fss_cfg_default(hessi_fss_cfg_t *cfg)
+{
+    if (cfg != NULL) {
+        *cfg = HESSI_FSS_CFG_DEFAULT;
+    }
+}
+
+/* Finite and > 0; n2m1 consistent with n (relative HESSI_FSS_N2M1_TOL). Seed Sec 4.3; HESSI-4.3-R5,
+ * HESSI-4.3-R6; DESIGN.md Sec 7. */
+int hessi_fss_cfg_check(const hessi_fss_cfg_t *cfg)
+{
+    if (cfg == NULL) {
+        return HESSI_SUN_EINVAL;
+    }
+    if (!isfinite(cfg->pitch) || !isfinite(cfg->offset) || !isfinite(cfg->t2) || !isfinite(cfg->n2m1) ||
+        !isfinite(cfg->n)) {
+        return HESSI_SUN_EINVAL;
+    }
+    if (!(cfg->pitch > 0.0) || !(cfg->offset > 0.0) || !(cfg->t2 > 0.0) || !(cfg->n2m1 > 0.0) ||
+        !(cfg->n > 0.0)) {
+        return HESSI_SUN_EINVAL;
+    }
+    if (!(fabs(cfg->n2m1 - (cfg->n * cfg->n - 1.0)) <= HESSI_FSS_N2M1_TOL * cfg->n2m1)) {
+        return HESSI_SUN_EINVAL;
+    }
+    return HESSI_SUN_OK;
+}
+
+/* Seed Sec 4.3; DESIGN.md Sec 7 (reject the whole load on any error). */
+int hessi_fss_load(hessi_fss_state_t *st, const hessi_fss_cfg_t *cfg)
+{
+    if (st == NULL) {
+        return HESSI_SUN_EINVAL;
+    }
+    if (hessi_fss_cfg_check(cfg) != HESSI_SUN_OK) {
+        st->n_rejected_loads++;
+        return HESSI_SUN_EINVAL;
+    }
+    st->cfg = *cfg;
+    return HESSI_SUN_OK;
+}
+
+/* Seed Sec 4.3, Sec 5.1 (reboot). */
+void hessi_fss_init(hessi_fss_state_t *st)
+{
+    if (st == NULL) {
+        return;
+    }
+    st->cfg = HESSI_FSS_CFG_DEFAULT;
+    st->n_rejected_loads = 0u;
+    hessi_fss_reset(st);
+}
+
+/* Seed Sec 4.3, Sec 5.1 (reboot): no decode yet. */
+void hessi_fss_reset(hessi_fss_state_t *st)
+{
+    int i;
+
+    if (st == NULL) {
+        return;
+    }
+    st->alpha = 0.0;
+    st->beta = 0.0;
+    for (i = 0; i < 3; i++) {
+        st->s[i] = 0.0;
+    }
+    st->valid = 0u;
+    for (i = 0; i < 2; i++) {
+        st->nd[i] = 0u;
+        st->nf[i] = 0.0;
+        st->n[i] = 0.0;
+        st->xy[i] = 0.0;
+    }
+    st->status = 0u;
+}
+
 /* Seed Sec 4.3 steps 1-6; HESSI-4.3-R1..R7, HESSI-3.3-R2; OCR-08..OCR-11, OCR-39; P-09.
  * Units: volts [V], alpha/beta [rad], X/Y reticle units, N [cycles]. */
-void hessi_fss_decode(const hessi_params_t *p, uint8_t gray_x, uint8_t gray_y, const double volts[4],
-                      hessi_fss_out_t *out)
+void hessi_fss_step(hessi_fss_state_t *out, const hessi_params_t *p, uint8_t gray_x, uint8_t gray_y,
+                    const double volts[4])
 {
+    const hessi_fss_cfg_t *cfg;
     hessi_fss_status_t st;
     double x;
     double y;
@@ -438,6 +559,7 @@ void hessi_fss_decode(const hessi_params_t *p, uint8_t gray_x, uint8_t gray_y, c
     if (out == NULL) {
         return;
     }
+    cfg = &out->cfg;
     for (i = 0; i < 2; i++) {
         out->nd[i] = 0u;
         out->nf[i] = 0.0;
@@ -457,12 +579,12 @@ void hessi_fss_decode(const hessi_params_t *p, uint8_t gray_x, uint8_t gray_y, c
         return;
     }
     /* step 4: image-plane coordinates, HESSI-4.3-R5 */
-    x = HESSI_FSS_SCALE * out->n[0] - HESSI_FSS_OFFSET;
-    y = HESSI_FSS_SCALE * out->n[1] - HESSI_FSS_OFFSET;
+    x = cfg->pitch * out->n[0] - cfg->offset;
+    y = cfg->pitch * out->n[1] - cfg->offset;
     out->xy[0] = x;
     out->xy[1] = y;
     /* step 5: aspect angles, HESSI-4.3-R6 (OCR-11 guard on the sqrt argument) */
-    d2 = HESSI_FSS_T2 - HESSI_FSS_N2M1 * (x * x + y * y);
+    d2 = cfg->t2 - cfg->n2m1 * (x * x + y * y);
     if (!(d2 > 0.0)) {
         hessi_fss_invalidate(out, HESSI_FSS_SQRT_ARG);
         return;
@@ -474,8 +596,8 @@ void hessi_fss_decode(const hessi_params_t *p, uint8_t gray_x, uint8_t gray_y, c
         return;
     }
     d = sqrt(d2);
-    out->alpha = atan(HESSI_FSS_N * x / d) + a0;
-    out->beta = atan(HESSI_FSS_N * y / d) + b0;
+    out->alpha = atan(cfg->n * x / d) + a0;
+    out->beta = atan(cfg->n * y / d) + b0;
     /* step 6: unit vector, HESSI-4.3-R7 */
     ta = tan(out->alpha);
     tb = tan(out->beta);
@@ -496,8 +618,53 @@ void hessi_fss_decode(const hessi_params_t *p, uint8_t gray_x, uint8_t gray_y, c
  * E-SAS (seed Sec 4.4)
  * ------------------------------------------------------------------------------------------- */
 
-/* Seed Sec 4.4, Sec 5.1 (reboot); HESSI-4.4-R3 (no packet = no solution). */
+/* Seed Sec 4.4; HESSI-4.4-R1, HESSI-4.4-R5. */
+void hessi_sas_cfg_default(hessi_sas_cfg_t *cfg)
+{
+    if (cfg != NULL) {
+        *cfg = HESSI_SAS_CFG_DEFAULT;
+    }
+}
+
+/* h_s, stale_s finite and > 0. Seed Sec 4.4; DESIGN.md Sec 7. */
+int hessi_sas_cfg_check(const hessi_sas_cfg_t *cfg)
+{
+    if (cfg == NULL) {
+        return HESSI_SUN_EINVAL;
+    }
+    if (!isfinite(cfg->h_s) || !(cfg->h_s > 0.0) || !isfinite(cfg->stale_s) || !(cfg->stale_s > 0.0)) {
+        return HESSI_SUN_EINVAL;
+    }
+    return HESSI_SUN_OK;
+}
+
+/* Seed Sec 4.4; DESIGN.md Sec 7 (reject the whole load on any error). */
+int hessi_sas_load(hessi_sas_state_t *st, const hessi_sas_cfg_t *cfg)
+{
+    if (st == NULL) {
+        return HESSI_SUN_EINVAL;
+    }
+    if (hessi_sas_cfg_check(cfg) != HESSI_SUN_OK) {
+        st->n_rejected_loads++;
+        return HESSI_SUN_EINVAL;
+    }
+    st->cfg = *cfg;
+    return HESSI_SUN_OK;
+}
+
+/* Seed Sec 4.4, Sec 5.1 (reboot). */
 void hessi_sas_init(hessi_sas_state_t *st)
+{
+    if (st == NULL) {
+        return;
+    }
+    st->cfg = HESSI_SAS_CFG_DEFAULT;
+    st->n_rejected_loads = 0u;
+    hessi_sas_reset(st);
+}
+
+/* Seed Sec 4.4, Sec 5.1 (reboot); HESSI-4.4-R3 (no packet = no solution). */
+void hessi_sas_reset(hessi_sas_state_t *st)
 {
     int i;
 
@@ -591,7 +758,7 @@ void hessi_sas_step(hessi_sas_state_t *st, const hessi_params_t *p, double omega
         return;
     }
     t_since = t_now - st->t_read;
-    if (t_since < -0.5 * HESSI_SAS_H_S) {
+    if (t_since < -0.5 * st->cfg.h_s) {
         /* time ran backwards or a packet from the future: dT unknown, do not propagate */
         st->n_bad_time++;
         return;
@@ -600,7 +767,7 @@ void hessi_sas_step(hessi_sas_state_t *st, const hessi_params_t *p, double omega
         t_since = 0.0; /* rounding of a same-cycle read */
     }
     st->age = delay + t_since;
-    if (t_since > HESSI_SAS_STALE_S) {
+    if (t_since > st->cfg.stale_s) {
         if (st->stale == 0u) {
             st->n_stale++;
         }
@@ -620,7 +787,7 @@ void hessi_sas_step(hessi_sas_state_t *st, const hessi_params_t *p, double omega
         if ((st->x[i] == (int8_t)HESSI_SAS_NONE) || (st->y[i] == (int8_t)HESSI_SAS_NONE)) {
             continue; /* SPI_SAS_i = 0 */
         }
-        dt = delay - (double)i * HESSI_SAS_H_S + t_since; /* dT_i [s], i 0-based = pair i+1 */
+        dt = delay - (double)i * st->cfg.h_s + t_since; /* dT_i [s], i 0-based = pair i+1 */
         phi = omega_hat * dt;                             /* [rad] */
         cp = cos(phi);
         sp = sin(phi);
