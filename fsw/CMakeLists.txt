@@ -12,9 +12,19 @@ add_library(fsw_lib INTERFACE)
 target_include_directories(fsw_lib INTERFACE ${FSW_DIR}/lib)
 
 # HESSI ACS (HESSI spec Sec 4-7): no OS, no heap, no stdio.
-file(GLOB HESSI_SOURCES CONFIGURE_DEPENDS ${FSW_DIR}/hessi/*.c)
+# One folder per spec section (docs/architecture.md): exec the node (P-19 cycle, receive, telemetry),
+# sense Sec 4 (MAG, CSS, FSS, SAS), modes Sec 5 and 6.6 (Table 6-1), control Sec 6.1-6.5 (the laws),
+# cmd Sec 7.1-7.2 (Table 7-1 parameters, ground commands), support the discrete operators (digest H Sec 2).
+set(HESSI_DIRS exec sense modes control cmd support)
+set(HESSI_SOURCES)
+set(HESSI_INCLUDES)
+foreach(d ${HESSI_DIRS})
+  file(GLOB s CONFIGURE_DEPENDS ${FSW_DIR}/hessi/${d}/*.c)
+  list(APPEND HESSI_SOURCES ${s})
+  list(APPEND HESSI_INCLUDES ${FSW_DIR}/hessi/${d})
+endforeach()
 add_library(fsw_hessi STATIC ${HESSI_SOURCES})
-target_include_directories(fsw_hessi PUBLIC ${FSW_DIR}/hessi ${FSW_DIR}/hal/include)
+target_include_directories(fsw_hessi PUBLIC ${HESSI_INCLUDES} ${FSW_DIR}/hal/include)
 target_link_libraries(fsw_hessi PUBLIC fsw_icd fsw_lib m)
 target_compile_options(fsw_hessi PRIVATE ${FSW_C_WARNINGS})
 
