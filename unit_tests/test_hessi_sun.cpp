@@ -19,7 +19,9 @@
 
 extern "C" {
 #include "hessi_params.h"
-#include "hessi_sun.h"
+#include "hessi_css.h"
+#include "hessi_fss.h"
+#include "hessi_sas.h"
 }
 
 namespace {

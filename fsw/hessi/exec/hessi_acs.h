@@ -6,9 +6,10 @@
  * The node learns time only from the bus (SC_TIME frame and STEP tick number).
  *
  * The node does the I/O (decode, range checks, counters, telemetry) and the ground commands;
- * sensor processing is hessi_mag (sec 4.1) and hessi_sun (sec 4.2-4.4), mode control and the
- * five mode laws hessi_ctrl (sec 5-6, Table 6-1). Every Table 7-1 parameter is a validated
- * ground command (single or whole table); ground_mode and sun_sensor_toggle are commands too.
+ * sensor processing is hessi_mag (sec 4.1), hessi_css, hessi_fss and hessi_sas (sec 4.2-4.4), mode
+ * control hessi_ctrl (sec 5, 6.6, Table 6-1) and the five mode laws hessi_law (sec 6.1-6.5). Every
+ * Table 7-1 parameter is a validated ground command (single or whole table); ground_mode and
+ * sun_sensor_toggle are commands too.
  */
 #ifndef HESSI_ACS_H
 #define HESSI_ACS_H
@@ -18,11 +19,13 @@
 
 #include "fsw_can.h"
 #include "hessi_acq.h"
+#include "hessi_css.h"
 #include "hessi_ctrl.h"
+#include "hessi_fss.h"
 #include "hessi_mag.h"
 #include "hessi_params.h"
+#include "hessi_sas.h"
 #include "hessi_sense.h"
-#include "hessi_sun.h"
 
 #ifdef __cplusplus
 extern "C" {

@@ -1,7 +1,8 @@
 /**
  * hessi_sense.h - the processed sensor picture one 8 Hz cycle hands to mode control and the laws.
  * HESSI ACS FSW spec sec 4 (outputs of sec 4.1-4.4) -> sec 5-6 (inputs of the mode laws).
- * Filled by the node from hessi_mag (sec 4.1) and hessi_sun (sec 4.2-4.4).
+ * Filled by the node from hessi_mag (sec 4.1), hessi_css (sec 4.2), hessi_fss (sec 4.3) and hessi_sas
+ * (sec 4.4).
  */
 #ifndef HESSI_SENSE_H
 #define HESSI_SENSE_H
