@@ -136,8 +136,8 @@ TEST(HessiCtrl, T09_PowerOnDefaults_HESSI_5_1_R1_HESSI_7_2_R2)
         EXPECT_EQ(k.p.v[id], HESSI_PARAM_DEFS[id].def) << HESSI_PARAM_DEFS[id].name;
     }
     EXPECT_EQ(k.c.mode, 1u);
-    EXPECT_EQ(k.c.point_check, 1u);
-    EXPECT_EQ(k.c.spin_check, 1u);
+    EXPECT_EQ(k.c.law.point_check, 1u);
+    EXPECT_EQ(k.c.law.spin_check, 1u);
     EXPECT_EQ(k.c.to_idle_flag, 0u);
     EXPECT_EQ(k.c.ground_mode, 0u);
     EXPECT_EQ(k.c.t_in_mode, 0.0);
@@ -155,8 +155,8 @@ TEST(HessiCtrl, T09_PowerOnDefaults_HESSI_5_1_R1_HESSI_7_2_R2)
     ASSERT_EQ(hessi_params_set(&p, HESSI_P_MODE_COMMAND, 5.0), HESSI_PARAM_OK);
     hessi_ctrl_state_t c;
     hessi_ctrl_init(&c, &p);
-    EXPECT_EQ(c.point_check, 0u);
-    EXPECT_EQ(c.spin_check, 0u);
+    EXPECT_EQ(c.law.point_check, 0u);
+    EXPECT_EQ(c.law.spin_check, 0u);
     EXPECT_EQ(c.mode, HESSI_CTRL_MODE_IDLE);
 }
 
@@ -370,11 +370,11 @@ TEST(HessiCtrl, T05_NormalToIdle_HESSI_6_6_R5_HESSI_7_3_R1)
         for (int n = 0; n < 100; ++n) {
             ASSERT_EQ(k.Step(Sense(0.1 * kDeg, 1.5708)), HESSI_CTRL_MODE_NORMAL);
         }
-        const double g_old = k.c.gamma_f;
+        const double g_old = k.c.law.gamma_f;
         EXPECT_NEAR(g_old, 0.1 * kDeg, 1e-12);
         EXPECT_EQ(k.Step(Sense(1.0 * kDeg, 1.5708)), HESSI_CTRL_MODE_NORMAL);
-        EXPECT_NEAR(k.c.gamma_f, (g_old + 1.0 * kH * 1.0 * kDeg) / (1.0 + kH), 1e-12);
-        EXPECT_LT(k.c.gamma_f, 0.0088);
+        EXPECT_NEAR(k.c.law.gamma_f, (g_old + 1.0 * kH * 1.0 * kDeg) / (1.0 + kH), 1e-12);
+        EXPECT_LT(k.c.law.gamma_f, 0.0088);
         EXPECT_EQ(k.Step(Sense(0.1 * kDeg, 1.5708)), HESSI_CTRL_MODE_NORMAL);
     }
 }
@@ -609,7 +609,7 @@ TEST(HessiCtrl, U12_CoarsePrecessionSign_HESSI_6_2_1_R1)
         const double th = std::acos(r.U(-1.0, 1.0));
         const double ph = r.U(0.0, 2 * kPi);
         const double s[3] = {std::sin(th) * std::cos(ph), std::sin(th) * std::sin(ph), std::cos(th)};
-        const double mz = hessi_ctrl_coarse_mz(&p, 0.0, b, s);
+        const double mz = hessi_law_coarse_mz(&p, 0.0, b, s);
         const double t[3] = {-mz * b[1], mz * b[0], 0.0};  // M x B with M = (0, 0, Mz)
         const double tdots = t[0] * s[0] + t[1] * s[1];
         ASSERT_GE(tdots, 0.0);
@@ -622,9 +622,9 @@ TEST(HessiCtrl, U12_CoarsePrecessionSign_HESSI_6_2_1_R1)
     ASSERT_EQ(hessi_params_set(&p, HESSI_P_COARSE_PREC_GAIN, 25.0), HESSI_PARAM_OK);
     const double b[3] = {20e-6, 0.0, 30e-6};
     const double s[3] = {0.0, 0.6, 0.8};  // q = Bx*Sy > 0
-    EXPECT_DOUBLE_EQ(hessi_ctrl_coarse_mz(&p, 0.0, b, s), 25.0);
-    EXPECT_DOUBLE_EQ(hessi_ctrl_coarse_mz(&p, 1.0e-10, b, s), 25.0 - 10.0);
-    EXPECT_DOUBLE_EQ(hessi_ctrl_coarse_mz(&p, -1.0e-9, b, s), 60.0);  // 125 -> limit
+    EXPECT_DOUBLE_EQ(hessi_law_coarse_mz(&p, 0.0, b, s), 25.0);
+    EXPECT_DOUBLE_EQ(hessi_law_coarse_mz(&p, 1.0e-10, b, s), 25.0 - 10.0);
+    EXPECT_DOUBLE_EQ(hessi_law_coarse_mz(&p, -1.0e-9, b, s), 60.0);  // 125 -> limit
     // through the cycle: Precession, SPI_FSS = 0, SPI_CSS = 1 -> coarse law, Mx = My = 0 (Table 5-1);
     // a field with dBz/dt = 1e-10 T/s: BDF2 exact on a ramp, LP DC gain 1 -> Mz -> 25 - 10 = 15
     Ctl k;
@@ -639,11 +639,11 @@ TEST(HessiCtrl, U12_CoarsePrecessionSign_HESSI_6_2_1_R1)
         sn.bf[1] = b[1];
         sn.bf[2] = b[2] + 1.0e-10 * n * kH;
         k.Step(sn);
-        ASSERT_EQ(k.c.fine_source, HESSI_CTRL_SRC_CSS);
+        ASSERT_EQ(k.c.law.fine_source, HESSI_LAW_SRC_CSS);
         ASSERT_EQ(k.m[0], 0.0);
         ASSERT_EQ(k.m[1], 0.0);
     }
-    EXPECT_NEAR(k.c.coarse.bdot_zf, 1.0e-10, 1e-15);
+    EXPECT_NEAR(k.c.law.coarse.bdot_zf, 1.0e-10, 1e-15);
     EXPECT_NEAR(k.m[2], 15.0, 1e-4);
     EXPECT_NEAR(k.i[2], 15.0 * 0.25 / 60.0, 1e-6);
 }
@@ -652,15 +652,15 @@ TEST(HessiCtrl, U12_CoarsePrecessionSign_HESSI_6_2_1_R1)
 // w(3pi/4) = 0.5; out-of-range and non-finite arguments are safe.
 TEST(HessiCtrl, U13_DeweightValues_HESSI_6_2_2_R4)
 {
-    EXPECT_DOUBLE_EQ(hessi_ctrl_deweight(0.0), 0.0);
-    EXPECT_DOUBLE_EQ(hessi_ctrl_deweight(kPi / 2), 1.0);
-    EXPECT_NEAR(hessi_ctrl_deweight(kPi), 0.0, 1e-15);
-    EXPECT_DOUBLE_EQ(hessi_ctrl_deweight(kPi / 4), 0.5);
-    EXPECT_DOUBLE_EQ(hessi_ctrl_deweight(3 * kPi / 4), 0.5);
-    EXPECT_DOUBLE_EQ(hessi_ctrl_deweight(kPi / 3), 2.0 / 3.0);
-    EXPECT_EQ(hessi_ctrl_deweight(-0.1), 0.0);
-    EXPECT_NEAR(hessi_ctrl_deweight(4.0), 0.0, 1e-15);
-    EXPECT_EQ(hessi_ctrl_deweight(std::numeric_limits<double>::quiet_NaN()), 0.0);
+    EXPECT_DOUBLE_EQ(hessi_law_deweight(0.0), 0.0);
+    EXPECT_DOUBLE_EQ(hessi_law_deweight(kPi / 2), 1.0);
+    EXPECT_NEAR(hessi_law_deweight(kPi), 0.0, 1e-15);
+    EXPECT_DOUBLE_EQ(hessi_law_deweight(kPi / 4), 0.5);
+    EXPECT_DOUBLE_EQ(hessi_law_deweight(3 * kPi / 4), 0.5);
+    EXPECT_DOUBLE_EQ(hessi_law_deweight(kPi / 3), 2.0 / 3.0);
+    EXPECT_EQ(hessi_law_deweight(-0.1), 0.0);
+    EXPECT_NEAR(hessi_law_deweight(4.0), 0.0, 1e-15);
+    EXPECT_EQ(hessi_law_deweight(std::numeric_limits<double>::quiet_NaN()), 0.0);
 }
 
 // U-13 / HESSI-6.2.2-R4, HESSI-6.4.1-R4, P-17: Mz equals w(theta) times the least-squares solution of
@@ -681,7 +681,7 @@ TEST(HessiCtrl, U13_FineMzLeastSquares_HESSI_6_2_2_R4)
         const double ls = (-b[1] * tau[0] + b[0] * tau[1]) / b2;
         const double th = ThetaRef(b[0], b[1], sf[0], sf[1]);
         double theta = -1, w = -1, mu = 0;
-        const double mz = hessi_ctrl_fine_mz(b, sf, tau, 1e9, &theta, &w, &mu);
+        const double mz = hessi_law_fine_mz(b, sf, tau, 1e9, &theta, &w, &mu);
         ASSERT_NEAR(theta, th, 1e-7);
         ASSERT_NEAR(w, WRef(th), 1e-7);
         ASSERT_NEAR(mz, WRef(th) * ls, 1e-6 * std::fabs(ls) + 1e-12);
@@ -692,7 +692,7 @@ TEST(HessiCtrl, U13_FineMzLeastSquares_HESSI_6_2_2_R4)
         ASSERT_LE(res(ls), res(ls * 0.999) + 1e-18);
         // limits
         for (double lim : {60.0, 30.0}) {
-            const double ml = hessi_ctrl_fine_mz(b, sf, tau, lim, nullptr, nullptr, nullptr);
+            const double ml = hessi_law_fine_mz(b, sf, tau, lim, nullptr, nullptr, nullptr);
             ASSERT_LE(std::fabs(ml), lim);
             ASSERT_DOUBLE_EQ(ml, std::max(-lim, std::min(lim, mz)));
         }
@@ -701,16 +701,16 @@ TEST(HessiCtrl, U13_FineMzLeastSquares_HESSI_6_2_2_R4)
     const double tau[2] = {1e-4, -2e-4};
     const double b_small[3] = {5e-8, 5e-8, 3e-5};
     const double s0[2] = {0.0, 0.0};
-    EXPECT_EQ(hessi_ctrl_fine_mz(b_small, s0, tau, 60.0, nullptr, nullptr, nullptr), 0.0);
+    EXPECT_EQ(hessi_law_fine_mz(b_small, s0, tau, 60.0, nullptr, nullptr, nullptr), 0.0);
     const double b[3] = {3e-5, 0.0, 1e-5};
     double theta = 0, w = 0;
-    const double mz = hessi_ctrl_fine_mz(b, s0, tau, 60.0, &theta, &w, nullptr);
+    const double mz = hessi_law_fine_mz(b, s0, tau, 60.0, &theta, &w, nullptr);
     EXPECT_DOUBLE_EQ(theta, kPi / 2);
     EXPECT_DOUBLE_EQ(w, 1.0);
     EXPECT_DOUBLE_EQ(mz, (3e-5 * -2e-4) / 9e-10);
     const double nan = std::numeric_limits<double>::quiet_NaN();
     const double tn[2] = {nan, 0.0};
-    EXPECT_EQ(hessi_ctrl_fine_mz(b, s0, tn, 60.0, nullptr, nullptr, nullptr), 0.0);
+    EXPECT_EQ(hessi_law_fine_mz(b, s0, tn, 60.0, nullptr, nullptr, nullptr), 0.0);
 }
 
 // U-13 / HESSI-6.2.2-R1, R2: pure spin with a constant Sun offset (S_perp rotating at -Omega) gives
@@ -728,9 +728,9 @@ TEST(HessiCtrl, U13_TransverseRateEstimate_HESSI_6_2_2_R1_R2)
         for (int n = 0; n < 960; ++n) {
             PureSpin(s, n * kH, w, eps, 0.4, 30e-6, 1.1, 20e-6);
             k.Step(s);
-            ASSERT_EQ(k.c.fine_source, HESSI_CTRL_SRC_FSS);
+            ASSERT_EQ(k.c.law.fine_source, HESSI_LAW_SRC_FSS);
             if (n >= 480) {
-                max_after = std::max(max_after, std::hypot(k.c.w_f[0], k.c.w_f[1]));
+                max_after = std::max(max_after, std::hypot(k.c.law.w_f[0], k.c.law.w_f[1]));
             }
         }
         const cd z0 = std::exp(cd(0.0, -w * kH));
@@ -752,11 +752,11 @@ TEST(HessiCtrl, U13_TransverseRateEstimate_HESSI_6_2_2_R1_R2)
     for (int n = 0; n < 480; ++n) {
         k.Step(s);
     }
-    EXPECT_NEAR(k.c.w_f[0], wx, 1e-9);
-    EXPECT_NEAR(k.c.w_f[1], wy, 1e-9);
+    EXPECT_NEAR(k.c.law.w_f[0], wx, 1e-9);
+    EXPECT_NEAR(k.c.law.w_f[1], wy, 1e-9);
     // tau = k_P*Omega*S_f - k_N*omega_f (HESSI-6.2.2-R3)
-    EXPECT_NEAR(k.c.tau[0], 1.5 * w * (wx / w) - 4.5 * wx, 1e-9);
-    EXPECT_NEAR(k.c.tau[1], 1.5 * w * (wy / w) - 4.5 * wy, 1e-9);
+    EXPECT_NEAR(k.c.law.tau[0], 1.5 * w * (wx / w) - 4.5 * wx, 1e-9);
+    EXPECT_NEAR(k.c.law.tau[1], 1.5 * w * (wy / w) - 4.5 * wy, 1e-9);
 }
 
 // U-13 / P-12, OCR-04, HESSI-6.2.2-R4, HESSI-6.3-R1, HESSI-6.4.1-R4, HESSI-6.4.2-R1: saturation in
@@ -808,15 +808,15 @@ TEST(HessiCtrl, U14_PointingHysteresisSequence_HESSI_6_4_1_R3)
     uint8_t pc = 1u;
     for (const StepCase &sc : {StepCase{5e-4, 0u}, StepCase{1.2e-3, 0u}, StepCase{1.8e-3, 1u},
                                StepCase{1.0e-3, 1u}, StepCase{8.0e-4, 0u}, StepCase{1.5e-3, 0u}}) {
-        EXPECT_EQ(hessi_ctrl_point_hysteresis(&p, sc.g, &pc), sc.on) << sc.g;
+        EXPECT_EQ(hessi_law_point_hysteresis(&p, sc.g, &pc), sc.on) << sc.g;
         EXPECT_EQ(pc, sc.on);
     }
     pc = 1u;
-    EXPECT_EQ(hessi_ctrl_point_hysteresis(&p, 1.0e-3, &pc), 1u);  // initial pc = 1 -> on
+    EXPECT_EQ(hessi_law_point_hysteresis(&p, 1.0e-3, &pc), 1u);  // initial pc = 1 -> on
     pc = 0u;
-    EXPECT_EQ(hessi_ctrl_point_hysteresis(&p, 1.745e-3, &pc), 1u);  // >= high
+    EXPECT_EQ(hessi_law_point_hysteresis(&p, 1.745e-3, &pc), 1u);  // >= high
     pc = 1u;
-    EXPECT_EQ(hessi_ctrl_point_hysteresis(&p, 8.725e-4, &pc), 1u);  // >= low with pc = 1
+    EXPECT_EQ(hessi_law_point_hysteresis(&p, 8.725e-4, &pc), 1u);  // >= low with pc = 1
     // in the cycle: Normal at 0.07 deg (between the bounds) -> on with POINT_CHECK = 1 at entry, off with 0
     for (double pcheck : {1.0, 0.0}) {
         Ctl k;
@@ -824,8 +824,8 @@ TEST(HessiCtrl, U14_PointingHysteresisSequence_HESSI_6_4_1_R3)
         k.GoTo(HESSI_CTRL_MODE_NORMAL);
         for (int n = 0; n < 20; ++n) {
             ASSERT_EQ(k.Step(Sense(0.07 * kDeg, 1.5708)), HESSI_CTRL_MODE_NORMAL);
-            ASSERT_EQ(k.c.point_on, pcheck > 0.5 ? 1u : 0u);
-            ASSERT_EQ(k.c.point_check, pcheck > 0.5 ? 1u : 0u);
+            ASSERT_EQ(k.c.law.point_on, pcheck > 0.5 ? 1u : 0u);
+            ASSERT_EQ(k.c.law.point_check, pcheck > 0.5 ? 1u : 0u);
             if (pcheck < 0.5) {
                 ASSERT_EQ(k.m[2], 0.0);
             }
@@ -851,25 +851,25 @@ TEST(HessiCtrl, U15_SpinHysteresisAndLaw_HESSI_6_4_2_R1_HESSI_6_3_R1)
     for (const StepCase &c : {StepCase{0.03, 0u}, StepCase{0.07, 0u}, StepCase{0.11, 1u},
                               StepCase{-0.06, 1u}, StepCase{0.04, 0u}, StepCase{-0.08, 0u},
                               StepCase{-0.1, 1u}}) {
-        EXPECT_EQ(hessi_ctrl_spin_hysteresis(&p, c.d, &sc), c.on) << c.d;
+        EXPECT_EQ(hessi_law_spin_hysteresis(&p, c.d, &sc), c.on) << c.d;
         EXPECT_EQ(sc, c.on);
     }
     sc = 1u;
-    EXPECT_EQ(hessi_ctrl_spin_hysteresis(&p, 0.06, &sc), 1u);  // initial sc = 1 -> on
+    EXPECT_EQ(hessi_law_spin_hysteresis(&p, 0.06, &sc), 1u);  // initial sc = 1 -> on
     // law: unsaturated minimum norm, and the joint limit
     const double b[3] = {2e-5, -3e-5, 4e-5};
     const double b2 = b[0] * b[0] + b[1] * b[1];
     double m[2];
-    hessi_ctrl_spin_mxy(1.0, 1e-4, b, 1e9, m);
+    hessi_law_spin_mxy(1.0, 1e-4, b, 1e9, m);
     EXPECT_NEAR(m[0] * b[1] - m[1] * b[0], 1e-4, 1e-16);  // T_z = Mx By - My Bx = k_S dOmega
     EXPECT_NEAR(m[0] * b[0] + m[1] * b[1], 0.0, 1e-16);    // no component along B_perp
     EXPECT_NEAR(std::hypot(m[0], m[1]), 1e-4 / std::sqrt(b2), 1e-9);
-    hessi_ctrl_spin_mxy(1.0, 0.12, b, 10.0, m);
+    hessi_law_spin_mxy(1.0, 0.12, b, 10.0, m);
     EXPECT_NEAR(std::hypot(m[0], m[1]), 10.0, 1e-12);
     EXPECT_NEAR(m[0] / m[1], -b[1] / b[0], 1e-12);  // direction of (By, -Bx)
     EXPECT_GT(m[0] * b[1] - m[1] * b[0], 0.0);      // spins up for dOmega > 0
     const double bs[3] = {5e-8, 5e-8, 1e-5};
-    hessi_ctrl_spin_mxy(1.0, 0.12, bs, 10.0, m);  // P-17 guard
+    hessi_law_spin_mxy(1.0, 0.12, bs, 10.0, m);  // P-17 guard
     EXPECT_EQ(m[0], 0.0);
     EXPECT_EQ(m[1], 0.0);
     // in the cycle, Normal: sequence of dOmega with joint |M_xy| = 10 when on
@@ -879,8 +879,8 @@ TEST(HessiCtrl, U15_SpinHysteresisAndLaw_HESSI_6_4_2_R1_HESSI_6_3_R1)
         for (const StepCase &c : {StepCase{0.12, 1u}, StepCase{0.07, 1u}, StepCase{0.04, 0u},
                                   StepCase{0.07, 0u}, StepCase{-0.11, 1u}}) {
             k.Step(Sense(0.02 * kDeg, kOmegaS - c.d));
-            EXPECT_EQ(k.c.spin_check, c.on) << c.d;
-            EXPECT_EQ(k.c.spin_on, c.on);
+            EXPECT_EQ(k.c.law.spin_check, c.on) << c.d;
+            EXPECT_EQ(k.c.law.spin_on, c.on);
             const double mxy = std::hypot(k.m[0], k.m[1]);
             EXPECT_NEAR(mxy, c.on ? 10.0 : 0.0, 1e-9);
             if (c.on != 0u) {
@@ -907,18 +907,18 @@ TEST(HessiCtrl, U15_SpinHysteresisAndLaw_HESSI_6_4_2_R1_HESSI_6_3_R1)
         k.GoTo(HESSI_CTRL_MODE_NORMAL, true);
         hessi_sense_t sun = Sense(0.02 * kDeg, kOmegaS - 0.12);
         k.Step(sun);
-        EXPECT_EQ(k.c.spin_on, 0u);
+        EXPECT_EQ(k.c.law.spin_on, 0u);
         EXPECT_EQ(k.m[0], 0.0);
         EXPECT_EQ(k.m[1], 0.0);
         hessi_sense_t css_only = sun;  // any Sun sensor in view counts
         css_only.spi_fss = 0u;
         css_only.spi_sas = 0u;
         k.Step(css_only);
-        EXPECT_EQ(k.c.spin_on, 0u);
+        EXPECT_EQ(k.c.law.spin_on, 0u);
         hessi_sense_t ecl = css_only;
         ecl.spi_css = 0u;
         k.Step(ecl);
-        EXPECT_EQ(k.c.spin_on, 1u);
+        EXPECT_EQ(k.c.law.spin_on, 1u);
         EXPECT_NEAR(std::hypot(k.m[0], k.m[1]), 10.0, 1e-9);
         EXPECT_EQ(k.m[2], 0.0);  // no pointing in eclipse
     }
@@ -946,44 +946,44 @@ TEST(HessiCtrl, SpinSunHoldGate_D042)
     double s[3];
     const double far = kOmegaS - 0.5;  // dOmega = 0.5 rad/s
     sun(2.0 * kDeg, +1.0, 0.0, s);     // transverse torque along -B_perp: away from the Sun
-    EXPECT_EQ(hessi_ctrl_spin_gate(&p, far, 0.5, b, 1u, s, 2.0 * kDeg), 1u);
-    EXPECT_EQ(hessi_ctrl_spin_gate(&p, far, 0.5, b, 1u, s, 0.9 * kDeg), 0u);   // beta < 1 deg
-    EXPECT_EQ(hessi_ctrl_spin_gate(&p, far, 0.5, bn, 1u, s, 2.0 * kDeg), 0u);  // B_z < 0: toward
-    EXPECT_EQ(hessi_ctrl_spin_gate(&p, -far, 0.5, b, 1u, s, 2.0 * kDeg), 0u);  // spin-down: toward
+    EXPECT_EQ(hessi_law_spin_gate(&p, far, 0.5, b, 1u, s, 2.0 * kDeg), 1u);
+    EXPECT_EQ(hessi_law_spin_gate(&p, far, 0.5, b, 1u, s, 0.9 * kDeg), 0u);   // beta < 1 deg
+    EXPECT_EQ(hessi_law_spin_gate(&p, far, 0.5, bn, 1u, s, 2.0 * kDeg), 0u);  // B_z < 0: toward
+    EXPECT_EQ(hessi_law_spin_gate(&p, -far, 0.5, b, 1u, s, 2.0 * kDeg), 0u);  // spin-down: toward
     sun(2.0 * kDeg, -1.0, 0.0, s);
-    EXPECT_EQ(hessi_ctrl_spin_gate(&p, far, 0.5, b, 1u, s, 2.0 * kDeg), 0u);  // toward the Sun
+    EXPECT_EQ(hessi_law_spin_gate(&p, far, 0.5, b, 1u, s, 2.0 * kDeg), 0u);  // toward the Sun
     sun(2.0 * kDeg, +1.0, 1.0, s);
-    EXPECT_EQ(hessi_ctrl_spin_gate(&p, far, 0.5, b, 1u, s, 2.0 * kDeg), 0u);  // sideways
+    EXPECT_EQ(hessi_law_spin_gate(&p, far, 0.5, b, 1u, s, 2.0 * kDeg), 0u);  // sideways
     // near the band (|dOmega| < 2*DRATE_SPIN2NORM = 0.1): gate at POINT_SPIN2NORM/2 = 0.1 deg
     sun(0.15 * kDeg, +1.0, 0.0, s);
-    EXPECT_EQ(hessi_ctrl_spin_gate(&p, 0.08, 1.49, b, 1u, s, 0.15 * kDeg), 1u);
-    EXPECT_EQ(hessi_ctrl_spin_gate(&p, 0.12, 1.45, b, 1u, s, 0.15 * kDeg), 0u);
-    EXPECT_EQ(hessi_ctrl_spin_gate(&p, 0.08, 1.49, b, 1u, s, 0.05 * kDeg), 0u);
+    EXPECT_EQ(hessi_law_spin_gate(&p, 0.08, 1.49, b, 1u, s, 0.15 * kDeg), 1u);
+    EXPECT_EQ(hessi_law_spin_gate(&p, 0.12, 1.45, b, 1u, s, 0.15 * kDeg), 0u);
+    EXPECT_EQ(hessi_law_spin_gate(&p, 0.08, 1.49, b, 1u, s, 0.05 * kDeg), 0u);
     // eclipse: withheld while slow or near the band
-    EXPECT_EQ(hessi_ctrl_spin_gate(&p, kOmegaS - 0.2, 0.2, b, 0u, s, 0.0), 1u);
-    EXPECT_EQ(hessi_ctrl_spin_gate(&p, kOmegaS - 0.5, 0.5, b, 0u, s, 0.0), 0u);
-    EXPECT_EQ(hessi_ctrl_spin_gate(&p, 0.08, 1.49, b, 0u, s, 0.0), 1u);
+    EXPECT_EQ(hessi_law_spin_gate(&p, kOmegaS - 0.2, 0.2, b, 0u, s, 0.0), 1u);
+    EXPECT_EQ(hessi_law_spin_gate(&p, kOmegaS - 0.5, 0.5, b, 0u, s, 0.0), 0u);
+    EXPECT_EQ(hessi_law_spin_gate(&p, 0.08, 1.49, b, 0u, s, 0.0), 1u);
     // in the cycle: Spin at Omega_A, beta = 2 deg, S_perp at azimuth 0.3 (B_perp . S_perp > 0)
     {
         Ctl k;
         k.GoTo(HESSI_CTRL_MODE_SPIN, true);
         hessi_sense_t sa = Sense(2.0 * kDeg, 0.035);
         k.Step(sa);
-        EXPECT_EQ(k.c.spin_on, 0u);
+        EXPECT_EQ(k.c.law.spin_on, 0u);
         EXPECT_EQ(k.m[0], 0.0);
         EXPECT_EQ(k.m[1], 0.0);
         EXPECT_GT(std::fabs(k.m[2]), 1.0);  // the fine law still runs
         sa.bf[2] = sa.b[2] = -25e-6;         // now the transverse torque helps
         k.Step(sa);
-        EXPECT_EQ(k.c.spin_on, 1u);
+        EXPECT_EQ(k.c.law.spin_on, 1u);
         EXPECT_NEAR(std::hypot(k.m[0], k.m[1]), 60.0, 1e-9);
         hessi_sense_t ecl = Sense(2.0 * kDeg, 0.035, 1u, 0u);  // eclipse at Omega_A
         k.Step(ecl);
-        EXPECT_EQ(k.c.spin_on, 0u);
+        EXPECT_EQ(k.c.law.spin_on, 0u);
         EXPECT_EQ(std::hypot(k.m[0], k.m[1]), 0.0);
         ecl.omega_hat = 0.5;  // eclipse at 0.5 rad/s: the spec's law
         k.Step(ecl);
-        EXPECT_EQ(k.c.spin_on, 1u);
+        EXPECT_EQ(k.c.law.spin_on, 1u);
         EXPECT_NEAR(std::hypot(k.m[0], k.m[1]), 60.0, 1e-9);
     }
 }
@@ -1045,9 +1045,9 @@ TEST(HessiCtrl, U16_IdleZeroAndCurrentBound_HESSI_6_5_R1_HESSI_5_R3)
                     ASSERT_EQ(k.m[0], 0.0);
                     ASSERT_EQ(k.m[1], 0.0);
                 }
-                ASSERT_TRUE(std::isfinite(k.c.w_f[0]) && std::isfinite(k.c.w_f[1]));
-                ASSERT_TRUE(std::isfinite(k.c.tau[0]) && std::isfinite(k.c.tau[1]));
-                ASSERT_TRUE(std::isfinite(k.c.gamma_f) && std::isfinite(k.c.beta_pt));
+                ASSERT_TRUE(std::isfinite(k.c.law.w_f[0]) && std::isfinite(k.c.law.w_f[1]));
+                ASSERT_TRUE(std::isfinite(k.c.law.tau[0]) && std::isfinite(k.c.law.tau[1]));
+                ASSERT_TRUE(std::isfinite(k.c.law.gamma_f) && std::isfinite(k.c.beta_pt));
             }
             EXPECT_GT(k.c.n_bad_input, 0u);
             if (cfg == 1 && mode != HESSI_CTRL_MODE_IDLE) {
@@ -1088,13 +1088,13 @@ TEST(HessiCtrl, NonFiniteInputsCounted_P17)
     bad = k.c.n_bad_input;
     k.Step(s);
     EXPECT_EQ(k.c.n_bad_input, bad + 1u);
-    EXPECT_EQ(k.c.spin_on, 0u);
+    EXPECT_EQ(k.c.law.spin_on, 0u);
     s = Sense(0.2 * kDeg, 1.5708);
     s.s_fss[0] = nan;
     bad = k.c.n_bad_input;
     k.Step(s);
     EXPECT_EQ(k.c.n_bad_input, bad + 1u);
-    EXPECT_EQ(k.c.fine_source, HESSI_CTRL_SRC_NONE);  // treated as SPI = 0
+    EXPECT_EQ(k.c.law.fine_source, HESSI_LAW_SRC_NONE);  // treated as SPI = 0
     EXPECT_EQ(k.m[2], 0.0);
     bad = k.c.n_bad_input;
     const double t_before = k.c.t_in_mode;
@@ -1111,7 +1111,7 @@ TEST(HessiCtrl, NonFiniteInputsCounted_P17)
     hessi_ctrl_init(nullptr, &k.p);
     // recovers on good input
     k.Step(Sense(0.2 * kDeg, 1.5708));
-    EXPECT_EQ(k.c.fine_source, HESSI_CTRL_SRC_FSS);
+    EXPECT_EQ(k.c.law.fine_source, HESSI_LAW_SRC_FSS);
 }
 
 // HESSI-6.2-R1, HESSI-4.4-R6, HESSI-6.4.1-R1, OCR-21: Precession selects fine (active fine sensor)
@@ -1122,19 +1122,19 @@ TEST(HessiCtrl, LawSelectionAndFssBias_HESSI_6_2_R1_OCR21)
     k.GoTo(HESSI_CTRL_MODE_PREC, true);
     hessi_sense_t s = Sense(2.0 * kDeg, 0.5);
     k.Step(s);
-    EXPECT_EQ(k.c.fine_source, HESSI_CTRL_SRC_FSS);
+    EXPECT_EQ(k.c.law.fine_source, HESSI_LAW_SRC_FSS);
     k.Step(s, 1u);
-    EXPECT_EQ(k.c.fine_source, HESSI_CTRL_SRC_SAS);
+    EXPECT_EQ(k.c.law.fine_source, HESSI_LAW_SRC_SAS);
     s.spi_sas = 0u;
     k.Step(s, 1u);  // SAS selected but not in view: coarse law, although the FSS sees the Sun
-    EXPECT_EQ(k.c.fine_source, HESSI_CTRL_SRC_CSS);
+    EXPECT_EQ(k.c.law.fine_source, HESSI_LAW_SRC_CSS);
     s.spi_fss = 0u;
     k.Step(s);
-    EXPECT_EQ(k.c.fine_source, HESSI_CTRL_SRC_CSS);
+    EXPECT_EQ(k.c.law.fine_source, HESSI_LAW_SRC_CSS);
     EXPECT_NEAR(std::fabs(k.m[2]), 60.0, 1e-9);
     s.spi_css = 0u;
     k.Step(s);
-    EXPECT_EQ(k.c.fine_source, HESSI_CTRL_SRC_NONE);
+    EXPECT_EQ(k.c.law.fine_source, HESSI_LAW_SRC_NONE);
     EXPECT_EQ(k.m[2], 0.0);
     EXPECT_EQ(k.i[2], 0.0);
     // FSS bias
@@ -1155,13 +1155,13 @@ TEST(HessiCtrl, LawSelectionAndFssBias_HESSI_6_2_R1_OCR21)
         const double raw = std::acos(t.s_fss[2]);
         EXPECT_NEAR(q.c.beta_pt, raw, 1e-12);  // transitions see the raw FSS beta except in Normal
         if (mode == HESSI_CTRL_MODE_NORMAL) {
-            EXPECT_NEAR(q.c.gamma, 0.0, 1e-12);
-            EXPECT_NEAR(q.c.fine.s_in[0], 0.0, 1e-15);
+            EXPECT_NEAR(q.c.law.gamma, 0.0, 1e-12);
+            EXPECT_NEAR(q.c.law.fine.s_in[0], 0.0, 1e-15);
             q.Step(t, 1u);  // the SAS is not corrected by the FSS bias
-            EXPECT_NEAR(q.c.gamma, raw, 1e-12);
+            EXPECT_NEAR(q.c.law.gamma, raw, 1e-12);
         } else {
-            EXPECT_NEAR(q.c.gamma, raw, 1e-12);
-            EXPECT_DOUBLE_EQ(q.c.fine.s_in[0], bx);
+            EXPECT_NEAR(q.c.law.gamma, raw, 1e-12);
+            EXPECT_DOUBLE_EQ(q.c.law.fine.s_in[0], bx);
         }
     }
 }
@@ -1201,11 +1201,11 @@ TEST(HessiCtrl, T10_SensorToggleNoSpike_HESSI_4_4_R6_HESSI_6_4_1_R6_P16)
         for (int n = 0; n < 3 * kw; ++n) {
             const hessi_sense_t s = sense_at(n);
             const uint8_t tog = (n >= kw && n < 2 * kw) ? 1u : 0u;
-            const uint32_t resets0 = a.c.fine.n_resets;
+            const uint32_t resets0 = a.c.law.fine.n_resets;
             a.Step(s, tog);
             ref_sas.Step(s, 1u);
             ref_fss.Step(s, 0u);
-            EXPECT_EQ(a.c.fine.n_resets, resets0 + ((n == 0 || n == kw || n == 2 * kw) ? 1u : 0u)) << n;
+            EXPECT_EQ(a.c.law.fine.n_resets, resets0 + ((n == 0 || n == kw || n == 2 * kw) ? 1u : 0u)) << n;
             if (n == kw && g.mode == HESSI_CTRL_MODE_PREC) {
                 // literal P-16 first sample on the SAS: S_f = S, dS = 0, omega = Omega*S,
                 // omega_f = a h/(1 + a h)*omega, tau = k_P*Omega*S_f - k_N*omega_f
@@ -1213,12 +1213,12 @@ TEST(HessiCtrl, T10_SensorToggleNoSpike_HESSI_4_4_R6_HESSI_6_4_1_R6_P16)
                 const double gl = kH / (1.0 + kH);
                 const double tau_l[2] = {1.5 * w * sx - 4.5 * gl * w * sx, 1.5 * w * sy - 4.5 * gl * w * sy};
                 const double sf_l[2] = {sx, sy};
-                const double mz_lit = hessi_ctrl_fine_mz(s.bf, sf_l, tau_l, g.m_lim, nullptr, nullptr, nullptr);
+                const double mz_lit = hessi_law_fine_mz(s.bf, sf_l, tau_l, g.m_lim, nullptr, nullptr, nullptr);
                 EXPECT_GT(std::fabs(mz_lit - ref_sas.m[2]), 2.0);
             }
             if (n >= kw) {
                 const Ctl &r = (tog != 0u) ? ref_sas : ref_fss;
-                EXPECT_EQ(a.c.fine_source, tog ? HESSI_CTRL_SRC_SAS : HESSI_CTRL_SRC_FSS);
+                EXPECT_EQ(a.c.law.fine_source, tog ? HESSI_LAW_SRC_SAS : HESSI_LAW_SRC_FSS);
                 for (int i = 0; i < 3; ++i) {
                     max_diff = std::max(max_diff, std::fabs(a.m[i] - r.m[i]));
                 }
@@ -1232,14 +1232,14 @@ TEST(HessiCtrl, T10_SensorToggleNoSpike_HESSI_4_4_R6_HESSI_6_4_1_R6_P16)
         hessi_sense_t s = sense_at(3 * kw);
         s.spi_fss = 0u;
         a.Step(s, 1u);
-        EXPECT_EQ(a.c.fine_source, HESSI_CTRL_SRC_SAS);
+        EXPECT_EQ(a.c.law.fine_source, HESSI_LAW_SRC_SAS);
         EXPECT_GT(std::fabs(a.m[2]), 0.0);
         // SAS selected, not in view: no fine law although the FSS sees the Sun
         s.spi_sas = 0u;
         s.spi_fss = 1u;
         s.spi_css = 0u;
         a.Step(s, 1u);
-        EXPECT_EQ(a.c.fine_source, HESSI_CTRL_SRC_NONE);
+        EXPECT_EQ(a.c.law.fine_source, HESSI_LAW_SRC_NONE);
         EXPECT_EQ(a.m[2], 0.0);
     }
 }
@@ -1269,7 +1269,7 @@ TEST(HessiCtrl, P16_EclipseExitNoSpike_HESSI_6_4_1_R5)
         }
     }
     EXPECT_LT(max_diff, 1.0);
-    EXPECT_EQ(e.c.fine.n_resets, 2u);  // mode entry + SPI 0->1
+    EXPECT_EQ(e.c.law.fine.n_resets, 2u);  // mode entry + SPI 0->1
 }
 
 // DEVIATION D-041 (HESSI-5.1-R2, HESSI-6.6-R2): in Acquisition a valid spin estimate above
@@ -1292,10 +1292,10 @@ TEST(HessiCtrl, RebootRateHoldsAcquisitionDipole_D041_HESSI_5_1_R2)
         }
         if (rate_param > 0.0) {
             EXPECT_EQ(mmax, 0.0) << "reboot detected: no dipole";
-            EXPECT_EQ(k.c.reboot_hold, 1u);
+            EXPECT_EQ(k.c.law.reboot_hold, 1u);
         } else {
             EXPECT_NEAR(mmax, 60.0, 1e-6) << "spec: the B-dot law acts, saturated";
-            EXPECT_EQ(k.c.reboot_hold, 0u);
+            EXPECT_EQ(k.c.law.reboot_hold, 0u);
         }
     }
     // a release-like spin estimate (0.052 rad/s, 3 deg/s) is below the bound: the law acts
@@ -1307,6 +1307,6 @@ TEST(HessiCtrl, RebootRateHoldsAcquisitionDipole_D041_HESSI_5_1_R2)
         s.bf[1] = s.b[1] = 25e-6 * std::sin(a);
         k.Step(s);
     }
-    EXPECT_EQ(k.c.reboot_hold, 0u);
+    EXPECT_EQ(k.c.law.reboot_hold, 0u);
     EXPECT_GT(std::fabs(k.m[0]) + std::fabs(k.m[1]) + std::fabs(k.m[2]), 1.0);
 }

@@ -486,7 +486,7 @@ TEST(HessiNode, ControlInternalsTelemetry_HESSI_7_3_R2) {
         ASSERT_EQ(hessi_icd_tlm_ctrl_unpack(&m, c->data, c->dlc), 0);
         EXPECT_EQ(m.tlm_ctrl_seq, uint8_t(k));
         EXPECT_EQ(m.t_in_mode, uint16_t(std::lround(0.125 * k)));  // Acquisition since tick 0
-        EXPECT_NEAR(m.gamma_f * 5e-5, n.acs->ctrl.gamma_f, 2.5e-5);
+        EXPECT_NEAR(m.gamma_f * 5e-5, n.acs->ctrl.law.gamma_f, 2.5e-5);
         EXPECT_NEAR(m.beta_pt * 5e-5, n.acs->ctrl.beta_pt, 2.5e-5);
         EXPECT_EQ(m.fine_source, 0u);  // dark Sun sensors: no fine source
         EXPECT_EQ(m.beta_valid, 0u);
@@ -497,8 +497,8 @@ TEST(HessiNode, ControlInternalsTelemetry_HESSI_7_3_R2) {
             hessi_icd_tlm_tau_t u{};
             ASSERT_EQ(hessi_icd_tlm_tau_unpack(&u, t->data, t->dlc), 0);
             EXPECT_EQ(u.tlm_tau_seq, uint8_t(taus++));
-            EXPECT_NEAR(u.tau_x * 1e-5, n.acs->ctrl.tau[0], 0.5e-5);
-            EXPECT_NEAR(u.deweight / 255.0, n.acs->ctrl.fine.deweight, 0.5 / 255.0);
+            EXPECT_NEAR(u.tau_x * 1e-5, n.acs->ctrl.law.tau[0], 0.5e-5);
+            EXPECT_NEAR(u.deweight / 255.0, n.acs->ctrl.law.fine.deweight, 0.5 / 255.0);
         }
     }
     EXPECT_EQ(taus, 5);

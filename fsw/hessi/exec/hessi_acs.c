@@ -491,8 +491,8 @@ static void send_outputs(hessi_acs_t *acs, uint32_t tick)
     {
         struct hessi_icd_tlm_a_t m;
         m.spin_rate_est = to_i16(acs->mag.omega_hat, SPIN_LSB);
-        m.wx = to_i16(acs->ctrl.w_f[0], W_LSB); /* OCR-29: the filtered estimate the laws use */
-        m.wy = to_i16(acs->ctrl.w_f[1], W_LSB);
+        m.wx = to_i16(acs->ctrl.law.w_f[0], W_LSB); /* OCR-29: the filtered estimate the laws use */
+        m.wy = to_i16(acs->ctrl.law.w_f[1], W_LSB);
         m.mode = acs->ctrl.mode;
         m.to_idle_flag = acs->ctrl.to_idle_flag;
         m.tlm_a_seq = next_seq(acs, SEQ_TLM_A);
@@ -538,15 +538,15 @@ static void send_outputs(hessi_acs_t *acs, uint32_t tick)
     {
         /* digest sec 6.3 control internals, every tick */
         struct hessi_icd_tlm_ctrl_t m;
-        m.gamma_f = to_u16(acs->ctrl.gamma_f, ANGLE_LSB);
+        m.gamma_f = to_u16(acs->ctrl.law.gamma_f, ANGLE_LSB);
         m.beta_pt = to_u16(acs->ctrl.beta_pt, ANGLE_LSB);
-        m.fine_source = (uint8_t)(acs->ctrl.fine_source & 3u);
-        m.point_on = acs->ctrl.point_on ? 1u : 0u;
-        m.spin_on = acs->ctrl.spin_on ? 1u : 0u;
+        m.fine_source = (uint8_t)(acs->ctrl.law.fine_source & 3u);
+        m.point_on = acs->ctrl.law.point_on ? 1u : 0u;
+        m.spin_on = acs->ctrl.law.spin_on ? 1u : 0u;
         m.beta_valid = acs->ctrl.beta_valid ? 1u : 0u;
-        m.reboot_hold = acs->ctrl.reboot_hold ? 1u : 0u;
-        m.ctrl_point_check = acs->ctrl.point_check ? 1u : 0u;
-        m.ctrl_spin_check = acs->ctrl.spin_check ? 1u : 0u;
+        m.reboot_hold = acs->ctrl.law.reboot_hold ? 1u : 0u;
+        m.ctrl_point_check = acs->ctrl.law.point_check ? 1u : 0u;
+        m.ctrl_spin_check = acs->ctrl.law.spin_check ? 1u : 0u;
         m.t_in_mode = to_u16(acs->ctrl.t_in_mode - HESSI_TICK_S, 1.0); /* as of this cycle (ctrl has already advanced it) */
         m.tlm_ctrl_seq = next_seq(acs, SEQ_TLM_CTRL);
         tx_push(acs, HESSI_ICD_TLM_CTRL_FRAME_ID, buf, hessi_icd_tlm_ctrl_pack(buf, &m, sizeof(buf)));
@@ -554,10 +554,10 @@ static void send_outputs(hessi_acs_t *acs, uint32_t tick)
     if ((tick % HOUSEKEEPING_PERIOD_TICKS) == 4u) {
         /* fine-law internals, 1 Hz, offset from the housekeeping tick to spread the load */
         struct hessi_icd_tlm_tau_t m;
-        m.tau_x = to_i16(acs->ctrl.tau[0], TAU_LSB);
-        m.tau_y = to_i16(acs->ctrl.tau[1], TAU_LSB);
-        m.theta_bs = to_u16(acs->ctrl.fine.theta, ANGLE_LSB);
-        m.deweight = (uint8_t)to_u16(acs->ctrl.fine.deweight, 1.0 / 255.0);
+        m.tau_x = to_i16(acs->ctrl.law.tau[0], TAU_LSB);
+        m.tau_y = to_i16(acs->ctrl.law.tau[1], TAU_LSB);
+        m.theta_bs = to_u16(acs->ctrl.law.fine.theta, ANGLE_LSB);
+        m.deweight = (uint8_t)to_u16(acs->ctrl.law.fine.deweight, 1.0 / 255.0);
         m.tlm_tau_seq = next_seq(acs, SEQ_TLM_TAU);
         tx_push(acs, HESSI_ICD_TLM_TAU_FRAME_ID, buf, hessi_icd_tlm_tau_pack(buf, &m, sizeof(buf)));
     }
@@ -602,8 +602,8 @@ static void send_outputs(hessi_acs_t *acs, uint32_t tick)
         s.st_css_spi = acs->sense.spi_css;
         s.st_sas_spi = acs->sense.spi_sas;
         s.st_fss_spi = acs->sense.spi_fss;
-        s.st_point_check = acs->ctrl.point_check;
-        s.st_spin_check = acs->ctrl.spin_check;
+        s.st_point_check = acs->ctrl.law.point_check;
+        s.st_spin_check = acs->ctrl.law.spin_check;
         s.st_omega_valid = acs->mag.omega_valid ? 1u : 0u;
         s.st_sun_sensor_toggle = acs->sun_sensor_toggle;
         s.st_ground_hold = (acs->ctrl.ground_mode != 0u) ? 1u : 0u;
