@@ -1,0 +1,56 @@
+/*
+ * hessi_acs_priv.h - what the HESSI ACS node's role files share; not part of the public API (that is
+ * hessi_acs.h). The node is split by role (issue 12, cFS sample_app style):
+ *   exec/hessi_acs.c       power-on and the executive: STEP(k) -> the 8 Hz cycle in the P-19 order
+ *   exec/hessi_acs_rx.c    receive: frames into the latched inputs (Table 7-2) and the command queue
+ *   cmd/hessi_acs_cmds.c   ground commands (Table 7-1 single and whole-table uplink, ground_mode,
+ *                          sun_sensor_toggle) and their acknowledgements
+ *   exec/hessi_acs_tlm.c   transmit: the output queue, TQR_CMD, the Table 7-3 telemetry, DONE(k)
+ * Seed 001 Sec 4-7; DESIGN.md Sec 3, 4, 7.
+ */
+#ifndef HESSI_ACS_PRIV_H
+#define HESSI_ACS_PRIV_H
+
+#include <stdint.h>
+
+#include "fsw_can.h"
+#include "hessi_acs.h"
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+#define TQR_LSB_A (0.25 / 32767.0) /* A per count, TQR_CMD IX/IY/IZ (hessi.dbc) */
+
+/* ---- executive (exec/hessi_acs.c) ---- */
+
+/* STEP(k): tick check, the 8 Hz cycle, DONE(k). DESIGN.md Sec 4; P-19. */
+void hessi_acs_exec_step(hessi_acs_t *acs, const fsw_can_frame_t *frame);
+
+/* ---- commands (cmd/hessi_acs_cmds.c) ---- */
+
+/* One queued ground command, acknowledged. Seed Sec 7.1, 7.2; HESSI-7.1-R1, HESSI-7.2-R2. */
+void hessi_acs_cmd_handle(hessi_acs_t *acs, const hessi_cmd_t *c);
+
+/* Value of command id now in effect. Seed Sec 7.1, 7.2; HESSI-7.3-R2. */
+double hessi_acs_cmd_value(const hessi_acs_t *acs, uint16_t id);
+
+/* ---- transmit (exec/hessi_acs_tlm.c) ---- */
+
+/* Queue one frame (dropped and counted when the queue is full). DESIGN.md Sec 4, 7. */
+void hessi_acs_tx_push(hessi_acs_t *acs, uint32_t id, const uint8_t *data, int len);
+
+/* TQR_CMD and this tick's telemetry (P-19 step 7). Seed Table 7-3; HESSI-7.3-R1, HESSI-7.3-R2. */
+void hessi_acs_tlm_send(hessi_acs_t *acs, uint32_t tick);
+
+/* DONE(k), the last frame of a tick. DESIGN.md Sec 4. */
+void hessi_acs_tlm_done(hessi_acs_t *acs, uint32_t tick);
+
+/* value -> int16 counts of lsb, rounded half up, saturated, NaN -> 0. DESIGN.md Sec 3. */
+int16_t hessi_acs_to_i16(double value, double lsb);
+
+#ifdef __cplusplus
+}
+#endif
+
+#endif /* HESSI_ACS_PRIV_H */

@@ -1,0 +1,295 @@
+/*
+ * hessi_acs_tlm.c - HESSI ACS node, transmit: the output queue, TQR_CMD, the telemetry frames of seed
+ * Table 7-3 and digest H Sec 6 (each with its sequence counter), DONE(k). Seed 001 Sec 7.3;
+ * HESSI-7.3-R1, HESSI-7.3-R2, HESSI-7.2-R4; DESIGN.md Sec 3, 4.
+ */
+#include "hessi_acs.h"
+
+#include <math.h>
+#include <string.h>
+
+#include "hessi_acs_priv.h"
+#include "hessi_icd.h"
+
+/* Telemetry sequence counter slots. */
+enum {
+    SEQ_TLM_A = 0,
+    SEQ_TLM_MAG,
+    SEQ_TLM_SPIN,
+    SEQ_TLM_DIPOLE,
+    SEQ_TLM_STATUS,
+    SEQ_TLM_ERR1,
+    SEQ_TLM_ERR2,
+    SEQ_TLM_PARAM,
+    SEQ_TLM_CSS,
+    SEQ_TLM_FSS,
+    SEQ_TLM_SAS,
+    SEQ_TLM_CTRL,
+    SEQ_TLM_TAU
+};
+
+#define SPIN_LSB (2.0 / 32767.0)         /* rad/s per count, SPIN_RATE_EST */
+#define W_LSB (0.1 / 32767.0)            /* rad/s per count, WX/WY */
+#define ANGLE_LSB 5e-5                   /* rad per count, TLM_CTRL GAMMA_F/BETA_PT, TLM_TAU THETA_BS */
+#define TAU_LSB 1e-5                     /* N*m per count, TLM_TAU TAU_X/TAU_Y */
+#define BF_LSB (1.0e-4 / 32767.0)        /* T per count, MAGX-Z */
+#define DIPOLE_LSB (100.0 / 32767.0)     /* A.m2 per count, MX-MZ */
+#define UNIT_LSB (1.0 / 32767.0)         /* per count, CSSX..FSSZ, SASZ */
+#define SAS_XY_LSB 1.0e-6                /* per count, SASX/SASY */
+#define HOUSEKEEPING_PERIOD_TICKS 8u     /* 1 Hz status and counters */
+
+/* v saturated to 16 bits for a telemetry counter field. DESIGN.md Sec 7 (counters in telemetry). */
+static uint16_t sat_u16(uint32_t v)
+{
+    return (v > 0xFFFFu) ? (uint16_t)0xFFFFu : (uint16_t)v;
+}
+
+/* v saturated to 8 bits for a telemetry counter field. DESIGN.md Sec 7 (counters in telemetry). */
+static uint8_t sat_u8(uint32_t v)
+{
+    return (v > 0xFFu) ? (uint8_t)0xFFu : (uint8_t)v;
+}
+
+/* Engineering value -> signed 16-bit counts of `lsb`: floor(value/lsb + 0.5), saturated; NaN and
+ * infinities -> 0. Seed Table 7-3 (telemetry), DESIGN.md Sec 3 (only counts cross the bus). */
+int16_t hessi_acs_to_i16(double value, double lsb)
+{
+    double c;
+    if (!isfinite(value)) {
+        return 0;
+    }
+    c = floor(value / lsb + 0.5);
+    if (c > 32767.0) {
+        c = 32767.0;
+    }
+    if (c < -32768.0) {
+        c = -32768.0;
+    }
+    return (int16_t)c;
+}
+
+/* Non-negative value -> unsigned 16-bit counts of `lsb`, rounded, saturating (NaN and negative -> 0,
+ * +inf -> 65535). Seed Table 7-3 (telemetry), DESIGN.md Sec 3. */
+static uint16_t to_u16(double value, double lsb)
+{
+    double c = value / lsb;
+    if (!(c > 0.0)) {
+        return 0u;
+    }
+    c = floor(c + 0.5);
+    if (c > 65535.0) {
+        c = 65535.0;
+    }
+    return (uint16_t)c;
+}
+
+/* Queue one frame for transmission; a full queue drops the frame and counts it (tx_dropped).
+ * DESIGN.md Sec 4 (frames of a tick, then DONE), Sec 7 (never stop answering). */
+void hessi_acs_tx_push(hessi_acs_t *acs, uint32_t id, const uint8_t *data, int len)
+{
+    fsw_can_frame_t *f;
+    if (len < 0 || len > (int)FSW_CAN_MAX_DLC) {
+        return;
+    }
+    if (acs->tx_count >= HESSI_TXQ_LEN) {
+        acs->tx_dropped++;
+        return;
+    }
+    f = &acs->txq[(acs->tx_head + acs->tx_count) % HESSI_TXQ_LEN];
+    f->id = id;
+    f->dlc = (uint8_t)len;
+    memset(f->data, 0, sizeof(f->data));
+    memcpy(f->data, data, (size_t)len);
+    acs->tx_count++;
+}
+
+/* Next value of a telemetry frame's sequence counter (wraps at 256). DESIGN.md Sec 3 (lost frames visible). */
+static uint8_t next_seq(hessi_acs_t *acs, int slot)
+{
+    uint8_t s = acs->seq[slot];
+    acs->seq[slot] = (uint8_t)(s + 1u);
+    return s;
+}
+
+/* P-19 step 7: TQR_CMD and the telemetry frames of this tick, in their fixed order. Seed Table 7-3,
+ * digest H Sec 6; HESSI-7.3-R1, HESSI-7.3-R2, HESSI-7.2-R4; DESIGN.md Sec 3. */
+void hessi_acs_tlm_send(hessi_acs_t *acs, uint32_t tick)
+{
+    uint8_t buf[8];
+    {
+        struct hessi_icd_tqr_cmd_t m;
+        m.ix = hessi_acs_to_i16(acs->i_cmd[0], TQR_LSB_A);
+        m.iy = hessi_acs_to_i16(acs->i_cmd[1], TQR_LSB_A);
+        m.iz = hessi_acs_to_i16(acs->i_cmd[2], TQR_LSB_A);
+        m.tqr_mode = acs->ctrl.mode;
+        m.tqr_tick_echo = (uint8_t)(tick & 0xFFu);
+        hessi_acs_tx_push(acs, HESSI_ICD_TQR_CMD_FRAME_ID, buf, hessi_icd_tqr_cmd_pack(buf, &m, sizeof(buf)));
+    }
+    {
+        struct hessi_icd_tlm_a_t m;
+        m.spin_rate_est = hessi_acs_to_i16(acs->mag.omega_hat, SPIN_LSB);
+        m.wx = hessi_acs_to_i16(acs->ctrl.law.w_f[0], W_LSB); /* OCR-29: the filtered estimate the laws use */
+        m.wy = hessi_acs_to_i16(acs->ctrl.law.w_f[1], W_LSB);
+        m.mode = acs->ctrl.mode;
+        m.to_idle_flag = acs->ctrl.to_idle_flag;
+        m.tlm_a_seq = next_seq(acs, SEQ_TLM_A);
+        hessi_acs_tx_push(acs, HESSI_ICD_TLM_A_FRAME_ID, buf, hessi_icd_tlm_a_pack(buf, &m, sizeof(buf)));
+    }
+    {
+        struct hessi_icd_tlm_mag_t m;
+        m.magx = hessi_acs_to_i16(acs->mag.bf[0], BF_LSB);
+        m.magy = hessi_acs_to_i16(acs->mag.bf[1], BF_LSB);
+        m.magz = hessi_acs_to_i16(acs->mag.bf[2], BF_LSB);
+        m.tlm_mag_seq = next_seq(acs, SEQ_TLM_MAG);
+        hessi_acs_tx_push(acs, HESSI_ICD_TLM_MAG_FRAME_ID, buf, hessi_icd_tlm_mag_pack(buf, &m, sizeof(buf)));
+    }
+    {
+        struct hessi_icd_tlm_css_t m;
+        m.cssx = hessi_acs_to_i16(acs->sense.s_css[0], UNIT_LSB);
+        m.cssy = hessi_acs_to_i16(acs->sense.s_css[1], UNIT_LSB);
+        m.cssz = hessi_acs_to_i16(acs->sense.s_css[2], UNIT_LSB);
+        m.css_k = acs->css.k;
+        m.css_spi = acs->sense.spi_css;
+        m.tlm_css_seq = next_seq(acs, SEQ_TLM_CSS);
+        hessi_acs_tx_push(acs, HESSI_ICD_TLM_CSS_FRAME_ID, buf, hessi_icd_tlm_css_pack(buf, &m, sizeof(buf)));
+    }
+    {
+        struct hessi_icd_tlm_fss_t m;
+        m.fssx = hessi_acs_to_i16(acs->sense.s_fss[0], UNIT_LSB);
+        m.fssy = hessi_acs_to_i16(acs->sense.s_fss[1], UNIT_LSB);
+        m.fssz = hessi_acs_to_i16(acs->sense.s_fss[2], UNIT_LSB);
+        m.fss_spi_tlm = acs->sense.spi_fss;
+        m.tlm_fss_seq = next_seq(acs, SEQ_TLM_FSS);
+        hessi_acs_tx_push(acs, HESSI_ICD_TLM_FSS_FRAME_ID, buf, hessi_icd_tlm_fss_pack(buf, &m, sizeof(buf)));
+    }
+    {
+        struct hessi_icd_tlm_sas_t m;
+        m.sasx = hessi_acs_to_i16(acs->sense.s_sas[0], SAS_XY_LSB);
+        m.sasy = hessi_acs_to_i16(acs->sense.s_sas[1], SAS_XY_LSB);
+        m.sasz = hessi_acs_to_i16(acs->sense.s_sas[2], UNIT_LSB);
+        m.sas_n = acs->sas.n_valid;
+        m.sas_spi = acs->sense.spi_sas;
+        m.tlm_sas_seq = next_seq(acs, SEQ_TLM_SAS);
+        hessi_acs_tx_push(acs, HESSI_ICD_TLM_SAS_FRAME_ID, buf, hessi_icd_tlm_sas_pack(buf, &m, sizeof(buf)));
+    }
+    {
+        /* digest sec 6.3 control internals, every tick */
+        struct hessi_icd_tlm_ctrl_t m;
+        m.gamma_f = to_u16(acs->ctrl.law.gamma_f, ANGLE_LSB);
+        m.beta_pt = to_u16(acs->ctrl.beta_pt, ANGLE_LSB);
+        m.fine_source = (uint8_t)(acs->ctrl.law.fine_source & 3u);
+        m.point_on = acs->ctrl.law.point_on ? 1u : 0u;
+        m.spin_on = acs->ctrl.law.spin_on ? 1u : 0u;
+        m.beta_valid = acs->ctrl.beta_valid ? 1u : 0u;
+        m.reboot_hold = acs->ctrl.law.reboot_hold ? 1u : 0u;
+        m.ctrl_point_check = acs->ctrl.law.point_check ? 1u : 0u;
+        m.ctrl_spin_check = acs->ctrl.law.spin_check ? 1u : 0u;
+        m.t_in_mode = to_u16(acs->ctrl.t_in_mode - HESSI_TICK_S, 1.0); /* as of this cycle (ctrl has already advanced it) */
+        m.tlm_ctrl_seq = next_seq(acs, SEQ_TLM_CTRL);
+        hessi_acs_tx_push(acs, HESSI_ICD_TLM_CTRL_FRAME_ID, buf, hessi_icd_tlm_ctrl_pack(buf, &m, sizeof(buf)));
+    }
+    if ((tick % HOUSEKEEPING_PERIOD_TICKS) == 4u) {
+        /* fine-law internals, 1 Hz, offset from the housekeeping tick to spread the load */
+        struct hessi_icd_tlm_tau_t m;
+        m.tau_x = hessi_acs_to_i16(acs->ctrl.law.tau[0], TAU_LSB);
+        m.tau_y = hessi_acs_to_i16(acs->ctrl.law.tau[1], TAU_LSB);
+        m.theta_bs = to_u16(acs->ctrl.law.fine.theta, ANGLE_LSB);
+        m.deweight = (uint8_t)to_u16(acs->ctrl.law.fine.deweight, 1.0 / 255.0);
+        m.tlm_tau_seq = next_seq(acs, SEQ_TLM_TAU);
+        hessi_acs_tx_push(acs, HESSI_ICD_TLM_TAU_FRAME_ID, buf, hessi_icd_tlm_tau_pack(buf, &m, sizeof(buf)));
+    }
+    {
+        struct hessi_icd_tlm_spin_t m;
+        m.omega_x_est = hessi_acs_to_i16(acs->mag.axis[0].omega, SPIN_LSB);
+        m.omega_y_est = hessi_acs_to_i16(acs->mag.axis[1].omega, SPIN_LSB);
+        m.spin_crossings = (uint16_t)(acs->mag.crossings & 0xFFFFu);
+        m.spin_valid = acs->mag.omega_valid ? 1u : 0u;
+        m.spin_gated = acs->mag.gated ? 1u : 0u;
+        m.tlm_spin_seq = next_seq(acs, SEQ_TLM_SPIN);
+        hessi_acs_tx_push(acs, HESSI_ICD_TLM_SPIN_FRAME_ID, buf, hessi_icd_tlm_spin_pack(buf, &m, sizeof(buf)));
+    }
+    {
+        struct hessi_icd_tlm_dipole_t m;
+        m.mx = hessi_acs_to_i16(acs->m_cmd[0], DIPOLE_LSB);
+        m.my = hessi_acs_to_i16(acs->m_cmd[1], DIPOLE_LSB);
+        m.mz = hessi_acs_to_i16(acs->m_cmd[2], DIPOLE_LSB);
+        m.tlm_dipole_seq = next_seq(acs, SEQ_TLM_DIPOLE);
+        hessi_acs_tx_push(acs, HESSI_ICD_TLM_DIPOLE_FRAME_ID, buf, hessi_icd_tlm_dipole_pack(buf, &m, sizeof(buf)));
+    }
+    {
+        struct hessi_icd_tlm_param_t m;
+        uint16_t id = acs->param_cursor;
+        if (id < 1u || id >= (uint16_t)HESSI_PARAM_COUNT + 2u) {
+            id = 1u;
+        }
+        m.tlm_param_id = (id < (uint16_t)HESSI_PARAM_COUNT) ? id
+                         : (uint16_t)(HESSI_CMD_GROUND_MODE + (uint16_t)(id - (uint16_t)HESSI_PARAM_COUNT));
+        m.tlm_param_value = (float)hessi_acs_cmd_value(acs, m.tlm_param_id);
+        m.tlm_param_seq = next_seq(acs, SEQ_TLM_PARAM);
+        acs->param_cursor = (uint16_t)(id + 1u);
+        hessi_acs_tx_push(acs, HESSI_ICD_TLM_PARAM_FRAME_ID, buf, hessi_icd_tlm_param_pack(buf, &m, sizeof(buf)));
+    }
+    if ((tick % HOUSEKEEPING_PERIOD_TICKS) == 0u) {
+        struct hessi_icd_tlm_status_t s;
+        struct hessi_icd_tlm_err1_t e1;
+        struct hessi_icd_tlm_err2_t e2;
+        double timer = acs->ctrl.acq2norm_timer / 4.0;
+        memset(&s, 0, sizeof(s));
+        s.fsw_tick = tick;
+        s.st_css_spi = acs->sense.spi_css;
+        s.st_sas_spi = acs->sense.spi_sas;
+        s.st_fss_spi = acs->sense.spi_fss;
+        s.st_point_check = acs->ctrl.law.point_check;
+        s.st_spin_check = acs->ctrl.law.spin_check;
+        s.st_omega_valid = acs->mag.omega_valid ? 1u : 0u;
+        s.st_sun_sensor_toggle = acs->sun_sensor_toggle;
+        s.st_ground_hold = (acs->ctrl.ground_mode != 0u) ? 1u : 0u;
+        s.st_ground_mode = acs->ctrl.ground_mode;
+        s.st_table_staged = (acs->staged_count > 15u) ? 15u : acs->staged_count;
+        s.st_acq2_norm_timer = (timer > 255.0) ? 255u : (uint8_t)timer;
+        s.tlm_status_seq = next_seq(acs, SEQ_TLM_STATUS);
+        hessi_acs_tx_push(acs, HESSI_ICD_TLM_STATUS_FRAME_ID, buf, hessi_icd_tlm_status_pack(buf, &s, sizeof(buf)));
+
+        e1.err_unknown_id = sat_u16(acs->err.unknown_id);
+        e1.err_bad_dlc = sat_u16(acs->err.bad_dlc);
+        e1.err_out_of_range = sat_u16(acs->err.out_of_range);
+        e1.err_step_repeat = sat_u8(acs->err.step_repeat);
+        e1.tlm_err1_seq = next_seq(acs, SEQ_TLM_ERR1);
+        hessi_acs_tx_push(acs, HESSI_ICD_TLM_ERR1_FRAME_ID, buf, hessi_icd_tlm_err1_pack(buf, &e1, sizeof(buf)));
+
+        e2.err_step_skip = sat_u16(acs->err.step_skip);
+        e2.err_sensor_missing = sat_u16(acs->err.sensor_missing);
+        e2.cmd_accepted = (uint8_t)(acs->err.cmd_accepted & 0xFFu);
+        e2.cmd_rejected = (uint8_t)(acs->err.cmd_rejected & 0xFFu);
+        e2.err_rx_overflow = sat_u8(acs->err.rx_overflow);
+        e2.tlm_err2_seq = next_seq(acs, SEQ_TLM_ERR2);
+        hessi_acs_tx_push(acs, HESSI_ICD_TLM_ERR2_FRAME_ID, buf, hessi_icd_tlm_err2_pack(buf, &e2, sizeof(buf)));
+    }
+}
+
+/* DONE(k), the last frame of a tick: frames received since the last STEP and frames queued before it.
+ * DESIGN.md Sec 4 (lockstep). */
+void hessi_acs_tlm_done(hessi_acs_t *acs, uint32_t tick)
+{
+    uint8_t buf[8];
+    struct hessi_icd_done_acs_t d;
+    d.done_tick = tick;
+    d.done_rx_frames = sat_u16(acs->rx_frames_tick);
+    /* DONE is the last frame of the tick: count what is queued before it */
+    d.done_tx_frames = sat_u8(acs->tx_count);
+    hessi_acs_tx_push(acs, HESSI_ICD_DONE_ACS_FRAME_ID, buf, hessi_icd_done_acs_pack(buf, &d, sizeof(buf)));
+    acs->rx_frames_tick = 0u;
+}
+
+/* fsw_node_ops_t.tx_pop: the oldest queued frame; 0 if none. DESIGN.md Sec 4. */
+int hessi_acs_tx_pop(void *node, fsw_can_frame_t *out)
+{
+    hessi_acs_t *acs = (hessi_acs_t *)node;
+    if (acs == NULL || out == NULL || acs->tx_count == 0u) {
+        return 0;
+    }
+    *out = acs->txq[acs->tx_head];
+    acs->tx_head = (acs->tx_head + 1u) % HESSI_TXQ_LEN;
+    acs->tx_count--;
+    return 1;
+}
