@@ -17,6 +17,7 @@
 
 extern "C" {
 #include "hessi_acs.h"
+#include "hessi_acs_priv.h"  // the output schedule (hessi_acs_tlm_schedule_check)
 #include "hessi_icd.h"
 }
 
@@ -171,6 +172,31 @@ TEST(HessiNode, StepAnswersOutputsThenDone) {
     out = tick(n, 1);
     EXPECT_EQ(done_tick(out), 1u);
     EXPECT_EQ(find(out, HESSI_ICD_TLM_ERR1_FRAME_ID), nullptr);  // 1 Hz housekeeping only
+}
+
+// Issue 12 (rates as a table): every row of the output schedule is valid, and over two seconds each
+// tick queues exactly the frames of its rates in the fixed order: the actuator command, the 8 Hz
+// telemetry, TLM_TAU at 1 Hz half a second after the whole second, housekeeping (STATUS, ERR1, ERR2)
+// at 1 Hz on the whole second, DONE last. Expected order written from the ICD rates (hessi.dbc).
+TEST(HessiNode, OutputScheduleRatesAndOrder) {
+    EXPECT_EQ(hessi_acs_tlm_schedule_check(), 0u);
+    Node n;
+    for (uint32_t k = 0; k < 16; ++k) {
+        const auto out = tick(n, k);
+        std::vector<uint32_t> want = {HESSI_ICD_TQR_CMD_FRAME_ID, HESSI_ICD_TLM_A_FRAME_ID, HESSI_ICD_TLM_MAG_FRAME_ID,
+                                      HESSI_ICD_TLM_CSS_FRAME_ID, HESSI_ICD_TLM_FSS_FRAME_ID, HESSI_ICD_TLM_SAS_FRAME_ID,
+                                      HESSI_ICD_TLM_CTRL_FRAME_ID};
+        if (k % 8 == 4) want.push_back(HESSI_ICD_TLM_TAU_FRAME_ID);
+        for (uint32_t id : {HESSI_ICD_TLM_SPIN_FRAME_ID, HESSI_ICD_TLM_DIPOLE_FRAME_ID, HESSI_ICD_TLM_PARAM_FRAME_ID})
+            want.push_back(id);
+        if (k % 8 == 0)
+            for (uint32_t id : {HESSI_ICD_TLM_STATUS_FRAME_ID, HESSI_ICD_TLM_ERR1_FRAME_ID, HESSI_ICD_TLM_ERR2_FRAME_ID})
+                want.push_back(id);
+        want.push_back(HESSI_ICD_DONE_ACS_FRAME_ID);
+        std::vector<uint32_t> got;
+        for (const auto& f : out) got.push_back(f.id);
+        EXPECT_EQ(got, want) << "tick " << k;
+    }
 }
 
 // HESSI-4.1.1-R3 / P-13: with a constant field and zero rates the B-dot law outputs ~0, and the

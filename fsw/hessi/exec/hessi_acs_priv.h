@@ -40,7 +40,24 @@ double hessi_acs_cmd_value(const hessi_acs_t *acs, uint16_t id);
 /* Queue one frame (dropped and counted when the queue is full). DESIGN.md Sec 4, 7. */
 void hessi_acs_tx_push(hessi_acs_t *acs, uint32_t id, const uint8_t *data, int len);
 
-/* TQR_CMD and this tick's telemetry (P-19 step 7). Seed Table 7-3; HESSI-7.3-R1, HESSI-7.3-R2. */
+/* One row of the output schedule: the frame `send` queues on the ticks with tick % period == offset. */
+typedef struct {
+    uint32_t period; /* [ticks of 1/8 s], >= 1 */
+    uint32_t offset; /* [ticks], < period */
+    void (*send)(hessi_acs_t *acs, uint32_t tick);
+} hessi_tlm_row_t;
+
+#define HESSI_TLM_ROWS 14u                 /* frames queued per STEP at most (before DONE) */
+#define HESSI_HOUSEKEEPING_PERIOD_TICKS 8u /* 1 Hz status and counters [ticks] */
+
+/* The output schedule, in queue order (exec/hessi_acs_tlm.c). Seed Table 7-3; DESIGN.md Sec 4. */
+extern const hessi_tlm_row_t HESSI_TLM_SCHEDULE[HESSI_TLM_ROWS];
+
+/* Number of bad schedule rows (period 0, offset >= period, no frame); 0 for the flight table. */
+uint32_t hessi_acs_tlm_schedule_check(void);
+
+/* TQR_CMD and this tick's telemetry: the due rows of HESSI_TLM_SCHEDULE (P-19 step 7). Seed Table 7-3;
+ * HESSI-7.3-R1, HESSI-7.3-R2. */
 void hessi_acs_tlm_send(hessi_acs_t *acs, uint32_t tick);
 
 /* DONE(k), the last frame of a tick. DESIGN.md Sec 4. */

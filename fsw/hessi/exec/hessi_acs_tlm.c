@@ -36,7 +36,6 @@ enum {
 #define DIPOLE_LSB (100.0 / 32767.0)     /* A.m2 per count, MX-MZ */
 #define UNIT_LSB (1.0 / 32767.0)         /* per count, CSSX..FSSZ, SASZ */
 #define SAS_XY_LSB 1.0e-6                /* per count, SASX/SASY */
-#define HOUSEKEEPING_PERIOD_TICKS 8u     /* 1 Hz status and counters */
 
 /* v saturated to 16 bits for a telemetry counter field. DESIGN.md Sec 7 (counters in telemetry). */
 static uint16_t sat_u16(uint32_t v)
@@ -111,159 +110,280 @@ static uint8_t next_seq(hessi_acs_t *acs, int slot)
     return s;
 }
 
-/* P-19 step 7: TQR_CMD and the telemetry frames of this tick, in their fixed order. Seed Table 7-3,
- * digest H Sec 6; HESSI-7.3-R1, HESSI-7.3-R2, HESSI-7.2-R4; DESIGN.md Sec 3. */
-void hessi_acs_tlm_send(hessi_acs_t *acs, uint32_t tick)
+/* TQR_CMD: the rod currents of this cycle [counts of the DBC LSB], the mode, the tick echo. Seed Table 7-3
+ * (Ix, Iy, Iz); HESSI-7.2-R4, HESSI-7.3-R1. */
+static void tqr_cmd(hessi_acs_t *acs, uint32_t tick)
 {
     uint8_t buf[8];
-    {
-        struct hessi_icd_tqr_cmd_t m;
-        m.ix = hessi_acs_to_i16(acs->i_cmd[0], TQR_LSB_A);
-        m.iy = hessi_acs_to_i16(acs->i_cmd[1], TQR_LSB_A);
-        m.iz = hessi_acs_to_i16(acs->i_cmd[2], TQR_LSB_A);
-        m.tqr_mode = acs->ctrl.mode;
-        m.tqr_tick_echo = (uint8_t)(tick & 0xFFu);
-        hessi_acs_tx_push(acs, HESSI_ICD_TQR_CMD_FRAME_ID, buf, hessi_icd_tqr_cmd_pack(buf, &m, sizeof(buf)));
+    struct hessi_icd_tqr_cmd_t m;
+    m.ix = hessi_acs_to_i16(acs->i_cmd[0], TQR_LSB_A);
+    m.iy = hessi_acs_to_i16(acs->i_cmd[1], TQR_LSB_A);
+    m.iz = hessi_acs_to_i16(acs->i_cmd[2], TQR_LSB_A);
+    m.tqr_mode = acs->ctrl.mode;
+    m.tqr_tick_echo = (uint8_t)(tick & 0xFFu);
+    hessi_acs_tx_push(acs, HESSI_ICD_TQR_CMD_FRAME_ID, buf, hessi_icd_tqr_cmd_pack(buf, &m, sizeof(buf)));
+}
+
+/* TLM_A: spin-rate estimate, transverse-rate estimate wx, wy (the filtered one the laws use, OCR-29), mode,
+ * to_idle_flag. Seed Table 7-3, Table 7-4; HESSI-7.3-R1. */
+static void tlm_a(hessi_acs_t *acs, uint32_t tick)
+{
+    uint8_t buf[8];
+    struct hessi_icd_tlm_a_t m;
+    (void)tick;
+    m.spin_rate_est = hessi_acs_to_i16(acs->mag.omega_hat, SPIN_LSB);
+    m.wx = hessi_acs_to_i16(acs->ctrl.law.w_f[0], W_LSB); /* OCR-29: the filtered estimate the laws use */
+    m.wy = hessi_acs_to_i16(acs->ctrl.law.w_f[1], W_LSB);
+    m.mode = acs->ctrl.mode;
+    m.to_idle_flag = acs->ctrl.to_idle_flag;
+    m.tlm_a_seq = next_seq(acs, SEQ_TLM_A);
+    hessi_acs_tx_push(acs, HESSI_ICD_TLM_A_FRAME_ID, buf, hessi_icd_tlm_a_pack(buf, &m, sizeof(buf)));
+}
+
+/* TLM_MAG: filtered field B_f. Seed Table 7-3 (MAGx/y/z); HESSI-7.3-R1. */
+static void tlm_mag(hessi_acs_t *acs, uint32_t tick)
+{
+    uint8_t buf[8];
+    struct hessi_icd_tlm_mag_t m;
+    (void)tick;
+    m.magx = hessi_acs_to_i16(acs->mag.bf[0], BF_LSB);
+    m.magy = hessi_acs_to_i16(acs->mag.bf[1], BF_LSB);
+    m.magz = hessi_acs_to_i16(acs->mag.bf[2], BF_LSB);
+    m.tlm_mag_seq = next_seq(acs, SEQ_TLM_MAG);
+    hessi_acs_tx_push(acs, HESSI_ICD_TLM_MAG_FRAME_ID, buf, hessi_icd_tlm_mag_pack(buf, &m, sizeof(buf)));
+}
+
+/* TLM_CSS: S_CSS, lit-sensor count, SPI_CSS. Seed Table 7-3 (CSS outputs, sec 4.2); HESSI-7.3-R1. */
+static void tlm_css(hessi_acs_t *acs, uint32_t tick)
+{
+    uint8_t buf[8];
+    struct hessi_icd_tlm_css_t m;
+    (void)tick;
+    m.cssx = hessi_acs_to_i16(acs->sense.s_css[0], UNIT_LSB);
+    m.cssy = hessi_acs_to_i16(acs->sense.s_css[1], UNIT_LSB);
+    m.cssz = hessi_acs_to_i16(acs->sense.s_css[2], UNIT_LSB);
+    m.css_k = acs->css.k;
+    m.css_spi = acs->sense.spi_css;
+    m.tlm_css_seq = next_seq(acs, SEQ_TLM_CSS);
+    hessi_acs_tx_push(acs, HESSI_ICD_TLM_CSS_FRAME_ID, buf, hessi_icd_tlm_css_pack(buf, &m, sizeof(buf)));
+}
+
+/* TLM_FSS: S_FSS and SPI_FSS. Seed Table 7-3 (sec 4.3 outputs); HESSI-7.3-R1. */
+static void tlm_fss(hessi_acs_t *acs, uint32_t tick)
+{
+    uint8_t buf[8];
+    struct hessi_icd_tlm_fss_t m;
+    (void)tick;
+    m.fssx = hessi_acs_to_i16(acs->sense.s_fss[0], UNIT_LSB);
+    m.fssy = hessi_acs_to_i16(acs->sense.s_fss[1], UNIT_LSB);
+    m.fssz = hessi_acs_to_i16(acs->sense.s_fss[2], UNIT_LSB);
+    m.fss_spi_tlm = acs->sense.spi_fss;
+    m.tlm_fss_seq = next_seq(acs, SEQ_TLM_FSS);
+    hessi_acs_tx_push(acs, HESSI_ICD_TLM_FSS_FRAME_ID, buf, hessi_icd_tlm_fss_pack(buf, &m, sizeof(buf)));
+}
+
+/* TLM_SAS: S_SAS, valid pairs, SPI_SAS. Seed Table 7-3 (sec 4.4 outputs); HESSI-7.3-R1. */
+static void tlm_sas(hessi_acs_t *acs, uint32_t tick)
+{
+    uint8_t buf[8];
+    struct hessi_icd_tlm_sas_t m;
+    (void)tick;
+    m.sasx = hessi_acs_to_i16(acs->sense.s_sas[0], SAS_XY_LSB);
+    m.sasy = hessi_acs_to_i16(acs->sense.s_sas[1], SAS_XY_LSB);
+    m.sasz = hessi_acs_to_i16(acs->sense.s_sas[2], UNIT_LSB);
+    m.sas_n = acs->sas.n_valid;
+    m.sas_spi = acs->sense.spi_sas;
+    m.tlm_sas_seq = next_seq(acs, SEQ_TLM_SAS);
+    hessi_acs_tx_push(acs, HESSI_ICD_TLM_SAS_FRAME_ID, buf, hessi_icd_tlm_sas_pack(buf, &m, sizeof(buf)));
+}
+
+/* TLM_CTRL: control internals every tick (digest H sec 6.3): gamma_f, beta, fine source, law flags,
+ * hysteresis states, time in mode. HESSI-7.3-R2. */
+static void tlm_ctrl(hessi_acs_t *acs, uint32_t tick)
+{
+    uint8_t buf[8];
+    /* digest sec 6.3 control internals, every tick */
+    struct hessi_icd_tlm_ctrl_t m;
+    (void)tick;
+    m.gamma_f = to_u16(acs->ctrl.law.gamma_f, ANGLE_LSB);
+    m.beta_pt = to_u16(acs->ctrl.beta_pt, ANGLE_LSB);
+    m.fine_source = (uint8_t)(acs->ctrl.law.fine_source & 3u);
+    m.point_on = acs->ctrl.law.point_on ? 1u : 0u;
+    m.spin_on = acs->ctrl.law.spin_on ? 1u : 0u;
+    m.beta_valid = acs->ctrl.beta_valid ? 1u : 0u;
+    m.reboot_hold = acs->ctrl.law.reboot_hold ? 1u : 0u;
+    m.ctrl_point_check = acs->ctrl.law.point_check ? 1u : 0u;
+    m.ctrl_spin_check = acs->ctrl.law.spin_check ? 1u : 0u;
+    m.t_in_mode = to_u16(acs->ctrl.t_in_mode - HESSI_TICK_S, 1.0); /* as of this cycle (ctrl has already advanced it) */
+    m.tlm_ctrl_seq = next_seq(acs, SEQ_TLM_CTRL);
+    hessi_acs_tx_push(acs, HESSI_ICD_TLM_CTRL_FRAME_ID, buf, hessi_icd_tlm_ctrl_pack(buf, &m, sizeof(buf)));
+}
+
+/* TLM_TAU: fine-law internals at 1 Hz (digest H sec 6.3): tau, theta, deweight. HESSI-7.3-R2. */
+static void tlm_tau(hessi_acs_t *acs, uint32_t tick)
+{
+    uint8_t buf[8];
+    /* fine-law internals, 1 Hz, offset from the housekeeping tick to spread the load */
+    struct hessi_icd_tlm_tau_t m;
+    (void)tick;
+    m.tau_x = hessi_acs_to_i16(acs->ctrl.law.tau[0], TAU_LSB);
+    m.tau_y = hessi_acs_to_i16(acs->ctrl.law.tau[1], TAU_LSB);
+    m.theta_bs = to_u16(acs->ctrl.law.fine.theta, ANGLE_LSB);
+    m.deweight = (uint8_t)to_u16(acs->ctrl.law.fine.deweight, 1.0 / 255.0);
+    m.tlm_tau_seq = next_seq(acs, SEQ_TLM_TAU);
+    hessi_acs_tx_push(acs, HESSI_ICD_TLM_TAU_FRAME_ID, buf, hessi_icd_tlm_tau_pack(buf, &m, sizeof(buf)));
+}
+
+/* TLM_SPIN: per-axis spin estimates, crossings, validity, field gate (sec 4.1.2). HESSI-7.3-R2. */
+static void tlm_spin(hessi_acs_t *acs, uint32_t tick)
+{
+    uint8_t buf[8];
+    struct hessi_icd_tlm_spin_t m;
+    (void)tick;
+    m.omega_x_est = hessi_acs_to_i16(acs->mag.axis[0].omega, SPIN_LSB);
+    m.omega_y_est = hessi_acs_to_i16(acs->mag.axis[1].omega, SPIN_LSB);
+    m.spin_crossings = (uint16_t)(acs->mag.crossings & 0xFFFFu);
+    m.spin_valid = acs->mag.omega_valid ? 1u : 0u;
+    m.spin_gated = acs->mag.gated ? 1u : 0u;
+    m.tlm_spin_seq = next_seq(acs, SEQ_TLM_SPIN);
+    hessi_acs_tx_push(acs, HESSI_ICD_TLM_SPIN_FRAME_ID, buf, hessi_icd_tlm_spin_pack(buf, &m, sizeof(buf)));
+}
+
+/* TLM_DIPOLE: commanded dipole M. Seed Table 7-3; HESSI-7.3-R1. */
+static void tlm_dipole(hessi_acs_t *acs, uint32_t tick)
+{
+    uint8_t buf[8];
+    struct hessi_icd_tlm_dipole_t m;
+    (void)tick;
+    m.mx = hessi_acs_to_i16(acs->m_cmd[0], DIPOLE_LSB);
+    m.my = hessi_acs_to_i16(acs->m_cmd[1], DIPOLE_LSB);
+    m.mz = hessi_acs_to_i16(acs->m_cmd[2], DIPOLE_LSB);
+    m.tlm_dipole_seq = next_seq(acs, SEQ_TLM_DIPOLE);
+    hessi_acs_tx_push(acs, HESSI_ICD_TLM_DIPOLE_FRAME_ID, buf, hessi_icd_tlm_dipole_pack(buf, &m, sizeof(buf)));
+}
+
+/* TLM_PARAM: one parameter per tick, cycling through Table 7-1 and the two Table 7-2 commands.
+ * Seed Sec 7.1, 7.2; HESSI-7.3-R2. */
+static void tlm_param(hessi_acs_t *acs, uint32_t tick)
+{
+    uint8_t buf[8];
+    struct hessi_icd_tlm_param_t m;
+    uint16_t id = acs->param_cursor;
+    (void)tick;
+    if (id < 1u || id >= (uint16_t)HESSI_PARAM_COUNT + 2u) {
+        id = 1u;
     }
-    {
-        struct hessi_icd_tlm_a_t m;
-        m.spin_rate_est = hessi_acs_to_i16(acs->mag.omega_hat, SPIN_LSB);
-        m.wx = hessi_acs_to_i16(acs->ctrl.law.w_f[0], W_LSB); /* OCR-29: the filtered estimate the laws use */
-        m.wy = hessi_acs_to_i16(acs->ctrl.law.w_f[1], W_LSB);
-        m.mode = acs->ctrl.mode;
-        m.to_idle_flag = acs->ctrl.to_idle_flag;
-        m.tlm_a_seq = next_seq(acs, SEQ_TLM_A);
-        hessi_acs_tx_push(acs, HESSI_ICD_TLM_A_FRAME_ID, buf, hessi_icd_tlm_a_pack(buf, &m, sizeof(buf)));
-    }
-    {
-        struct hessi_icd_tlm_mag_t m;
-        m.magx = hessi_acs_to_i16(acs->mag.bf[0], BF_LSB);
-        m.magy = hessi_acs_to_i16(acs->mag.bf[1], BF_LSB);
-        m.magz = hessi_acs_to_i16(acs->mag.bf[2], BF_LSB);
-        m.tlm_mag_seq = next_seq(acs, SEQ_TLM_MAG);
-        hessi_acs_tx_push(acs, HESSI_ICD_TLM_MAG_FRAME_ID, buf, hessi_icd_tlm_mag_pack(buf, &m, sizeof(buf)));
-    }
-    {
-        struct hessi_icd_tlm_css_t m;
-        m.cssx = hessi_acs_to_i16(acs->sense.s_css[0], UNIT_LSB);
-        m.cssy = hessi_acs_to_i16(acs->sense.s_css[1], UNIT_LSB);
-        m.cssz = hessi_acs_to_i16(acs->sense.s_css[2], UNIT_LSB);
-        m.css_k = acs->css.k;
-        m.css_spi = acs->sense.spi_css;
-        m.tlm_css_seq = next_seq(acs, SEQ_TLM_CSS);
-        hessi_acs_tx_push(acs, HESSI_ICD_TLM_CSS_FRAME_ID, buf, hessi_icd_tlm_css_pack(buf, &m, sizeof(buf)));
-    }
-    {
-        struct hessi_icd_tlm_fss_t m;
-        m.fssx = hessi_acs_to_i16(acs->sense.s_fss[0], UNIT_LSB);
-        m.fssy = hessi_acs_to_i16(acs->sense.s_fss[1], UNIT_LSB);
-        m.fssz = hessi_acs_to_i16(acs->sense.s_fss[2], UNIT_LSB);
-        m.fss_spi_tlm = acs->sense.spi_fss;
-        m.tlm_fss_seq = next_seq(acs, SEQ_TLM_FSS);
-        hessi_acs_tx_push(acs, HESSI_ICD_TLM_FSS_FRAME_ID, buf, hessi_icd_tlm_fss_pack(buf, &m, sizeof(buf)));
-    }
-    {
-        struct hessi_icd_tlm_sas_t m;
-        m.sasx = hessi_acs_to_i16(acs->sense.s_sas[0], SAS_XY_LSB);
-        m.sasy = hessi_acs_to_i16(acs->sense.s_sas[1], SAS_XY_LSB);
-        m.sasz = hessi_acs_to_i16(acs->sense.s_sas[2], UNIT_LSB);
-        m.sas_n = acs->sas.n_valid;
-        m.sas_spi = acs->sense.spi_sas;
-        m.tlm_sas_seq = next_seq(acs, SEQ_TLM_SAS);
-        hessi_acs_tx_push(acs, HESSI_ICD_TLM_SAS_FRAME_ID, buf, hessi_icd_tlm_sas_pack(buf, &m, sizeof(buf)));
-    }
-    {
-        /* digest sec 6.3 control internals, every tick */
-        struct hessi_icd_tlm_ctrl_t m;
-        m.gamma_f = to_u16(acs->ctrl.law.gamma_f, ANGLE_LSB);
-        m.beta_pt = to_u16(acs->ctrl.beta_pt, ANGLE_LSB);
-        m.fine_source = (uint8_t)(acs->ctrl.law.fine_source & 3u);
-        m.point_on = acs->ctrl.law.point_on ? 1u : 0u;
-        m.spin_on = acs->ctrl.law.spin_on ? 1u : 0u;
-        m.beta_valid = acs->ctrl.beta_valid ? 1u : 0u;
-        m.reboot_hold = acs->ctrl.law.reboot_hold ? 1u : 0u;
-        m.ctrl_point_check = acs->ctrl.law.point_check ? 1u : 0u;
-        m.ctrl_spin_check = acs->ctrl.law.spin_check ? 1u : 0u;
-        m.t_in_mode = to_u16(acs->ctrl.t_in_mode - HESSI_TICK_S, 1.0); /* as of this cycle (ctrl has already advanced it) */
-        m.tlm_ctrl_seq = next_seq(acs, SEQ_TLM_CTRL);
-        hessi_acs_tx_push(acs, HESSI_ICD_TLM_CTRL_FRAME_ID, buf, hessi_icd_tlm_ctrl_pack(buf, &m, sizeof(buf)));
-    }
-    if ((tick % HOUSEKEEPING_PERIOD_TICKS) == 4u) {
-        /* fine-law internals, 1 Hz, offset from the housekeeping tick to spread the load */
-        struct hessi_icd_tlm_tau_t m;
-        m.tau_x = hessi_acs_to_i16(acs->ctrl.law.tau[0], TAU_LSB);
-        m.tau_y = hessi_acs_to_i16(acs->ctrl.law.tau[1], TAU_LSB);
-        m.theta_bs = to_u16(acs->ctrl.law.fine.theta, ANGLE_LSB);
-        m.deweight = (uint8_t)to_u16(acs->ctrl.law.fine.deweight, 1.0 / 255.0);
-        m.tlm_tau_seq = next_seq(acs, SEQ_TLM_TAU);
-        hessi_acs_tx_push(acs, HESSI_ICD_TLM_TAU_FRAME_ID, buf, hessi_icd_tlm_tau_pack(buf, &m, sizeof(buf)));
-    }
-    {
-        struct hessi_icd_tlm_spin_t m;
-        m.omega_x_est = hessi_acs_to_i16(acs->mag.axis[0].omega, SPIN_LSB);
-        m.omega_y_est = hessi_acs_to_i16(acs->mag.axis[1].omega, SPIN_LSB);
-        m.spin_crossings = (uint16_t)(acs->mag.crossings & 0xFFFFu);
-        m.spin_valid = acs->mag.omega_valid ? 1u : 0u;
-        m.spin_gated = acs->mag.gated ? 1u : 0u;
-        m.tlm_spin_seq = next_seq(acs, SEQ_TLM_SPIN);
-        hessi_acs_tx_push(acs, HESSI_ICD_TLM_SPIN_FRAME_ID, buf, hessi_icd_tlm_spin_pack(buf, &m, sizeof(buf)));
-    }
-    {
-        struct hessi_icd_tlm_dipole_t m;
-        m.mx = hessi_acs_to_i16(acs->m_cmd[0], DIPOLE_LSB);
-        m.my = hessi_acs_to_i16(acs->m_cmd[1], DIPOLE_LSB);
-        m.mz = hessi_acs_to_i16(acs->m_cmd[2], DIPOLE_LSB);
-        m.tlm_dipole_seq = next_seq(acs, SEQ_TLM_DIPOLE);
-        hessi_acs_tx_push(acs, HESSI_ICD_TLM_DIPOLE_FRAME_ID, buf, hessi_icd_tlm_dipole_pack(buf, &m, sizeof(buf)));
-    }
-    {
-        struct hessi_icd_tlm_param_t m;
-        uint16_t id = acs->param_cursor;
-        if (id < 1u || id >= (uint16_t)HESSI_PARAM_COUNT + 2u) {
-            id = 1u;
+    m.tlm_param_id = (id < (uint16_t)HESSI_PARAM_COUNT) ? id
+                     : (uint16_t)(HESSI_CMD_GROUND_MODE + (uint16_t)(id - (uint16_t)HESSI_PARAM_COUNT));
+    m.tlm_param_value = (float)hessi_acs_cmd_value(acs, m.tlm_param_id);
+    m.tlm_param_seq = next_seq(acs, SEQ_TLM_PARAM);
+    acs->param_cursor = (uint16_t)(id + 1u);
+    hessi_acs_tx_push(acs, HESSI_ICD_TLM_PARAM_FRAME_ID, buf, hessi_icd_tlm_param_pack(buf, &m, sizeof(buf)));
+}
+
+/* TLM_STATUS at 1 Hz: tick, SPIs, hysteresis states, toggle, ground hold, staged count,
+ * Acq->Normal timer. Seed Table 7-3; HESSI-7.3-R1, HESSI-7.3-R2. */
+static void tlm_status(hessi_acs_t *acs, uint32_t tick)
+{
+    uint8_t buf[8];
+    struct hessi_icd_tlm_status_t s;
+    double timer = acs->ctrl.acq2norm_timer / 4.0;
+    memset(&s, 0, sizeof(s));
+    s.fsw_tick = tick;
+    s.st_css_spi = acs->sense.spi_css;
+    s.st_sas_spi = acs->sense.spi_sas;
+    s.st_fss_spi = acs->sense.spi_fss;
+    s.st_point_check = acs->ctrl.law.point_check;
+    s.st_spin_check = acs->ctrl.law.spin_check;
+    s.st_omega_valid = acs->mag.omega_valid ? 1u : 0u;
+    s.st_sun_sensor_toggle = acs->sun_sensor_toggle;
+    s.st_ground_hold = (acs->ctrl.ground_mode != 0u) ? 1u : 0u;
+    s.st_ground_mode = acs->ctrl.ground_mode;
+    s.st_table_staged = (acs->staged_count > 15u) ? 15u : acs->staged_count;
+    s.st_acq2_norm_timer = (timer > 255.0) ? 255u : (uint8_t)timer;
+    s.tlm_status_seq = next_seq(acs, SEQ_TLM_STATUS);
+    hessi_acs_tx_push(acs, HESSI_ICD_TLM_STATUS_FRAME_ID, buf, hessi_icd_tlm_status_pack(buf, &s, sizeof(buf)));
+}
+
+/* TLM_ERR1 at 1 Hz: bad-input counters (DESIGN.md Sec 7). HESSI-7.3-R2. */
+static void tlm_err1(hessi_acs_t *acs, uint32_t tick)
+{
+    uint8_t buf[8];
+    struct hessi_icd_tlm_err1_t e1;
+    (void)tick;
+    e1.err_unknown_id = sat_u16(acs->err.unknown_id);
+    e1.err_bad_dlc = sat_u16(acs->err.bad_dlc);
+    e1.err_out_of_range = sat_u16(acs->err.out_of_range);
+    e1.err_step_repeat = sat_u8(acs->err.step_repeat);
+    e1.tlm_err1_seq = next_seq(acs, SEQ_TLM_ERR1);
+    hessi_acs_tx_push(acs, HESSI_ICD_TLM_ERR1_FRAME_ID, buf, hessi_icd_tlm_err1_pack(buf, &e1, sizeof(buf)));
+}
+
+/* TLM_ERR2 at 1 Hz: lockstep, sensor and command counters (DESIGN.md Sec 7). HESSI-7.3-R2. */
+static void tlm_err2(hessi_acs_t *acs, uint32_t tick)
+{
+    uint8_t buf[8];
+    struct hessi_icd_tlm_err2_t e2;
+    (void)tick;
+    e2.err_step_skip = sat_u16(acs->err.step_skip);
+    e2.err_sensor_missing = sat_u16(acs->err.sensor_missing);
+    e2.cmd_accepted = (uint8_t)(acs->err.cmd_accepted & 0xFFu);
+    e2.cmd_rejected = (uint8_t)(acs->err.cmd_rejected & 0xFFu);
+    e2.err_rx_overflow = sat_u8(acs->err.rx_overflow);
+    e2.tlm_err2_seq = next_seq(acs, SEQ_TLM_ERR2);
+    hessi_acs_tx_push(acs, HESSI_ICD_TLM_ERR2_FRAME_ID, buf, hessi_icd_tlm_err2_pack(buf, &e2, sizeof(buf)));
+}
+
+/* The output schedule (issue 12, F' RateGroupDriver style: a divisor and an offset per row): every
+ * frame the node queues on STEP(k), in queue order - the order is part of the bus behaviour (bus.log)
+ * - with the ticks it is sent on, tick % period == offset. 8 Hz = every tick; housekeeping at 1 Hz on
+ * the whole second, the fine-law internals at 1 Hz half a second later to spread the load.
+ * Seed Table 7-3; digest H Sec 6; DESIGN.md Sec 4. */
+const hessi_tlm_row_t HESSI_TLM_SCHEDULE[HESSI_TLM_ROWS] = {
+    /* period [ticks]                offset [ticks]  frame */
+    { 1u,                            0u,  tqr_cmd },      /* TQR_CMD, 8 Hz (the actuator command first) */
+    { 1u,                            0u,  tlm_a },        /* TLM_A, 8 Hz */
+    { 1u,                            0u,  tlm_mag },      /* TLM_MAG, 8 Hz */
+    { 1u,                            0u,  tlm_css },      /* TLM_CSS, 8 Hz */
+    { 1u,                            0u,  tlm_fss },      /* TLM_FSS, 8 Hz */
+    { 1u,                            0u,  tlm_sas },      /* TLM_SAS, 8 Hz */
+    { 1u,                            0u,  tlm_ctrl },     /* TLM_CTRL, 8 Hz */
+    { HESSI_HOUSEKEEPING_PERIOD_TICKS, 4u, tlm_tau },     /* TLM_TAU, 1 Hz, offset 0.5 s */
+    { 1u,                            0u,  tlm_spin },     /* TLM_SPIN, 8 Hz */
+    { 1u,                            0u,  tlm_dipole },   /* TLM_DIPOLE, 8 Hz */
+    { 1u,                            0u,  tlm_param },    /* TLM_PARAM, 8 Hz (one parameter per tick) */
+    { HESSI_HOUSEKEEPING_PERIOD_TICKS, 0u, tlm_status },  /* TLM_STATUS, 1 Hz */
+    { HESSI_HOUSEKEEPING_PERIOD_TICKS, 0u, tlm_err1 },    /* TLM_ERR1, 1 Hz */
+    { HESSI_HOUSEKEEPING_PERIOD_TICKS, 0u, tlm_err2 },    /* TLM_ERR2, 1 Hz */
+};
+
+/* Every row sends (period >= 1), at a phase of its period (offset < period), and has a frame.
+ * Returns the number of bad rows (0 for the table above). DESIGN.md Sec 4; issue 12 (rates as a table). */
+uint32_t hessi_acs_tlm_schedule_check(void)
+{
+    uint32_t bad = 0u;
+    uint32_t r;
+
+    for (r = 0u; r < HESSI_TLM_ROWS; ++r) {
+        const hessi_tlm_row_t *row = &HESSI_TLM_SCHEDULE[r];
+        if ((row->period == 0u) || (row->offset >= row->period) || (row->send == NULL)) {
+            bad++;
         }
-        m.tlm_param_id = (id < (uint16_t)HESSI_PARAM_COUNT) ? id
-                         : (uint16_t)(HESSI_CMD_GROUND_MODE + (uint16_t)(id - (uint16_t)HESSI_PARAM_COUNT));
-        m.tlm_param_value = (float)hessi_acs_cmd_value(acs, m.tlm_param_id);
-        m.tlm_param_seq = next_seq(acs, SEQ_TLM_PARAM);
-        acs->param_cursor = (uint16_t)(id + 1u);
-        hessi_acs_tx_push(acs, HESSI_ICD_TLM_PARAM_FRAME_ID, buf, hessi_icd_tlm_param_pack(buf, &m, sizeof(buf)));
     }
-    if ((tick % HOUSEKEEPING_PERIOD_TICKS) == 0u) {
-        struct hessi_icd_tlm_status_t s;
-        struct hessi_icd_tlm_err1_t e1;
-        struct hessi_icd_tlm_err2_t e2;
-        double timer = acs->ctrl.acq2norm_timer / 4.0;
-        memset(&s, 0, sizeof(s));
-        s.fsw_tick = tick;
-        s.st_css_spi = acs->sense.spi_css;
-        s.st_sas_spi = acs->sense.spi_sas;
-        s.st_fss_spi = acs->sense.spi_fss;
-        s.st_point_check = acs->ctrl.law.point_check;
-        s.st_spin_check = acs->ctrl.law.spin_check;
-        s.st_omega_valid = acs->mag.omega_valid ? 1u : 0u;
-        s.st_sun_sensor_toggle = acs->sun_sensor_toggle;
-        s.st_ground_hold = (acs->ctrl.ground_mode != 0u) ? 1u : 0u;
-        s.st_ground_mode = acs->ctrl.ground_mode;
-        s.st_table_staged = (acs->staged_count > 15u) ? 15u : acs->staged_count;
-        s.st_acq2_norm_timer = (timer > 255.0) ? 255u : (uint8_t)timer;
-        s.tlm_status_seq = next_seq(acs, SEQ_TLM_STATUS);
-        hessi_acs_tx_push(acs, HESSI_ICD_TLM_STATUS_FRAME_ID, buf, hessi_icd_tlm_status_pack(buf, &s, sizeof(buf)));
+    return bad;
+}
 
-        e1.err_unknown_id = sat_u16(acs->err.unknown_id);
-        e1.err_bad_dlc = sat_u16(acs->err.bad_dlc);
-        e1.err_out_of_range = sat_u16(acs->err.out_of_range);
-        e1.err_step_repeat = sat_u8(acs->err.step_repeat);
-        e1.tlm_err1_seq = next_seq(acs, SEQ_TLM_ERR1);
-        hessi_acs_tx_push(acs, HESSI_ICD_TLM_ERR1_FRAME_ID, buf, hessi_icd_tlm_err1_pack(buf, &e1, sizeof(buf)));
+/* P-19 step 7: the rows of HESSI_TLM_SCHEDULE due at this tick, in table order (a bad row is never
+ * sent). Seed Table 7-3, digest H Sec 6; HESSI-7.3-R1, HESSI-7.3-R2, HESSI-7.2-R4; DESIGN.md Sec 3, 4. */
+void hessi_acs_tlm_send(hessi_acs_t *acs, uint32_t tick)
+{
+    uint32_t r;
 
-        e2.err_step_skip = sat_u16(acs->err.step_skip);
-        e2.err_sensor_missing = sat_u16(acs->err.sensor_missing);
-        e2.cmd_accepted = (uint8_t)(acs->err.cmd_accepted & 0xFFu);
-        e2.cmd_rejected = (uint8_t)(acs->err.cmd_rejected & 0xFFu);
-        e2.err_rx_overflow = sat_u8(acs->err.rx_overflow);
-        e2.tlm_err2_seq = next_seq(acs, SEQ_TLM_ERR2);
-        hessi_acs_tx_push(acs, HESSI_ICD_TLM_ERR2_FRAME_ID, buf, hessi_icd_tlm_err2_pack(buf, &e2, sizeof(buf)));
+    for (r = 0u; r < HESSI_TLM_ROWS; ++r) {
+        const hessi_tlm_row_t *row = &HESSI_TLM_SCHEDULE[r];
+        if ((row->period != 0u) && (row->send != NULL) && ((tick % row->period) == row->offset)) {
+            row->send(acs, tick);
+        }
     }
 }
 
