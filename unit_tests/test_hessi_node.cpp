@@ -17,6 +17,7 @@
 
 extern "C" {
 #include "hessi_acs.h"
+#include "hessi_acs_priv.h"  // the output schedule (hessi_acs_tlm_schedule_check)
 #include "hessi_icd.h"
 }
 
@@ -171,6 +172,31 @@ TEST(HessiNode, StepAnswersOutputsThenDone) {
     out = tick(n, 1);
     EXPECT_EQ(done_tick(out), 1u);
     EXPECT_EQ(find(out, HESSI_ICD_TLM_ERR1_FRAME_ID), nullptr);  // 1 Hz housekeeping only
+}
+
+// Issue 12 (rates as a table): every row of the output schedule is valid, and over two seconds each
+// tick queues exactly the frames of its rates in the fixed order: the actuator command, the 8 Hz
+// telemetry, TLM_TAU at 1 Hz half a second after the whole second, housekeeping (STATUS, ERR1, ERR2)
+// at 1 Hz on the whole second, DONE last. Expected order written from the ICD rates (hessi.dbc).
+TEST(HessiNode, OutputScheduleRatesAndOrder) {
+    EXPECT_EQ(hessi_acs_tlm_schedule_check(), 0u);
+    Node n;
+    for (uint32_t k = 0; k < 16; ++k) {
+        const auto out = tick(n, k);
+        std::vector<uint32_t> want = {HESSI_ICD_TQR_CMD_FRAME_ID, HESSI_ICD_TLM_A_FRAME_ID, HESSI_ICD_TLM_MAG_FRAME_ID,
+                                      HESSI_ICD_TLM_CSS_FRAME_ID, HESSI_ICD_TLM_FSS_FRAME_ID, HESSI_ICD_TLM_SAS_FRAME_ID,
+                                      HESSI_ICD_TLM_CTRL_FRAME_ID};
+        if (k % 8 == 4) want.push_back(HESSI_ICD_TLM_TAU_FRAME_ID);
+        for (uint32_t id : {HESSI_ICD_TLM_SPIN_FRAME_ID, HESSI_ICD_TLM_DIPOLE_FRAME_ID, HESSI_ICD_TLM_PARAM_FRAME_ID})
+            want.push_back(id);
+        if (k % 8 == 0)
+            for (uint32_t id : {HESSI_ICD_TLM_STATUS_FRAME_ID, HESSI_ICD_TLM_ERR1_FRAME_ID, HESSI_ICD_TLM_ERR2_FRAME_ID})
+                want.push_back(id);
+        want.push_back(HESSI_ICD_DONE_ACS_FRAME_ID);
+        std::vector<uint32_t> got;
+        for (const auto& f : out) got.push_back(f.id);
+        EXPECT_EQ(got, want) << "tick " << k;
+    }
 }
 
 // HESSI-4.1.1-R3 / P-13: with a constant field and zero rates the B-dot law outputs ~0, and the
@@ -486,7 +512,7 @@ TEST(HessiNode, ControlInternalsTelemetry_HESSI_7_3_R2) {
         ASSERT_EQ(hessi_icd_tlm_ctrl_unpack(&m, c->data, c->dlc), 0);
         EXPECT_EQ(m.tlm_ctrl_seq, uint8_t(k));
         EXPECT_EQ(m.t_in_mode, uint16_t(std::lround(0.125 * k)));  // Acquisition since tick 0
-        EXPECT_NEAR(m.gamma_f * 5e-5, n.acs->ctrl.gamma_f, 2.5e-5);
+        EXPECT_NEAR(m.gamma_f * 5e-5, n.acs->ctrl.law.gamma_f, 2.5e-5);
         EXPECT_NEAR(m.beta_pt * 5e-5, n.acs->ctrl.beta_pt, 2.5e-5);
         EXPECT_EQ(m.fine_source, 0u);  // dark Sun sensors: no fine source
         EXPECT_EQ(m.beta_valid, 0u);
@@ -497,8 +523,8 @@ TEST(HessiNode, ControlInternalsTelemetry_HESSI_7_3_R2) {
             hessi_icd_tlm_tau_t u{};
             ASSERT_EQ(hessi_icd_tlm_tau_unpack(&u, t->data, t->dlc), 0);
             EXPECT_EQ(u.tlm_tau_seq, uint8_t(taus++));
-            EXPECT_NEAR(u.tau_x * 1e-5, n.acs->ctrl.tau[0], 0.5e-5);
-            EXPECT_NEAR(u.deweight / 255.0, n.acs->ctrl.fine.deweight, 0.5 / 255.0);
+            EXPECT_NEAR(u.tau_x * 1e-5, n.acs->ctrl.law.tau[0], 0.5e-5);
+            EXPECT_NEAR(u.deweight / 255.0, n.acs->ctrl.law.fine.deweight, 0.5 / 255.0);
         }
     }
     EXPECT_EQ(taus, 5);
