@@ -9,6 +9,13 @@
 // GRO-4.1.3-R1, GRO-4.1.3-R2, GRO-4.2.1.6-R1..R7, GRO-4.2.2-R1, GRO-4.2.4-R1, GRO-1.2.1-R1, GRO-2.2.1-R1,
 // GRO-2.2.6-R1, GRO-2.2.5.5-R1, GRO-3.1.2-R6, GRO-3.1.3-R2.
 //
+// Files by role (one class, its members defined across them): gro_sim.cpp (configuration, construction, truth state,
+// integration, propagate), gro_sim_env.cpp (profile: Sun/Moon grid, field, environment at t), gro_sim_torques.cpp
+// (the torque assembly), gro_sim_drives.cpp (SA and HGA drive electronics), gro_sim_bus_in.cpp (frames in: latching
+// and command decoding), gro_sim_bus_out.cpp (sensor frames), gro_sim_faults.cpp (device faults),
+// gro_sim_truth.cpp (truth output). Only the two bus files include the generated ICD. The prescribed attitude is in
+// gro_prescribed.hpp, beside the maneuver profiles (gro_maneuver.hpp).
+//
 // Per lockstep tick k (t_k = k * tick, tick = 128 ms, digest I):
 //   sensor_frames(t_k)  the profile at t_k (orbit, Sun, Moon, field, shadow), then the sensor registers sampled at
 //                       t_k with the truth state at t_k, packed with the generated gro_icd functions:
@@ -98,6 +105,7 @@
 #include "gro/gro_dynamics.hpp"
 #include "gro/gro_internal.hpp"
 #include "gro/gro_maneuver.hpp"
+#include "gro/gro_prescribed.hpp"
 
 namespace sim {
 
@@ -112,69 +120,6 @@ constexpr int kGroHgaElStopSteps = 15727;               ///< +-110 deg: last who
 /// Table P-1 (seed Sec 1.1.2, BOL maximum limits), kg m^2, tensor elements as printed (products taken as the tensor's
 /// off-diagonal elements).
 Eigen::Matrix3d gro_table_p1_inertia();
-
-/// One segment of the prescribed attitude profile.
-///   kHold  inertial hold of the attitude reached at the segment start, body rate 0.
-///   kSlew  eigen-axis rotation about the body axis `axis_b` (fixed in body and in inertial space during the slew):
-///          q(t) = q_start * AngleAxis(phi(tau), axis_b), w_B = axis_b phi'(tau), tau = t - t_start in [0, T]:
-///            constant (seed 2.2.6):  phi' = r,                         phi(T) = r T
-///            smooth (decision):      phi' = r sin^2(pi tau / T),       phi(T) = r T / 2
-///          (rate and acceleration 0 at both ends of a smooth slew; r is then the peak rate). After the last segment
-///          the attitude is held.
-///          With `has_target`, axis and angle come from the shortest rotation q_start -> target (body axis), and
-///          `rate_rad_s` or `duration_s` (whichever is positive; rate wins) fixes the other.
-///   kManeuver  one GroManeuverSegment (sim/gro/gro_maneuver.hpp, seed 2.2.6): a hold, an eigen-axis slew to a target
-///          attitude (2-39/2-40, Case 1 or the long way) or about a body axis, with the constant-rate (seed),
-///          trapezoid or sin^2 law and the rate / acceleration limits; a zero duration is the shortest the limits
-///          allow. After construction the segment's duration_s, axis_b (unit), rate_rad_s (peak) and smooth (law is not
-///          constant) hold the resolved values.
-/// The whole profile is one GroManeuverPlan from t = 0: the holds and slews above are resolved as described and
-/// entered as plan segments (their own rate and duration, limits that never bind), so every kind mixes freely.
-struct AttitudeSegment {
-  enum class Kind { kHold, kSlew, kManeuver };
-  Kind kind = Kind::kHold;
-  double duration_s = 0.0;  ///< > 0
-  Eigen::Vector3d axis_b = Eigen::Vector3d::UnitZ();
-  double rate_rad_s = 0.0;  ///< constant rate, or the peak rate of a smooth slew (sign: about axis_b)
-  bool smooth = false;
-  bool has_target = false;
-  Eigen::Quaterniond target_q_ib = Eigen::Quaterniond::Identity();
-  GroManeuverSegment maneuver;  ///< kManeuver only
-};
-
-/// The prescribed attitude: q_ib(t), w_B(t) and the body-frame angle integral_0^t w_B dt (exact: the sum of
-/// axis * angle over the segments, each eigen-axis rotation having a fixed axis).
-class PrescribedAttitude {
- public:
-  struct State {
-    Eigen::Quaterniond q_ib = Eigen::Quaterniond::Identity();
-    Eigen::Vector3d omega_b = Eigen::Vector3d::Zero();
-    Eigen::Vector3d omega_dot_b = Eigen::Vector3d::Zero();  ///< rad/s^2 (0 for constant-rate slews and holds)
-    Eigen::Vector3d theta_b = Eigen::Vector3d::Zero();
-  };
-  PrescribedAttitude() = default;
-  /// Throws std::invalid_argument for a non-positive duration, a zero axis or a slew without rate or duration.
-  PrescribedAttitude(const Eigen::Quaterniond& q0, const std::vector<AttitudeSegment>& segments);
-  /// State at t (before 0: the initial attitude at rest; after the last segment: its end attitude at rest).
-  State at(double t_s) const;
-  /// Times at which the rate or its derivative may jump (s), ascending: every segment start, the end of the last
-  /// segment and the trapezoid ramp ends (GroManeuverPlan::breakpoints()).
-  const std::vector<double>& boundaries() const { return bounds_; }
-  double end_time() const { return t_end_; }
-  /// Total slew angle of segment i (rad; 0 for a hold).
-  double angle(std::size_t i) const { return angle_.at(i); }
-  std::size_t size() const { return seg_.size(); }
-  const AttitudeSegment& segment(std::size_t i) const { return seg_.at(i); }
-  const GroManeuverPlan& plan() const { return plan_; }
-
- private:
-  std::vector<AttitudeSegment> seg_;
-  std::vector<double> angle_;
-  std::vector<double> bounds_;
-  Eigen::Quaterniond q0_ = Eigen::Quaterniond::Identity();
-  double t_end_ = 0.0;
-  GroManeuverPlan plan_;
-};
 
 enum class GroAttitudeMode { kDynamics, kPrescribed };
 
@@ -391,6 +336,7 @@ class GroSim : public SimModel {
   Eigen::VectorXd derivative(double t, const Eigen::VectorXd& y) const;
   // per tick
   void apply_faults(uint64_t t_us);
+  void draw_actuator_faults(double t0);  // per-tick noisy / intermittent actuator faults
   void latch_commands(double t0, double t1);
   void apply_hw(unsigned group, unsigned mask, unsigned value);
   void step_drives(double dt);
