@@ -10,8 +10,6 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "gro_icd.h"
-
 namespace sim::fhst {
 
 // ----------------------------------------------------------------------------------------------- catalogue
@@ -360,79 +358,6 @@ FhstSample StarTracker::produce(double dt_s, const FhstInputs& in, double n_h, d
     out.v = angle_counts(reg.v_hi - raster_phase_ * (reg.v_hi - reg.v_lo), config_.lsb_rad, config_.count_limit);
   }
   return out;
-}
-
-// ----------------------------------------------------------------------------------------------- bus
-
-CanFrame encode_fhst_frame(int unit, const FhstSample& s) {
-  CanFrame f;
-  f.dlc = 8;
-  if (unit == 1) {
-    gro_icd_fhst1_t m{};
-    m.fhst1_h = s.h;
-    m.fhst1_v = s.v;
-    m.fhst1_mag = s.mag;
-    m.fhst1_star = s.star_present ? 1 : 0;
-    m.fhst1_track = s.track ? 1 : 0;
-    m.fhst1_offset = s.offset ? 1 : 0;
-    m.fhst1_shutter = s.shutter_open ? 1 : 0;
-    m.fhst1_power = s.power ? 1 : 0;
-    m.fhst1_occ = s.occulted ? 1 : 0;
-    m.fhst1_thresh = static_cast<std::uint8_t>(s.threshold & 3u);
-    m.fhst1_temp = s.temperature_C;
-    f.id = GRO_ICD_FHST1_FRAME_ID;
-    gro_icd_fhst1_pack(f.data, &m, sizeof f.data);
-  } else if (unit == 2) {
-    gro_icd_fhst2_t m{};
-    m.fhst2_h = s.h;
-    m.fhst2_v = s.v;
-    m.fhst2_mag = s.mag;
-    m.fhst2_star = s.star_present ? 1 : 0;
-    m.fhst2_track = s.track ? 1 : 0;
-    m.fhst2_offset = s.offset ? 1 : 0;
-    m.fhst2_shutter = s.shutter_open ? 1 : 0;
-    m.fhst2_power = s.power ? 1 : 0;
-    m.fhst2_occ = s.occulted ? 1 : 0;
-    m.fhst2_thresh = static_cast<std::uint8_t>(s.threshold & 3u);
-    m.fhst2_temp = s.temperature_C;
-    f.id = GRO_ICD_FHST2_FRAME_ID;
-    gro_icd_fhst2_pack(f.data, &m, sizeof f.data);
-  } else {
-    throw std::invalid_argument("encode_fhst_frame: unit must be 1 or 2");
-  }
-  return f;
-}
-
-bool decode_fhst_command(const CanFrame& f, FhstCommand& cmd, int& unit) {
-  if (f.dlc < 8) return false;
-  gro_icd_obc_fhst1_cmd_t m{};  // OBC_FHST2_CMD has the same layout
-  if (f.id == GRO_ICD_OBC_FHST1_CMD_FRAME_ID) {
-    if (gro_icd_obc_fhst1_cmd_unpack(&m, f.data, f.dlc) != 0) return false;
-    unit = 1;
-  } else if (f.id == GRO_ICD_OBC_FHST2_CMD_FRAME_ID) {
-    gro_icd_obc_fhst2_cmd_t m2{};
-    if (gro_icd_obc_fhst2_cmd_unpack(&m2, f.data, f.dlc) != 0) return false;
-    m.fhst_seq = m2.fhst_seq;
-    m.break_track = m2.break_track;
-    m.offset_mode = m2.offset_mode;
-    m.shutter_open = m2.shutter_open;
-    m.fhst_power = m2.fhst_power;
-    m.scthres = m2.scthres;
-    m.rfov_h = m2.rfov_h;
-    m.rfov_v = m2.rfov_v;
-    unit = 2;
-  } else {
-    return false;
-  }
-  cmd.seq = m.fhst_seq;
-  cmd.break_track = m.break_track != 0;
-  cmd.offset_mode = m.offset_mode != 0;
-  cmd.shutter_open = m.shutter_open != 0;
-  cmd.power = m.fhst_power != 0;
-  cmd.threshold = static_cast<std::uint8_t>(m.scthres & 3u);
-  cmd.rfov_h = m.rfov_h;
-  cmd.rfov_v = m.rfov_v;
-  return true;
 }
 
 }  // namespace sim::fhst

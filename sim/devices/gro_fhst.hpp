@@ -267,7 +267,8 @@ class StarTracker {
 };
 
 // ---------------------------------------------------------------------------------------------------------------
-// Bus encoding (fsw/icd/gro.dbc through the generated gro_icd pack/unpack)
+// Bus encoding (fsw/icd/gro.dbc through the generated gro_icd pack/unpack). Defined with the simulator's bus I/O
+// (sim/gro/gro_sim_bus_out.cpp, gro_sim_bus_in.cpp), the only simulator files that include the generated ICD.
 
 /// FHSTn frame (unit 1 -> 0x110, 2 -> 0x111). Throws std::invalid_argument for another unit.
 CanFrame encode_fhst_frame(int unit, const FhstSample& s);

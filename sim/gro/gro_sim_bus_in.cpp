@@ -13,6 +13,44 @@ namespace sim {
 
 using gro_sim_detail::AddElapsed;
 
+// FHST command decoding (declared in devices/gro_fhst.hpp; defined here, with the generated ICD)
+
+namespace fhst {
+
+bool decode_fhst_command(const CanFrame& f, FhstCommand& cmd, int& unit) {
+  if (f.dlc < 8) return false;
+  gro_icd_obc_fhst1_cmd_t m{};  // OBC_FHST2_CMD has the same layout
+  if (f.id == GRO_ICD_OBC_FHST1_CMD_FRAME_ID) {
+    if (gro_icd_obc_fhst1_cmd_unpack(&m, f.data, f.dlc) != 0) return false;
+    unit = 1;
+  } else if (f.id == GRO_ICD_OBC_FHST2_CMD_FRAME_ID) {
+    gro_icd_obc_fhst2_cmd_t m2{};
+    if (gro_icd_obc_fhst2_cmd_unpack(&m2, f.data, f.dlc) != 0) return false;
+    m.fhst_seq = m2.fhst_seq;
+    m.break_track = m2.break_track;
+    m.offset_mode = m2.offset_mode;
+    m.shutter_open = m2.shutter_open;
+    m.fhst_power = m2.fhst_power;
+    m.scthres = m2.scthres;
+    m.rfov_h = m2.rfov_h;
+    m.rfov_v = m2.rfov_v;
+    unit = 2;
+  } else {
+    return false;
+  }
+  cmd.seq = m.fhst_seq;
+  cmd.break_track = m.break_track != 0;
+  cmd.offset_mode = m.offset_mode != 0;
+  cmd.shutter_open = m.shutter_open != 0;
+  cmd.power = m.fhst_power != 0;
+  cmd.threshold = static_cast<std::uint8_t>(m.scthres & 3u);
+  cmd.rfov_h = m.rfov_h;
+  cmd.rfov_v = m.rfov_v;
+  return true;
+}
+
+}  // namespace fhst
+
 namespace {
 
 bool is_ace(uint32_t id) { return id >= 0x060u && id <= 0x07Fu; }

@@ -15,6 +15,51 @@ namespace sim {
 
 using gro_sim_detail::AddElapsed;
 
+// FHST frame encoding (declared in devices/gro_fhst.hpp; defined here, with the generated ICD)
+
+namespace fhst {
+
+CanFrame encode_fhst_frame(int unit, const FhstSample& s) {
+  CanFrame f;
+  f.dlc = 8;
+  if (unit == 1) {
+    gro_icd_fhst1_t m{};
+    m.fhst1_h = s.h;
+    m.fhst1_v = s.v;
+    m.fhst1_mag = s.mag;
+    m.fhst1_star = s.star_present ? 1 : 0;
+    m.fhst1_track = s.track ? 1 : 0;
+    m.fhst1_offset = s.offset ? 1 : 0;
+    m.fhst1_shutter = s.shutter_open ? 1 : 0;
+    m.fhst1_power = s.power ? 1 : 0;
+    m.fhst1_occ = s.occulted ? 1 : 0;
+    m.fhst1_thresh = static_cast<std::uint8_t>(s.threshold & 3u);
+    m.fhst1_temp = s.temperature_C;
+    f.id = GRO_ICD_FHST1_FRAME_ID;
+    gro_icd_fhst1_pack(f.data, &m, sizeof f.data);
+  } else if (unit == 2) {
+    gro_icd_fhst2_t m{};
+    m.fhst2_h = s.h;
+    m.fhst2_v = s.v;
+    m.fhst2_mag = s.mag;
+    m.fhst2_star = s.star_present ? 1 : 0;
+    m.fhst2_track = s.track ? 1 : 0;
+    m.fhst2_offset = s.offset ? 1 : 0;
+    m.fhst2_shutter = s.shutter_open ? 1 : 0;
+    m.fhst2_power = s.power ? 1 : 0;
+    m.fhst2_occ = s.occulted ? 1 : 0;
+    m.fhst2_thresh = static_cast<std::uint8_t>(s.threshold & 3u);
+    m.fhst2_temp = s.temperature_C;
+    f.id = GRO_ICD_FHST2_FRAME_ID;
+    gro_icd_fhst2_pack(f.data, &m, sizeof f.data);
+  } else {
+    throw std::invalid_argument("encode_fhst_frame: unit must be 1 or 2");
+  }
+  return f;
+}
+
+}  // namespace fhst
+
 namespace {
 
 int16_t sat16(long v) {
