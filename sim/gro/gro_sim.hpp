@@ -330,8 +330,11 @@ class GroSim : public SimModel {
   // state
   Kinematics kin() const;
   Kinematics kin_of(double t, const Eigen::VectorXd& y) const;
-  Eigen::Vector3d external_torque(double t, const GroAttitudeState& x) const;
-  Torques torques_now() const;
+  /// The one torque assembly: each external torque apart (body, N m) at time t with attitude q_ib and the inputs held
+  /// over the current tick; sources orbit_.state_eci(t), field_gci(r, t), sun_moon(t). Torques::wheels is not set.
+  Torques torques_at(double t, const Eigen::Quaterniond& q_ib) const;
+  Eigen::Vector3d external_torque(double t, const GroAttitudeState& x) const;  // the sum, for the integrator
+  Torques torques_now() const;                                                 // at t_s_ with the wheels, for truth
   Eigen::Vector4d wheel_torque_vec(const Eigen::Vector4d& s_rel) const;
   Eigen::VectorXd derivative(double t, const Eigen::VectorXd& y) const;
   // per tick
