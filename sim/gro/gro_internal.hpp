@@ -53,8 +53,8 @@
 //   pi D^2/4), CM 5.87 m along the boom (Table B-1 rim centroid), gimbal centre 5.60 m along the boom;
 //   scanning instruments (OSSE, two tape recorders): magnitudes TBD in the seed, default 0 and disabled.
 //
-// Drives (gro.dbc semantics, as sim/gro/gro_sim.cpp steps them inline, except the HGA stop counts: gro_sim.hpp has
-// 28596 / 15729 from digest I, which lie 0.5 and 1.5 steps beyond 200 / 110 deg):
+// Drives (gro.dbc semantics; GroSim's drive electronics, sim/gro/gro_sim_drives.cpp; the HGA stop counts are the
+// largest whole steps inside 200 / 110 deg, not digest I's 28596 / 15729, which lie 0.5 and 1.5 steps beyond them):
 //   GroSaDrive   stepper, 2 pi/16384 rad/step, travel +-4574 steps (SAMOVE <= 1.754 rad), MODESA 0 stop / 3 move to the
 //                signed target / 4 index (to step 0), period 4 * 2^code ms (code 0..7), SAON; INDEXED = step 0,
 //                LIMIT = |step| >= 4574. DIR_NEG is kept but the signed target decides the direction (decision).

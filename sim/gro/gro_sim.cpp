@@ -132,11 +132,7 @@ GroSim::GroSim(const GroSimConfig& cfg)
   }
   for (int i = 0; i < kGroThrusters; ++i) thr_scale0_[static_cast<std::size_t>(i)] = thr_.spec(i).scale;
   thr_.set_cg_b(Eigen::Vector3d::Zero());  // Table 4-1 origin = the nominal centre of mass [decision]
-  hga_steps_ = cfg_.hga_steps0;
-  for (std::size_t a = 0; a < 2; ++a) {
-    sa_[a].pos = std::clamp(cfg_.sa_steps0[a], -kGroSaTravelSteps, kGroSaTravelSteps);
-    sa_[a].target = sa_[a].pos;
-  }
+  init_drives();
   {
     const double sec = (cfg_.epoch_jd_tt - kGroSclkEpochJd) * 86400.0;
     sclk0_int_ = std::floor(sec);
@@ -249,8 +245,8 @@ const GroMassProperties& GroSim::mass_props(double t) const {
 GroArticulation GroSim::articulation_at(double t) const {
   if (internal_) return GroInternalMotion::articulation(internal_->joints(t));
   GroArticulation art;
-  art.sa1_rad = sa_[0].pos * kGroSaStepRad;
-  art.sa2_rad = sa_[1].pos * kGroSaStepRad;
+  art.sa1_rad = sa_[0].angle_rad();
+  art.sa2_rad = sa_[1].angle_rad();
   return art;
 }
 
@@ -362,8 +358,8 @@ bool GroSim::update_held_inputs(double t0, double t1) {
   key.segment<4>(j) = wheel_extra_torque_;
   j += 4;
   key[j++] = sunlit_held_;
-  key[j++] = sa_[0].pos;
-  key[j++] = sa_[1].pos;
+  key[j++] = sa_[0].position_steps();
+  key[j++] = sa_[1].position_steps();
   // prescribed mode: a profile boundary at t0 (the rate may jump there)
   double at_boundary = 0.0;
   if (cfg_.mode == GroAttitudeMode::kPrescribed)

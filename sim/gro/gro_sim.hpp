@@ -111,11 +111,12 @@ namespace sim {
 
 constexpr uint64_t kGroTickUs = 128000;                 ///< lockstep tick (digest I: ACE cycle, ANTCON)
 constexpr double kGroSclkEpochJd = 2436082.5;           ///< 1957-09-01 0h (TCON20 epoch of SCLK, gro.dbc)
-constexpr double kGroSaStepRad = 2.0 * 3.14159265358979323846 / 16384.0;  ///< SA drive step (gro.dbc)
-constexpr int kGroSaTravelSteps = 4574;                 ///< SAMOVE <= 1.754 rad (digest I)
-constexpr double kGroHgaStepRad = 1.0 / 8192.0;         ///< HGA step = resolver count = 2^-13 rad (gro.dbc)
-constexpr int kGroHgaAzStopSteps = 28595;               ///< +-200 deg: last whole 2^-13 rad step inside (28595.47)
-constexpr int kGroHgaElStopSteps = 15727;               ///< +-110 deg: last whole step inside (15727.51)
+// The drive electronics are GroSaDrive / GroHgaDrive (gro_internal.hpp); these names are theirs.
+constexpr double kGroSaStepRad = GroSaDrive::kStepRad;         ///< SA drive step 2 pi/16384 rad (gro.dbc comment)
+constexpr int kGroSaTravelSteps = GroSaDrive::kTravelSteps;    ///< SAMOVE <= 1.754 rad (digest I)
+constexpr double kGroHgaStepRad = GroHgaDrive::kStepRad;       ///< HGA step = resolver count = 2^-13 rad (gro.dbc)
+constexpr int kGroHgaAzStopSteps = GroHgaDrive::kAzStopSteps;  ///< +-200 deg: last whole step inside (28595.47)
+constexpr int kGroHgaElStopSteps = GroHgaDrive::kElStopSteps;  ///< +-110 deg: last whole step inside (15727.51)
 
 /// Table P-1 (seed Sec 1.1.2, BOL maximum limits), kg m^2, tensor elements as printed (products taken as the tensor's
 /// off-diagonal elements).
@@ -342,7 +343,8 @@ class GroSim : public SimModel {
   void draw_actuator_faults(double t0);  // per-tick noisy / intermittent actuator faults
   void latch_commands(double t0, double t1);
   void apply_hw(unsigned group, unsigned mask, unsigned value);
-  void step_drives(double dt);
+  void init_drives();            // the drives at t = 0 (gro_sim_drives.cpp)
+  void step_drives(double dt);  // the SA and HGA drives over one tick of dt seconds (gro_sim_drives.cpp)
   bool update_held_inputs(double t0, double t1);
   void integrate(double t0, double t1);
   // frames
@@ -417,24 +419,13 @@ class GroSim : public SimModel {
   // hardware levels (HW_CMD)
   bool hw_changed_ = false;
   bool css_en_[4] = {true, true, true, true};
-  bool fss_en_ = true, hga_pwr_ = true;
+  bool fss_en_ = true;
   bool tam_pwr_[2] = {true, true};
   bool act_llt_en_ = false, act_inhibit_ = false;
   bool oat_arm_ = false, oat_bank1_ = false, oat_bank2_ = false;
-  // HGA and solar arrays
-  std::array<int, 2> hga_steps_{{0, 0}};
-  std::array<int, 2> hga_cmd_{{0, 0}};
-  bool hga_cmdant_ = false;
-  std::array<bool, 4> hga_stop_{};  // az+, az-, el+, el-
-  struct SaDrive {
-    int pos = 0;
-    int target = 0;
-    unsigned mode = 0;
-    bool on = false, dir_neg = false, moving = false, limit = false;
-    unsigned per_code = 4;  // 64 ms
-    double carry_s = 0.0;
-  };
-  std::array<SaDrive, 2> sa_{};
+  // drive electronics: HGA gimbals (power = HW_CMD group 9) and solar arrays (gro_internal.hpp)
+  GroHgaDrive hga_;
+  std::array<GroSaDrive, 2> sa_{{GroSaDrive(0), GroSaDrive(0)}};
   double sclk0_int_ = 0.0, sclk0_frac_ = 0.0;
 };
 

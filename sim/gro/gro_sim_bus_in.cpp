@@ -177,7 +177,10 @@ void GroSim::apply_hw(unsigned group, unsigned mask, unsigned value) {
         }
         break;
       case 9:
-        if (i == 0) set(hga_pwr_, v);
+        if (i == 0) {
+          if (hga_.powered() != v) hw_changed_ = true;
+          hga_.set_power(v);
+        }
         break;
       default:
         break;
@@ -208,11 +211,10 @@ void GroSim::latch_commands(double t0, double) {
   if (ns.rwea != sources_.rwea) rwa_.command({0, 0, 0, 0});
   if (ns.tde != sources_.tde) mta_.command({0, 0, 0}, mta_.tde_side(), false);
   if (ns.sade != sources_.sade)
-    for (auto& d : sa_) d.mode = 0;
+    for (auto& d : sa_) d.stop();
   if (ns.pe_act != sources_.pe_act || ns.pe_oat != sources_.pe_oat) thr_.abort_all(t0);
   sources_ = ns;
-  hga_cmd_ = {0, 0};
-  hga_cmdant_ = false;
+  hga_.command(0, 0, false);  // ANTCON: steps of this tick only
 
   std::stable_sort(pending_.begin(), pending_.end(), [](const CanFrame& a, const CanFrame& b) { return a.id < b.id; });
   auto owns = [](GroDriveSource s, uint32_t id) { return s == (is_ace(id) ? GroDriveSource::kAce : GroDriveSource::kObc); };
@@ -312,12 +314,14 @@ void GroSim::latch_commands(double t0, double) {
         const bool on[2] = {m.sa1_on != 0, m.sa2_on != 0};
         const int tgt[2] = {m.sa1_target, m.sa2_target};
         for (std::size_t a = 0; a < 2; ++a) {
-          if (sa_[a].on != on[a]) hw_changed_ = true;
-          sa_[a].mode = modes[a];
-          sa_[a].dir_neg = neg[a];
-          sa_[a].per_code = per[a];
-          sa_[a].on = on[a];
-          sa_[a].target = std::clamp(tgt[a], -kGroSaTravelSteps, kGroSaTravelSteps);
+          if (sa_[a].on() != on[a]) hw_changed_ = true;
+          GroSaDriveCommand c;
+          c.mode = modes[a];
+          c.dir_neg = neg[a];
+          c.per_code = per[a];
+          c.on = on[a];
+          c.target_steps = tgt[a];  // clamped to the travel by the drive
+          sa_[a].command(c);
         }
         ok = true;
         break;
@@ -329,8 +333,8 @@ void GroSim::latch_commands(double t0, double) {
         }
         gro_icd_obc_hga_t m{};
         if (gro_icd_obc_hga_unpack(&m, f.data, f.dlc) != 0) break;
-        hga_cmdant_ = m.cmdant != 0;
-        hga_cmd_ = {hga_cmdant_ ? m.anaz : 0, hga_cmdant_ ? m.anel : 0};
+        const bool cmdant = m.cmdant != 0;
+        hga_.command(cmdant ? m.anaz : 0, cmdant ? m.anel : 0, cmdant);
         ok = true;
         break;
       }

@@ -118,13 +118,13 @@ void GroSim::push_sensors_every(uint64_t k, const Env&, const Kinematics& s, std
   }
   {
     gro_icd_hga_pos_t m{};
-    m.azres = sat16(hga_steps_[0]);
-    m.elres = sat16(hga_steps_[1]);
-    m.hga_on = hga_pwr_ ? 1 : 0;
-    m.az_pstop = hga_stop_[0];
-    m.az_nstop = hga_stop_[1];
-    m.el_pstop = hga_stop_[2];
-    m.el_nstop = hga_stop_[3];
+    m.azres = sat16(hga_.az_steps());
+    m.elres = sat16(hga_.el_steps());
+    m.hga_on = hga_.powered() ? 1 : 0;
+    m.az_pstop = hga_.az_pos_stop();
+    m.az_nstop = hga_.az_neg_stop();
+    m.el_pstop = hga_.el_pos_stop();
+    m.el_nstop = hga_.el_neg_stop();
     push(out, GRO_ICD_HGA_POS_FRAME_ID, m, gro_icd_hga_pos_pack);
   }
   {
@@ -184,7 +184,7 @@ void GroSim::push_sensors_odd(uint64_t, const Env& e, const Kinematics& s, std::
   }
   {
     const GroCssSample cs =
-        css_.sample(sun_b, shadow, std::array<double, 2>{sa_[0].pos * kGroSaStepRad, sa_[1].pos * kGroSaStepRad});
+        css_.sample(sun_b, shadow, std::array<double, 2>{sa_[0].angle_rad(), sa_[1].angle_rad()});
     gro_icd_css_t m{};
     m.css1_count = cs.counts[0];
     m.css2_count = cs.counts[1];
@@ -239,16 +239,16 @@ void GroSim::push_sensors_odd(uint64_t, const Env& e, const Kinematics& s, std::
   }
   {
     gro_icd_sa_pos_t m{};
-    m.sa1_pos = sat16(sa_[0].pos);
-    m.sa2_pos = sat16(sa_[1].pos);
-    m.sa1_on_st = sa_[0].on;
-    m.sa1_indexed = sa_[0].pos == 0;
-    m.sa1_moving = sa_[0].moving;
-    m.sa1_limit = sa_[0].limit;
-    m.sa2_on_st = sa_[1].on;
-    m.sa2_indexed = sa_[1].pos == 0;
-    m.sa2_moving = sa_[1].moving;
-    m.sa2_limit = sa_[1].limit;
+    m.sa1_pos = sat16(sa_[0].position_steps());
+    m.sa2_pos = sat16(sa_[1].position_steps());
+    m.sa1_on_st = sa_[0].on();
+    m.sa1_indexed = sa_[0].indexed();
+    m.sa1_moving = sa_[0].moving();
+    m.sa1_limit = sa_[0].at_limit();
+    m.sa2_on_st = sa_[1].on();
+    m.sa2_indexed = sa_[1].indexed();
+    m.sa2_moving = sa_[1].moving();
+    m.sa2_limit = sa_[1].at_limit();
     push(out, GRO_ICD_SA_POS_FRAME_ID, m, gro_icd_sa_pos_pack);
   }
 }
@@ -299,7 +299,7 @@ void GroSim::sensor_frames(uint64_t t_us, std::vector<CanFrame>& out) {
     for (int i = 0; i < 2; ++i) m.tam_pwr |= static_cast<uint8_t>((tam_pwr_[i] ? 1u : 0u) << i);
     m.tde_side = static_cast<uint8_t>(mta_.tde_side());
     m.fss_en = fss_en_;
-    m.hga_pwr = hga_pwr_;
+    m.hga_pwr = hga_.powered();
     m.pe_llt_en = act_llt_en_;
     m.pe_inhibit = act_inhibit_;
     m.pe_arm = oat_arm_;

@@ -83,10 +83,10 @@ void GroSim::truth_row(std::vector<double>& row) const {
   v3(m);
   row.push_back(hr(0));
   row.push_back(hr(1));
-  row.push_back(sa_[0].pos * kGroSaStepRad);
-  row.push_back(sa_[1].pos * kGroSaStepRad);
-  row.push_back(hga_steps_[0] * kGroHgaStepRad);
-  row.push_back(hga_steps_[1] * kGroHgaStepRad);
+  row.push_back(sa_[0].angle_rad());
+  row.push_back(sa_[1].angle_rad());
+  row.push_back(hga_.az_rad());
+  row.push_back(hga_.el_rad());
   v3(cm_sc());
   v3(internal_momentum_b());
   {
