@@ -421,32 +421,4 @@ RunResult run_lockstep(const RunConfig& cfg, sim::SimModel& model, Transport& bu
     return res;
 }
 
-void write_run_json(const std::string& path, const RunConfig& cfg, const RunResult& r,
-                    const std::string& transport, const std::string& extra_json) {
-    std::FILE* f = std::fopen(path.c_str(), "w");
-    if (!f) throw std::runtime_error("cannot write " + path);
-    std::fprintf(f, "{\n  \"scenario\": \"%s\",\n  \"seed\": %llu,\n  \"transport\": \"%s\",\n",
-                 cfg.scenario.c_str(), (unsigned long long)cfg.seed, transport.c_str());
-    std::fprintf(f, "  \"sim_seconds\": %.6f,\n  \"wall_seconds\": %.3f,\n  \"ticks\": %llu,\n",
-                 r.sim_seconds, r.wall_seconds, (unsigned long long)r.ticks);
-    std::fprintf(f, "  \"tick_us\": %llu,\n  \"frames_logged\": %llu,\n  \"speed\": %g,\n  \"overruns\": %llu,\n",
-                 (unsigned long long)cfg.tick_us, (unsigned long long)r.frames_logged, cfg.speed,
-                 (unsigned long long)r.overruns);
-    std::fprintf(f, "  \"bus_log_every_ticks\": %u,\n", cfg.bus_log_every_ticks);
-    std::fprintf(f, "  \"bus_log_full_until_s\": %.3f,\n", double(cfg.bus_log_full_until_us) / 1e6);
-    std::fprintf(f, "  \"dead_ticks\": %u,\n  \"handshake_ok\": %s,\n  \"nodes\": [", cfg.dead_ticks,
-                 r.handshake_ok ? "true" : "false");
-    for (size_t i = 0; i < r.nodes.size(); ++i) {
-        const auto& n = r.nodes[i];
-        std::fprintf(f,
-                     "%s\n    {\"name\": \"%s\", \"dead\": %s, \"dead_at_tick\": %llu, \"dead_at_s\": %.3f, "
-                     "\"missed_ticks\": %llu, \"late_frames\": %llu}",
-                     i ? "," : "", n.name.c_str(), n.dead ? "true" : "false", (unsigned long long)n.dead_at_tick,
-                     double(n.dead_at_tick * cfg.tick_us) / 1e6, (unsigned long long)n.missed_ticks,
-                     (unsigned long long)n.late_frames);
-    }
-    std::fprintf(f, "\n  ]%s%s\n}\n", extra_json.empty() ? "" : ",\n", extra_json.c_str());
-    std::fclose(f);
-}
-
 }  // namespace hil

@@ -159,8 +159,4 @@ struct RunResult {
 RunResult run_lockstep(const RunConfig& cfg, sim::SimModel& model, Transport& bus,
                        const std::vector<NodeSpec>& nodes);
 
-/// Writes run.json (everything the post-processor needs to build summary.json).
-void write_run_json(const std::string& path, const RunConfig& cfg, const RunResult& r,
-                    const std::string& transport, const std::string& extra_json);
-
 }  // namespace hil

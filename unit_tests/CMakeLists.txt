@@ -4,7 +4,8 @@
 find_package(GTest REQUIRED)
 file(GLOB_RECURSE UT_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_executable(unit_tests ${UT_SOURCES})
-target_link_libraries(unit_tests PRIVATE fsw_hessi fsw_gro_obc sim pil_harness GTest::gtest GTest::gtest_main)
+target_link_libraries(unit_tests PRIVATE fsw_hessi fsw_gro_obc sim pil_harness pil_hessi_setup pil_gro_setup
+                      GTest::gtest GTest::gtest_main)
 # -Wno-maybe-uninitialized: GCC 12 false positive inside std::regex under -O2 -fsanitize
 target_compile_options(unit_tests PRIVATE -Wall -Wextra -Werror -Wno-missing-field-initializers -Wno-maybe-uninitialized)
 target_compile_definitions(unit_tests PRIVATE PIL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

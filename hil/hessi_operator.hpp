@@ -1,0 +1,50 @@
+// hessi_operator.hpp - the HESSI ground operator of a run: watches TLM_A (mode log), sends the scenario's
+// sequential commands once telemetry shows their mode (plus their delay), and ends the run `after_s` after the nth
+// entry into a mode (stop_after_mode). Installed into the lockstep run config as its observe / ground_hook /
+// stop_when callbacks (HESSI spec Table 6-1 modes, Table 7-1 commands).
+#pragma once
+
+#include <memory>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "hessi_scenario.hpp"
+#include "lockstep.hpp"
+#include "run_record.hpp"
+
+namespace hil {
+
+class HessiGroundOperator {
+ public:
+  explicit HessiGroundOperator(const HessiRunSetup& setup);
+
+  /// Sets rc.observe (always), rc.ground_hook (when there are sequential commands), rc.stop_when (stop_after_mode).
+  void install(RunConfig& rc) const;
+
+  /// run.json "mode_log": [{t_s, mode, to_idle_flag}] at every change of TLM_A.MODE or TO_IDLE_FLAG.
+  RunRecord mode_log() const;
+  /// run.json "ground_operator": [{t_s, cmd}] of the sequential commands sent.
+  RunRecord fired() const;
+
+ private:
+  struct OperatorState {
+    std::size_t pos = 0;
+    int mode = -1;
+    bool armed = false;
+    uint64_t armed_us = 0;
+    std::vector<std::pair<double, std::string>> fired;
+  };
+  struct ModeChange {
+    double t_s;
+    int mode;
+    int flag;
+  };
+  std::shared_ptr<std::vector<HessiSequentialCommand>> sequential_;
+  std::shared_ptr<OperatorState> op_ = std::make_shared<OperatorState>();
+  std::shared_ptr<std::vector<ModeChange>> modes_ = std::make_shared<std::vector<ModeChange>>();
+  bool stop_after_ = false;
+  HessiStopAfterMode stop_after_mode_;
+};
+
+}  // namespace hil
