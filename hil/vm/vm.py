@@ -506,6 +506,70 @@ def under(path: str, top: str) -> bool:
     return path == top or path.startswith(top.rstrip("/") + "/")
 
 
+# Output options of the command run inside: a folder (--out) or a file (-o / --output) that must land on the
+# host. Inside the guest only the --rw folders are writable and /tmp, /run are tmpfs lost at power-off, so
+# `./pil vm -- ./pil run ... --out /tmp/x` would lose its run: such a folder is shared read-write automatically
+# when that is safe, and refused at once (before booting) with where to write otherwise.
+OUT_DIR_OPTIONS = ("--out",)
+OUT_FILE_OPTIONS = ("-o", "--output")
+FILE_SUFFIXES = (".csv", ".log", ".json", ".txt", ".md", ".png", ".pdf", ".gz", ".xz", ".bin", ".db", ".tsv")
+GUEST_OWN = ("/proc", "/sys", "/dev")
+SYSTEM_DIRS = ("/bin", "/boot", "/etc", "/lib", "/lib32", "/lib64", "/libx32", "/sbin", "/usr", "/var")
+
+
+def output_paths(command) -> list[tuple[str, str]]:
+    """(option, value) of every --out / --output / -o in the command's arguments (--opt VALUE or --opt=VALUE)."""
+    out = []
+    for i, a in enumerate(command):
+        for opt in OUT_DIR_OPTIONS + OUT_FILE_OPTIONS:
+            if a == opt and i + 1 < len(command):
+                out.append((opt, command[i + 1]))
+            elif opt.startswith("--") and a.startswith(opt + "="):
+                out.append((opt, a[len(opt) + 1:]))
+    return out
+
+
+def output_folder(opt: str, value: str, cwd: str) -> str:
+    """The host folder that must be writable for that option: --out names a folder (unless it is an existing
+    file or ends like one, e.g. dds_monitor's --out truth.csv); -o / --output name a file (its folder)."""
+    p = os.path.realpath(os.path.join(cwd, value))
+    is_file = opt in OUT_FILE_OPTIONS or os.path.isfile(p) or \
+        (not os.path.isdir(p) and os.path.splitext(p)[1].lower() in FILE_SUFFIXES)
+    return os.path.dirname(p) if is_file else p
+
+
+def output_shares(command, cwd: str, rw, repo: str = REPO) -> list[str]:
+    """Folders to share read-write (besides `rw`) so that every output of `command` reaches the host. Raises
+    UsageError, saying where to write, for an output the guest cannot keep and that is not safe to share."""
+    repo = os.path.realpath(repo)
+    runs = os.path.join(repo, "runs")
+    rw = [os.path.realpath(p) for p in rw]
+    where = (f"write under {runs}/ (./pil vm shares it), or into a folder of your own such as /tmp/pil-out "
+             f"(shared read-write automatically), or share one with --rw DIR")
+    extra: list[str] = []
+    for opt, value in output_paths(command):
+        d = output_folder(opt, value, cwd)
+        what = f"{opt} {value}" + (f" ({d})" if d != value else "")
+        if any(under(d, p) for p in rw + extra):
+            continue
+        own = next((g for g in GUEST_OWN if under(d, g)), None)
+        if own:
+            raise UsageError(f"{what} is inside the guest's own {own} (not the host's); {where}")
+        if d == "/" or d in SHADOWED:
+            raise UsageError(f"{what}: {d} inside the VM is the guest's own (a tmpfs lost at power-off) and cannot "
+                             f"be shared whole; {where}")
+        if under(repo, d):
+            raise UsageError(f"{what} holds the source tree, which stays read-only in the VM; {where}")
+        if under(d, repo) and not under(d, runs):
+            raise UsageError(f"{what} is inside the source tree, read-only in the VM; {where}")
+        if any(under(d, s) for s in SYSTEM_DIRS) or d.count("/") < 2:
+            raise UsageError(f"{what}: not sharing the system or top-level folder {d} read-write; {where}")
+        if "\n" in d or "," in d:
+            raise UsageError(f"{what}: a folder name with a newline or comma cannot be shared; {where}")
+        extra.append(d)
+    return extra
+
+
 def qemu_path_escape(p: str) -> str:
     return p.replace(",", ",,")
 
@@ -549,6 +613,17 @@ def build_env() -> list[str]:
 
 def run_vm(args) -> int:
     t_start = time.monotonic()
+    try:
+        cwd = os.getcwd()
+    except OSError as e:
+        raise UsageError(f"cannot determine the working directory: {e}")
+    if "\n" in cwd:
+        raise UsageError("the working directory name contains a newline")
+    # before anything is fetched or booted: an output the guest would lose is shared, or refused
+    for d in output_shares(args.command, cwd, args.rw):
+        log(f"sharing {d} read-write: the command writes its output there")
+        args.rw.append(d)
+
     qemu = shutil.which(QEMU)
     if not qemu:
         raise VMError(f"{QEMU} not found; install the Debian package 'qemu-system-x86'")
@@ -556,12 +631,6 @@ def run_vm(args) -> int:
     vmlinux = os.path.join(os.path.dirname(vmlinuz), "vmlinux")
     kernel = vmlinux if kstamp.get("pvh") and not args.bzimage else vmlinuz
 
-    try:
-        cwd = os.getcwd()
-    except OSError as e:
-        raise UsageError(f"cannot determine the working directory: {e}")
-    if "\n" in cwd:
-        raise UsageError("the working directory name contains a newline")
     rw = []
     for d in args.rw:
         p = os.path.realpath(d)
@@ -789,6 +858,10 @@ read-only, with:
   /tmp, /run                                      fresh empty tmpfs (lost at exit)
   /run/pil-vm                                     the runner's control dir
   each --rw DIR                                   READ-WRITE, at the same absolute path
+  the command's --out DIR / -o FILE folders        READ-WRITE too (shared automatically when that is
+                                                  safe; refused before booting, saying where to
+                                                  write, when not: /tmp itself, the source tree,
+                                                  system folders)
   lo and vcan0 (see --vcan)                       up; no other network
 The command runs as root in the caller's working directory (if that is under
 /tmp or /run and not inside an --rw dir, it is shared read-only at the same

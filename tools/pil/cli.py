@@ -20,7 +20,7 @@ EPILOG = """examples:
   ./pil run hessi-acquisition --seed 7        one scenario (transport chosen automatically)
   ./pil sweep hessi-launch -n 50 --prune      Monte Carlo: 50 seeds in-process, table + histograms
   ./pil decode runs/<run>/bus.log             telemetry in engineering units, CSV on stdout
-  ./pil vm -- ./pil run hessi-acquisition --bus socketcan:vcan0 --duration 120 --out /tmp/x
+  ./pil vm -- ./pil run hessi-acquisition --bus socketcan:vcan0 --duration 120 --out /tmp/x   (/tmp/x shared)
   ./pil cmd ACQ_GAIN 5e10 --bus socketcan:vcan0   (on a live bus, e.g. inside ./pil vm)
 """
 
@@ -140,7 +140,9 @@ def main(argv=None):
     p = sub.add_parser("vm", help="run a command inside the vcan virtual machine",
                        description="Boot Debian's stock kernel under qemu (TCG), load the CAN modules, create "
                        "vcan0 and run the command there with this tree visible read-only. Folders given "
-                       "with --rw (and runs/ of this tree) are writable.")
+                       "with --rw (and runs/ of this tree) are writable; the command's own --out DIR / -o FILE "
+                       "folders too (shared automatically, or refused before booting with where to write, e.g. "
+                       "/tmp itself or the source tree).")
     p.add_argument("--rw", action="append", default=[], help="host folder writable inside the VM (repeatable)")
     p.add_argument("--timeout", type=float, default=1800, help="seconds before the VM is stopped (default 1800)")
     p.add_argument("command", nargs=argparse.REMAINDER, help="-- <command ...>")

@@ -1,4 +1,9 @@
-"""./pil vm: run a command inside the qemu vcan virtual machine (hil/vm/vm.py does the work)."""
+"""./pil vm: run a command inside the qemu vcan virtual machine (hil/vm/vm.py does the work).
+
+Inside, the tree is read-only and runs/ writable (plus each --rw DIR). An --out DIR (or -o FILE) of the command
+outside those is shared read-write automatically when that is safe (e.g. --out /tmp/x, which the guest's own /tmp
+would otherwise lose at power-off) and refused before booting, saying where to write, when not (vm.py
+output_shares)."""
 import os
 import subprocess
 import sys
