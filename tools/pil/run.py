@@ -30,14 +30,13 @@ def scenario_names():
 
 
 def load_scenario(name):
+    """The scenario file `name` (hil/scenarios/<name>.json or a path), checked against its schema
+    (hil/scenarios/schema/, tools/pil/scenario_schema.py): SystemExit naming every problem otherwise."""
     path = name if name.endswith(".json") and os.path.exists(name) else os.path.join(SCENARIO_DIR, name + ".json")
     if not os.path.exists(path):
         raise SystemExit(f"pil: no scenario '{name}'; known: {', '.join(scenario_names())}")
-    with open(path) as f:
-        try:
-            return json.load(f)
-        except json.JSONDecodeError as e:
-            raise SystemExit(f"pil: scenario {path}: {e}")
+    from . import scenario_schema
+    return scenario_schema.check_file(path)
 
 
 def default_bus():
