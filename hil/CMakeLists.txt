@@ -1,10 +1,24 @@
 # Harness: the only place that links the simulator and the flight software together.
 find_package(nlohmann_json 3 REQUIRED)
-# Lockstep runner, transports and their factory, the runner command line, the run record (run.json).
-add_library(pil_harness STATIC lockstep.cpp runner_args.cpp transport_factory.cpp run_record.cpp)
+# valijson (JSON Schema validator, header-only; Debian's libvalijson-dev unpacked into .cache/valijson by ./pil,
+# tools/pil/setup_env.py, without its ~70 package Depends) for the scenario schema check of the runners.
+set(PIL_VALIJSON_INCLUDE_DIR "${PROJECT_SOURCE_DIR}/.cache/valijson/usr/include" CACHE PATH
+    "folder holding valijson/validator.hpp (./pil fetches it)")
+if(NOT EXISTS "${PIL_VALIJSON_INCLUDE_DIR}/valijson/validator.hpp")
+  message(FATAL_ERROR "valijson headers not found in ${PIL_VALIJSON_INCLUDE_DIR}: run ./pil build, which fetches "
+                      "Debian's libvalijson-dev into .cache/valijson (apt-get download + dpkg -x, not installed), "
+                      "or set PIL_VALIJSON_INCLUDE_DIR")
+endif()
+
+# Lockstep runner, transports and their factory, the runner command line, the run record (run.json), the scenario
+# schema check (hil/scenarios/schema/, read from the source tree).
+add_library(pil_harness STATIC lockstep.cpp runner_args.cpp transport_factory.cpp run_record.cpp scenario_schema.cpp)
 target_include_directories(pil_harness PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_include_directories(pil_harness SYSTEM PRIVATE ${PIL_VALIJSON_INCLUDE_DIR})
 target_link_libraries(pil_harness PUBLIC sim fsw_hal nlohmann_json::nlohmann_json)
 target_compile_options(pil_harness PRIVATE ${SIM_CXX_WARNINGS})
+set_source_files_properties(scenario_schema.cpp PROPERTIES COMPILE_DEFINITIONS
+                            "PIL_SCHEMA_DIR=\"${CMAKE_CURRENT_SOURCE_DIR}/scenarios/schema\"")
 
 # Scenario -> run setup, one pure function per spacecraft (unit-tested in unit_tests/hil/).
 add_library(pil_hessi_setup STATIC hessi_scenario.cpp hessi_operator.cpp)

@@ -25,6 +25,7 @@ extern "C" {
 #include "run_record.hpp"
 #include "runner_args.hpp"
 #include "scenario_file.hpp"
+#include "scenario_schema.hpp"
 #include "transport_factory.hpp"
 
 #ifdef PIL_GRO_DDS
@@ -190,6 +191,7 @@ int main(int argc, char** argv) {
 #endif
   nlohmann::json sc;
   if (const int rs = hil::read_scenario("pil_gro", args.scenario_path, args.out_dir, sc); rs >= 0) return rs;
+  if (const int rs = hil::check_scenario_schema("pil_gro", args.scenario_path, sc, "gro"); rs >= 0) return rs;
   hil::GroRunSetup setup;
   try {
     setup = hil::gro_setup_from_scenario(sc, args);

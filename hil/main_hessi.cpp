@@ -15,6 +15,7 @@
 #include "run_record.hpp"
 #include "runner_args.hpp"
 #include "scenario_file.hpp"
+#include "scenario_schema.hpp"
 #include "transport_factory.hpp"
 
 extern "C" {
@@ -72,6 +73,7 @@ int main(int argc, char** argv) {
     if (st >= 0) return st;
     nlohmann::json sc;
     if (const int rs = hil::read_scenario("pil_hessi", args.scenario_path, args.out_dir, sc); rs >= 0) return rs;
+    if (const int rs = hil::check_scenario_schema("pil_hessi", args.scenario_path, sc, "hessi"); rs >= 0) return rs;
     hil::HessiRunSetup setup;
     try {
         setup = hil::hessi_setup_from_scenario(sc, args);

@@ -6,10 +6,12 @@ neither reinstalls nor rebuilds.
 """
 import glob
 import hashlib
+import json
 import os
 import shutil
 import subprocess
 import sys
+import tempfile
 
 ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 VENV = os.path.join(ROOT, ".venv")
@@ -26,6 +28,15 @@ DEBIAN_PACKAGES = [
     # Cyclone DDS 0.10.2: C library + headers + CMake config, idlc; python3-dev builds the cyclonedds sdist
     "cyclonedds-dev", "cyclonedds-tools", "python3-dev",
 ]
+
+# valijson, the C++ JSON Schema validator of the runners (hil/scenario_schema.cpp): header-only, used through its
+# nlohmann adapter. Debian's libvalijson-dev Depends on ~70 packages (Qt, MariaDB, Poco) for adapters we do not use,
+# so it is not installed: the package alone is fetched with `apt-get download` and unpacked with `dpkg -x` into
+# .cache/valijson (as hil/vm/vm.py fetches the VM kernel); CMake takes its headers from there.
+VALIJSON_PACKAGE = "libvalijson-dev"
+VALIJSON_VERSION = "1.0+repack-2"   # Debian 12
+VALIJSON_DIR = os.path.join(ROOT, ".cache", "valijson")
+VALIJSON_INCLUDE = os.path.join(VALIJSON_DIR, "usr", "include")
 
 BUILDS = {
     "release": ("build", ["-DCMAKE_BUILD_TYPE=RelWithDebInfo"]),
@@ -145,6 +156,63 @@ def ensure_venv():
         f.write(want + "\n")
 
 
+def valijson_ready():
+    stamp = os.path.join(VALIJSON_DIR, "stamp.json")
+    try:
+        with open(stamp) as f:
+            ok = json.load(f).get("version") == VALIJSON_VERSION
+    except (OSError, ValueError):
+        ok = False
+    return ok and os.path.isfile(os.path.join(VALIJSON_INCLUDE, "valijson", "validator.hpp"))
+
+
+def ensure_valijson():
+    """.cache/valijson/usr/include/valijson/ from Debian's libvalijson-dev, fetched once (not installed)."""
+    if valijson_ready():
+        return
+    for tool, pkg in (("apt-get", "apt"), ("dpkg", "dpkg")):
+        if shutil.which(tool) is None:
+            sys.exit(f"pil: '{tool}' not found ({pkg}): cannot fetch {VALIJSON_PACKAGE}; on another system put the "
+                     f"valijson {VALIJSON_VERSION.split('+')[0]} headers in {VALIJSON_INCLUDE}/valijson/")
+    cache = os.path.dirname(VALIJSON_DIR)
+    os.makedirs(cache, exist_ok=True)
+    gi = os.path.join(cache, ".gitignore")
+    if not os.path.exists(gi):
+        with open(gi, "w") as f:
+            f.write("*\n")
+    log(f"fetching {VALIJSON_PACKAGE} {VALIJSON_VERSION} into {os.path.relpath(VALIJSON_DIR, ROOT)}/ "
+        "(apt-get download + dpkg -x; not installed)")
+    scratch = tempfile.mkdtemp(prefix="valijson-fetch-", dir=cache)
+    try:
+        os.chmod(scratch, 0o755)  # lets apt's _apt user write there (avoids a warning)
+        want = f"{VALIJSON_PACKAGE}={VALIJSON_VERSION}"
+        r = subprocess.run(["apt-get", "download", "-q", want], cwd=scratch, capture_output=True, text=True)
+        if r.returncode != 0 and os.geteuid() == 0:
+            log("apt-get download failed; updating the package index once")
+            subprocess.run(["apt-get", "update", "-qq"], check=False,
+                           env=dict(os.environ, DEBIAN_FRONTEND="noninteractive"))
+            r = subprocess.run(["apt-get", "download", "-q", want], cwd=scratch, capture_output=True, text=True)
+        debs = [f for f in os.listdir(scratch) if f.endswith(".deb")]
+        if r.returncode != 0 or not debs:
+            sys.exit(f"pil: apt-get download {want} failed:\n{r.stderr.strip()}\n"
+                     "(is the package index current? try: apt-get update)")
+        deb = os.path.join(scratch, debs[0])
+        root = os.path.join(scratch, "root")
+        r = subprocess.run(["dpkg", "-x", deb, root], capture_output=True, text=True)
+        if r.returncode != 0 or not os.path.isfile(os.path.join(root, "usr", "include", "valijson", "validator.hpp")):
+            sys.exit(f"pil: dpkg -x {debs[0]} failed or holds no valijson headers:\n{r.stderr.strip()}")
+        with open(deb, "rb") as f:
+            digest = hashlib.sha256(f.read()).hexdigest()
+        with open(os.path.join(root, "stamp.json"), "w") as f:
+            json.dump({"package": VALIJSON_PACKAGE, "version": VALIJSON_VERSION, "deb": debs[0], "sha256": digest},
+                      f, indent=1)
+            f.write("\n")
+        shutil.rmtree(VALIJSON_DIR, ignore_errors=True)
+        os.replace(root, VALIJSON_DIR)
+    finally:
+        shutil.rmtree(scratch, ignore_errors=True)
+
+
 def build(kind="release", quiet=True):
     """Configure once, then let ninja decide what is out of date."""
     sub, flags = BUILDS[kind]
@@ -173,6 +241,7 @@ def ensure_all(kinds=("release",)):
         return  # the VM sees the host's tree read-only, already set up
     ensure_packages()
     ensure_venv()
+    ensure_valijson()
     for k in kinds:
         build(k)
 

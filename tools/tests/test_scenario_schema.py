@@ -6,6 +6,7 @@ import glob
 import json
 import os
 import re
+import subprocess
 
 import pytest
 
@@ -156,3 +157,27 @@ def test_every_described_key_has_a_description():
                     if "$ref" not in v and "description" not in v:
                         undocumented.append(f"{where}/{k}")
     assert undocumented == []
+
+
+# ---------------------------------------------------------------------------------------------- the C++ runners
+
+def _runner(spacecraft):
+    exe = os.path.join(ROOT, "build", "hil", f"pil_{spacecraft}")
+    return exe if os.path.exists(exe) else None
+
+
+@pytest.mark.parametrize("name", sorted(EXPECTED))
+def test_runner_refuses_the_same_bad_file_with_the_same_words(name, tmp_path):
+    path = os.path.join(BAD_DIR, name)
+    sc = ss.load_json_file(path)
+    spacecraft = sc.get("spacecraft", "hessi")
+    exe = _runner(spacecraft)
+    if exe is None:
+        pytest.skip(f"build/hil/pil_{spacecraft} not built")
+    r = subprocess.run([exe, "--scenario", path, "--out", str(tmp_path / "out")], capture_output=True, text=True,
+                       timeout=60)
+    assert r.returncode == 2, r.stderr
+    prefix = f"pil_{spacecraft}: scenario {name}: "
+    lines = [ln[len(prefix):] for ln in r.stderr.splitlines() if ln.startswith(prefix)]
+    assert lines == ss.problems(sc), r.stderr
+    assert not (tmp_path / "out" / "bus.log").exists()
