@@ -45,7 +45,8 @@ void usage(std::FILE* f) {
                  "  --kill-fsw-at S        kill the flight node at simulation time S (dead-node test)\n"
                  "  --dead-ticks N         consecutive missed DONEs before a node is declared dead\n"
                  "  --tick-timeout-ms MS   socketcan: wall time to wait for DONE before a tick counts missed\n"
-                 "The scenario file's keys are described in hil/scenarios/README.md.\n");
+                 "The scenario file's keys are described in hil/scenarios/README.md; the file is checked against\n"
+                 "hil/scenarios/schema/hessi.schema.json first (exit 2 with the key, range and unit of each problem).\n");
 }
 
 /// run.json "initial": the drawn initial state and orbit (10 significant digits).
