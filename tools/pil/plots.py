@@ -258,7 +258,7 @@ def make_gro_plots(out_dir, truth, telem, title):
         from . import criteria as crit
         ctx = {"truth": truth, "telemetry": telem}
         try:
-            te, e, _ = crit._gro_att_body_error(ctx)
+            te, e, _ = crit.att_body_error(ctx)
         except ValueError:
             te = None
         if te is not None:

@@ -150,8 +150,7 @@ def post_process(out_dir, sc, args, wall_total, candump_log=None):
     if "fsw_cycle" not in runrec and os.path.exists(fsw_log):
         runrec["fsw_cycle"] = parse_fsw_cycle(fsw_log)
     truncated = runrec["sim_seconds"] + 1e-6 < sc.get("duration_s", 0)
-    ctx = {"truth": truth, "telemetry": telem, "run": runrec, "truncated": truncated,
-           "spacecraft": sc.get("spacecraft", "hessi"), "scenario": sc}
+    ctx = crit.context(truth, telem, runrec, sc, truncated)
     criteria_list = sc.get("criteria", [])
     if args.kill_fsw_at is not None:
         criteria_list = [c for c in criteria_list if c["metric"] != "dead_nodes"] + [{

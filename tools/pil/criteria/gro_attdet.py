@@ -1,0 +1,162 @@
+"""GRO OBC attitude determination metrics (issue 6): the ATTEST estimate against truth (per-axis error, gyro
+drift THETB against the truth drift, normalised errors against the filter's own sigma: NEES and the 3-sigma
+fraction) and ATTEST's bookkeeping (cycles by sensor and outcome, star identifications against the star the
+simulated tracker really tracks)."""
+import numpy as np
+
+from .core import column, metric, stat, time_mask
+from .gro_common import ARCSEC, att_body_error
+
+GRO_IRU_AXIS_CHANNELS = {"A": (1, 3, 5), "B": (2, 4, 6)}
+
+
+def _attest_rows(ctx, cols):
+    tl = ctx["telemetry"]
+    m = np.ones(len(column(tl, "t_s")), dtype=bool)
+    for c in cols:
+        m &= ~np.isnan(column(tl, c))
+    return column(tl, "t_s")[m], np.stack([column(tl, c)[m] for c in cols], axis=1)
+
+
+@metric
+def gro_attdet_axis_error(ctx, c):
+    """Per-axis (ACAD body) error of the OBC attitude estimate against truth (arcsec) inside [from_s, until_s]:
+    `stat` max (largest |e_i| over axes and samples) or rms (over all axes and samples); `axis` 0..2 for one;
+    `after_update_s`: only samples at most that long after an applied ATTEST update (star data coming in)."""
+    t, e, valid = att_body_error(ctx)
+    ok = valid & time_mask(c, t)
+    if "after_update_s" in c:  # only while the filter is being fed: an update at most that long ago
+        tu, x = _attest_rows(ctx, ["OBC_TLM_AEST.AE_UPDATE"])
+        tu = tu[x[:, 0] > 0.5] + 0.512  # the KININT that applies it
+        k = np.searchsorted(tu, t, side="right") - 1
+        last = np.where(k >= 0, tu[np.maximum(k, 0)], -np.inf)
+        ok &= (t - last) <= c["after_update_s"]
+    e = e[ok]
+    if "axis" in c:
+        e = e[:, int(c["axis"])]
+    return stat(e.ravel(), c)
+
+
+def _channels_at(c, t):
+    """Channel per axis at each time: c["channels"] = [[t_from, "AAA"], [t2, "BAA"], ...] (default all A)."""
+    sched = sorted(c.get("channels", [[0.0, "AAA"]]), key=lambda x: x[0])
+    out = np.zeros((len(t), 3), dtype=int)
+    for k, tk in enumerate(t):
+        lab = "AAA"
+        for t0, l in sched:
+            if tk >= t0:
+                lab = l
+        out[k] = [GRO_IRU_AXIS_CHANNELS[ch][a] for a, ch in enumerate(lab)]
+    return out
+
+
+@metric
+def gro_attdet_bias_error(ctx, c):
+    """OBC gyro-drift compensation THETB (OBC_TLM_THETB) minus the truth drift of the IRU channel each axis
+    uses (truth iru_b*, c["channels"] schedule), arcsec/s, max |.| (or rms) over axes inside the window."""
+    t, th = _attest_rows(ctx, ["OBC_TLM_THETB.THETB_X", "OBC_TLM_THETB.THETB_Y", "OBC_TLM_THETB.THETB_Z"])
+    ok = time_mask(c, t)
+    t, th = t[ok], th[ok]
+    ch = _channels_at(c, t)
+    tr = ctx["truth"]
+    tt = column(tr, "t_s")
+    b = np.stack([np.array([np.interp(t[k], tt, column(tr, f"iru_b{ch[k, a]}")) for k in range(len(t))])
+                  for a in range(3)], axis=1)
+    return stat(((th - b) / ARCSEC).ravel(), c)
+
+
+def _attest_normalised(ctx, c):
+    """Per ATTEST cycle in the window (with `updates_only`, only cycles with AE_UPDATE = 1): the attitude error e
+    at the first KININT after it (the one that applies an update, 0.512 s later) divided by the filter's own
+    sigma (OBC_TLM_ASIG: after the update, or propagated when there was none), and the drift error (THETB of
+    the next cycle's frame, which holds this cycle's update, minus truth) divided by OBC_TLM_BSIG.
+    Returns (t, za (N x 3), zb (N x 3))."""
+    cols = ["OBC_TLM_AEST.AE_UPDATE", "OBC_TLM_ASIG.AE_SIG_AX", "OBC_TLM_ASIG.AE_SIG_AY", "OBC_TLM_ASIG.AE_SIG_AZ",
+            "OBC_TLM_BSIG.AE_SIG_BX", "OBC_TLM_BSIG.AE_SIG_BY", "OBC_TLM_BSIG.AE_SIG_BZ",
+            "OBC_TLM_THETB.THETB_X", "OBC_TLM_THETB.THETB_Y", "OBC_TLM_THETB.THETB_Z"]
+    t, x = _attest_rows(ctx, cols)
+    ok = ((x[:, 0] > 0.5) | (not c.get("updates_only", False))) & time_mask(c, t)
+    ok[-1] = False  # the drift needs the next cycle's THETB
+    idx = np.nonzero(ok)[0]
+    ta, e, valid = att_body_error(ctx, shift_s=0.5, times=t[idx])
+    n = len(ta)
+    idx = idx[:n]
+    sa = np.maximum(x[idx, 1:4], 0.01)
+    sb = np.maximum(x[idx, 4:7], 1e-5)
+    thetb_next = x[idx + 1, 7:10]
+    ch = _channels_at(c, t[idx])
+    tr = ctx["truth"]
+    tt = column(tr, "t_s")
+    b = np.stack([np.array([np.interp(t[idx][k] + 0.5, tt, column(tr, f"iru_b{ch[k, a]}")) for k in range(n)])
+                  for a in range(3)], axis=1)
+    zb = ((thetb_next - b) / ARCSEC) / sb
+    za = e / sa
+    keep = valid
+    return t[idx][keep], za[keep], zb[keep]
+
+
+@metric
+def gro_attdet_nees(ctx, c):
+    """Average normalised estimation error squared per degree of freedom, mean over the update cycles in the
+    window of sum_i (e_i / sigma_i)^2 / 3 for `state` attitude (default) or drift; 1 for a consistent filter."""
+    _, za, zb = _attest_normalised(ctx, c)
+    z = zb if c.get("state", "attitude") == "drift" else za
+    if len(z) == 0:
+        raise ValueError("no ATTEST updates in the window")
+    return float(np.mean(np.sum(z * z, axis=1) / 3.0))
+
+
+@metric
+def gro_attdet_within_3sigma(ctx, c):
+    """Fraction of (cycle, axis) pairs with |e_i| <= 3 sigma_i (attitude, or `state` drift) in the window."""
+    _, za, zb = _attest_normalised(ctx, c)
+    z = zb if c.get("state", "attitude") == "drift" else za
+    if len(z) == 0:
+        raise ValueError("no ATTEST updates in the window")
+    return float(np.mean(np.abs(z) <= 3.0))
+
+
+@metric
+def gro_attest_count(ctx, c):
+    """Number of ATTEST cycles (OBC_TLM_AEST rows) in the window matching every given field condition:
+    c["where"] = {"AE_SENSOR": [0, 1], "AE_UPDATE": 1, ...} (a list = any of)."""
+    tl = ctx["telemetry"]
+    t = column(tl, "t_s")
+    m = ~np.isnan(column(tl, "OBC_TLM_AEST.AE_CYCLES")) & time_mask(c, t)
+    for k, v in c.get("where", {}).items():
+        x = column(tl, f"OBC_TLM_AEST.{k}")
+        vals = v if isinstance(v, list) else [v]
+        m &= np.isin(np.nan_to_num(x, nan=-1), vals)
+    return int(np.count_nonzero(m))
+
+
+@metric
+def gro_attest_star_id_errors(ctx, c):
+    """ATTEST cycles in the window whose identified star (AE_HR, the BSC HR of the catalogue entry matched)
+    differs from the star the simulated tracker really tracks (truth fhst<n>_hr at that time): wrong
+    identifications. Cycles without an FHST update are not counted."""
+    tr = ctx["truth"]
+    t, x = _attest_rows(ctx, ["OBC_TLM_AEST.AE_SENSOR", "OBC_TLM_AEST.AE_VSD", "OBC_TLM_AEST.AE_HR"])
+    ok = (x[:, 1] > 0.5) & (x[:, 0] < 1.5) & time_mask(c, t)
+    tt = column(tr, "t_s")
+    bad = 0
+    for k in np.nonzero(ok)[0]:
+        u = int(round(x[k, 0])) + 1
+        j = min(np.searchsorted(tt, t[k] - 1e-6), len(tt) - 1)
+        # the average STARAVG took spans the last 1.024 s: the tracker must have held that star all along
+        j0 = max(0, np.searchsorted(tt, t[k] - 1.2))
+        hr = column(tr, f"fhst{u}_hr")[j0:j + 1]
+        if not np.all(hr == x[k, 2]):
+            bad += 1
+    return bad
+
+
+@metric
+def gro_attest_stars_identified(ctx, c):
+    """Distinct stars (BSC HR in OBC_TLM_AEST.AE_HR) that gave applied ATTEST updates inside the window; stars
+    already used before `exclude_before_s` are not counted (the stars found again after a slew)."""
+    t, x = _attest_rows(ctx, ["OBC_TLM_AEST.AE_UPDATE", "OBC_TLM_AEST.AE_HR"])
+    upd = (x[:, 0] > 0.5) & (x[:, 1] > 0.5)
+    before = set(x[upd & (t < c.get("exclude_before_s", -np.inf)), 1].astype(int).tolist())
+    now = set(x[upd & time_mask(c, t), 1].astype(int).tolist())
+    return len(now - before)
