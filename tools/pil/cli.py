@@ -20,6 +20,7 @@ EPILOG = """examples:
   ./pil run hessi-acquisition --seed 7        one scenario (transport chosen automatically)
   ./pil sweep hessi-launch -n 50 --prune      Monte Carlo: 50 seeds in-process, table + histograms
   ./pil decode runs/<run>/bus.log             telemetry in engineering units, CSV on stdout
+  ./pil evaluate runs/<run> --check           judge a run folder again, compare with its summary.json
   ./pil vm -- ./pil run hessi-acquisition --bus socketcan:vcan0 --duration 120 --out /tmp/x
   ./pil cmd ACQ_GAIN 5e10 --bus socketcan:vcan0   (on a live bus, e.g. inside ./pil vm)
 """
@@ -130,6 +131,18 @@ def main(argv=None):
                    help="delete each case's bus.log, telemetry.csv and truth.csv once its summary and "
                    "table row are written (about 130 MB a hessi-launch case); summary.json, run.json stay")
 
+    p = sub.add_parser("evaluate", help="judge existing run folders again (criteria of this checkout)",
+                       description="Re-evaluate the criteria of existing run folders (scenario.json, run.json, "
+                       "truth.csv, telemetry.csv) with this checkout's criteria code, without running anything, "
+                       "and print the summary. Exit 0 unless --check finds a difference.")
+    p.add_argument("run_dirs", nargs="+", metavar="RUN_DIR", help="run folder(s), e.g. runs/<run>")
+    p.add_argument("--scenario", help="judge with this scenario's criteria (a name in hil/scenarios or a .json "
+                   "path) instead of the folder's own scenario.json")
+    p.add_argument("--check", action="store_true", help="compare every criterion's measured value and verdict "
+                   "with the folder's summary.json (exact); exit 1 on any difference")
+    p.add_argument("--write", action="store_true", help="replace the criteria and the verdict in summary.json")
+    p.add_argument("--quiet", "-q", action="store_true", help="no per-run summary, only differences and the table")
+
     p = sub.add_parser("decode", help="decode a candump log to telemetry CSV",
                        description="Decode a candump -l log (bus.log or candump.log) with the DBC into CSV in "
                        "engineering units: one row per time stamp, one column per MESSAGE.SIGNAL.")
@@ -212,8 +225,8 @@ def main(argv=None):
         return 0
 
     kinds = ("release", "san") if args.cmd in ("test", "build") or getattr(args, "sanitize", False) else ("release",)
-    if getattr(args, "build_dir", None):
-        kinds = ()  # ./pil run --build-dir: the caller's own build, not ours to (re)build
+    if getattr(args, "build_dir", None) or args.cmd == "evaluate":
+        kinds = ()  # ./pil run --build-dir: the caller's own build, not ours to (re)build; evaluate runs nothing
     setup_env.ensure_all(kinds)
     setup_env.reexec_in_venv()
 
@@ -235,6 +248,9 @@ def main(argv=None):
         with open(os.path.join(out, "sweep.md")) as f:
             print(f.read().split("## Statistics", 1)[-1].strip())
         return 0 if sweep.sweep_ok(cases) else 1
+    if args.cmd == "evaluate":
+        from tools.pil import evaluate
+        return evaluate.main(args)
     if args.cmd == "decode":
         from tools.pil import icd
         out = args.output or "/dev/stdout"
