@@ -22,6 +22,62 @@ def load(spacecraft="hessi"):
     return _cache[spacecraft]
 
 
+def message(spacecraft, name):
+    """Message `name` of fsw/icd/<spacecraft>.dbc (cantools Message: frame_id, length, comment, signals)."""
+    return load(spacecraft).get_message_by_name(name)
+
+
+def signal(spacecraft, message_name, name):
+    """Signal `name` of `message_name` (cantools Signal: scale, offset, length, is_signed, minimum, maximum,
+    unit, choices), e.g. signal("gro", "FHST1", "FHST1_H").scale, the tracker LSB in rad."""
+    return message(spacecraft, message_name).get_signal_by_name(name)
+
+
+def modulus(sig):
+    """Counts of a wrapping register: 2^bits (an accumulating counter such as IRU_CH1 or TACH1_COUNT)."""
+    return 1 << sig.length
+
+
+def count_limit(sig):
+    """The register value (counts) of the signal's stated maximum, maximum / scale; raises when the DBC's range
+    is not a whole number of counts (then the range and the scale disagree)."""
+    n = sig.maximum / sig.scale
+    if abs(n - round(n)) > 1e-6:
+        raise ValueError(f"{sig.name}: maximum {sig.maximum} is {n} counts of {sig.scale}, not a whole number")
+    return int(round(n))
+
+
+def choices(spacecraft, message_name, name):
+    """The value table (VAL_) of a signal as {name: code}, e.g. ACK_STATUS of OBC_CMD_ACK."""
+    return {str(v): int(k) for k, v in signal(spacecraft, message_name, name).choices.items()}
+
+
+def comment_match(spacecraft, message_name, pattern):
+    """re.search(pattern) in the DBC comment of `message_name`: the facts the ICD states in words (a counter's
+    counts per revolution, a register's LSB per range, an epoch). Raises KeyError naming both when absent, so a
+    reworded comment fails loudly instead of silently changing a constant."""
+    import re
+    text = message(spacecraft, message_name).comment or ""
+    m = re.search(pattern, text)
+    if m is None:
+        raise KeyError(f"{spacecraft}.dbc {message_name} comment does not state /{pattern}/: {text!r}")
+    return m
+
+
+def tick_s(spacecraft):
+    """The lockstep tick the ICD states in the STEP comment ("tick k (128 ms)"), in s."""
+    return float(comment_match(spacecraft, "STEP", r"tick k \((\d+) ms\)").group(1)) / 1000.0
+
+
+def gro_sclk_epoch_jd():
+    """Julian date of the GRO spacecraft clock's zero, from the SCLK comment of gro.dbc ("seconds since
+    1957-09-01 0h", the TCON20 epoch): 2436082.5."""
+    import datetime
+    m = comment_match("gro", "SCLK", r"seconds since (\d{4})-(\d{2})-(\d{2}) 0h")
+    t = datetime.datetime(int(m.group(1)), int(m.group(2)), int(m.group(3)))
+    return 2451545.0 + (t - datetime.datetime(2000, 1, 1, 12, 0, 0)).total_seconds() / 86400.0
+
+
 def command_ids(db):
     """Ground-command names -> PARAM_ID (from the PARAM_SET value table; {} on a bus without one)."""
     try:
