@@ -1,10 +1,12 @@
 #!/usr/bin/env python3
-"""Writes hil/scenarios/gro-obc-commands.json: the GRO OBC ground-command test over the bus (issue 5:
+"""Writes the command-test scenario hil/scenarios/gro-obc-commands.json: the GRO OBC ground-command test over
+the bus (issue 5:
 "a command test that sends every App. D command with a valid value, an out-of-range value and a malformed
 frame, and checks the acknowledgements and that rejected commands changed nothing"). GRO-D-R1, R3, R5,
 R6, R7.
 
-For every row of the dictionary fsw/gro/obc/gro_cmd_dict.tsv, in order (D001-D187, then A001...):
+For every row of the dictionary fsw/gro/obc/cmd/gro_cmd_dict.tsv (read by tools/pil/gro_cmd_dict.py, the one
+reader of the TSV), in order (D001-D187, then A001...):
   parametric rows   below the minimum and above the maximum (R*4: the neighbouring float32 of the float32
                     limit; R*8: the neighbouring double), or two values outside the allowed set; for R*4 and
                     R*8 a NaN (and every fourth R*4 row an Inf) as raw frames; the maximum itself (accepted,
@@ -20,7 +22,9 @@ The expected acknowledgement of every frame (status, and ACK_VALUE = the value o
 variable in effect after the frame, in the ack encoding of fsw/icd/gro.dbc) comes from an independent model
 in this file: the variables (var, elem) with the TSV's boot values ("Y"/"P" fixed rows, parametric
 defaults, 0 otherwise), the fixed values and side_effects column, and the frame rules of the GND_CMD /
-OBC_CMD_ACK comments in gro.dbc and gro_cmd.h. It does not read the generated C table. The one
+OBC_CMD_ACK comments in gro.dbc and gro_cmd.h. It does not read the generated C table and shares nothing
+with its generator (tools/gen_gro_cmd_table.py) but the TSV reader, which returns the rows as written: every
+meaning (opcodes, wire types, ranges, boot values, side effects) is worked out here again. The one
 node-side writes the model knows of: EPHEM clears EPH_LOAD_PEND, ATTEST ATT_LOAD_PEND, ATT_INIT_PEND and
 DBC_PATCH_PEND at the next STEP (gro_obc.c apply_variables). A rejected frame's ack carrying the value in effect before it proves it changed nothing.
 
@@ -28,12 +32,11 @@ Frames go out at most FRAMES_PER_TICK per 128 ms tick (an R*8 pair is never spli
 dictionary row from a new tick. Epoch, orbit, attitude and sensor settings are copied from
 gro-obc-sensing.json: re-run after changing it or the dictionary.
 
-    .venv/bin/python tools/gen_gro_commands.py [--check]
+    .venv/bin/python tools/gen_gro_cmd_test_scenario.py [--check]
 
 --check exits 1 when the committed scenario differs from what this script would write.
 """
 import argparse
-import csv
 import datetime
 import json
 import math
@@ -43,13 +46,14 @@ import struct
 import sys
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
-TSV = os.path.join(ROOT, "fsw", "gro", "obc", "cmd", "gro_cmd_dict.tsv")
-DBC = os.path.join(ROOT, "fsw", "icd", "gro.dbc")
+sys.path.insert(0, ROOT)
+from tools.pil import icd  # noqa: E402
+from tools.pil.gro_cmd_dict import PATH as TSV, read_rows  # noqa: E402
+
 BASE = os.path.join(ROOT, "hil", "scenarios", "gro-obc-sensing.json")
 OUT = os.path.join(ROOT, "hil", "scenarios", "gro-obc-commands.json")
 
 GND_CMD_ID = 0x050
-ACK_ID = 1008
 WIRE = {"Byte": 1, "L1": 2, "I4": 3, "R4": 4, "R8": 5}
 R8_LO = 6
 TICK_S = 0.128
@@ -65,7 +69,7 @@ UNKNOWN_OPCODES = [0, 188, 199, 200, 300, 999, 65535]
 # that EPHEM takes it.
 VALID = {"EPHSEL": 1, "EPHA": 42164.17, "EPHE": 0.0002, "EPHI": 0.001, "EPHRAAN": 0.5, "EPHARGP": 0.3,
          "EPHM0": 1.2}
-SCLK_EPOCH_JD = 2436082.5  # TCON epoch 1957-09-01 0h (tools/pil/gro_cmd.py)
+SCLK_EPOCH_JD = icd.gro_sclk_epoch_jd()  # TCON epoch 1957-09-01 0h (gro.dbc SCLK)
 
 
 # ----------------------------------------------------------------------------- encodings
@@ -100,13 +104,12 @@ def frame(opcode, seq, wire, value_bits, dlc=8):
     return list(struct.pack("<HBBI", opcode & 0xFFFF, seq & 0xFF, wire & 0xFF, value_bits & 0xFFFFFFFF))[:dlc]
 
 
-def ack_statuses(path=DBC):
+def ack_statuses():
     """ACK_STATUS codes from the VAL_ table of OBC_CMD_ACK in gro.dbc: name -> code."""
-    with open(path) as f:
-        for ln in f:
-            if ln.startswith(f"VAL_ {ACK_ID} ACK_STATUS"):
-                return {n: int(c) for c, n in re.findall(r'(\d+) "([A-Z_]+)"', ln)}
-    raise SystemExit(f"gen_gro_commands: no VAL_ {ACK_ID} ACK_STATUS in {path}")
+    st = icd.choices("gro", "OBC_CMD_ACK", "ACK_STATUS")
+    if not st:
+        raise SystemExit("gen_gro_cmd_test_scenario: gro.dbc has no ACK_STATUS value table in OBC_CMD_ACK")
+    return st
 
 
 ST = ack_statuses()
@@ -114,22 +117,24 @@ ST = ack_statuses()
 
 # ----------------------------------------------------------------------------- dictionary
 def read_dictionary(path=TSV):
+    """The dictionary rows (tools/pil/gro_cmd_dict.py) with what the model needs worked out from the cells:
+    opcode (Dnnn -> nnn, Annn -> 200 + nnn, gro.dbc GND_CMD), wire type, range, allowed set, fixed value,
+    side effects."""
     rows = []
-    with open(path, newline="") as f:
-        for r in csv.DictReader(f, delimiter="\t"):
-            n = int(r["id"][1:])
-            r = dict(r)
-            r["opcode"] = n if r["id"][0] == "D" else 200 + n
-            r["elem"] = int(r["elem"])
-            r["wire"] = WIRE[r["type"]]
-            r["param"] = r["kind"] == "param"
-            r["lo"] = float(r["min"]) if r["min"] else None
-            r["hi"] = float(r["max"]) if r["max"] else None
-            r["allowed_set"] = [float(x) for x in r["allowed"].split(",")] if r["allowed"] else []
-            r["fixed_value"] = float(r["value"]) if r["value"] else None
-            r["sides"] = [(m.group(1), int(m.group(2)), SIDE_CTYPE[m.group(3)], float(m.group(4)))
-                          for m in SIDE_RE.finditer(r["side_effects"])]
-            rows.append(r)
+    for r in read_rows(path):
+        n = int(r["id"][1:])
+        r = dict(r)
+        r["opcode"] = n if r["id"][0] == "D" else 200 + n
+        r["elem"] = int(r["elem"])
+        r["wire"] = WIRE[r["type"]]
+        r["param"] = r["kind"] == "param"
+        r["lo"] = float(r["min"]) if r["min"] else None
+        r["hi"] = float(r["max"]) if r["max"] else None
+        r["allowed_set"] = [float(x) for x in r["allowed"].split(",")] if r["allowed"] else []
+        r["fixed_value"] = float(r["value"]) if r["value"] else None
+        r["sides"] = [(m.group(1), int(m.group(2)), SIDE_CTYPE[m.group(3)], float(m.group(4)))
+                      for m in SIDE_RE.finditer(r["side_effects"])]
+        rows.append(r)
     return rows
 
 
@@ -307,7 +312,7 @@ class Script:
         for fr, w in zip(frames, want):
             a = self.m.apply(fr)
             if a["_st"] != w:
-                raise SystemExit(f"gen_gro_commands: {what}: the model says {a['_st']}, the script meant {w}")
+                raise SystemExit(f"gen_gro_cmd_test_scenario: {what}: the model says {a['_st']}, the script meant {w}")
             tags = list(req) + (["R6"] if a["_side"] and a["_st"] != "ACCEPTED" and "R6" not in req else [])
             self.expect.append({"t_s": t, "seq": a["seq"], "opcode": a["opcode"], "status": a["status"],
                                 "value_bits": a["value_bits"], "req": tags, "what": what})
@@ -373,7 +378,7 @@ def valid_value(m, r, epoch_tcon):
             x = float(f"{x:.9g}")
         if x != cur and lo <= x <= hi:
             return int(x) if r["wire"] != WIRE["R4"] and r["wire"] != WIRE["R8"] else x
-    raise SystemExit(f"gen_gro_commands: no valid value for {name}")
+    raise SystemExit(f"gen_gro_cmd_test_scenario: no valid value for {name}")
 
 
 def out_of_range(r):
@@ -489,13 +494,13 @@ def build():
         "spacecraft": "gro",
         "description": (
             "GRO OBC ground-command test over the bus (issue 5): every App. D command and every project addition "
-            f"of fsw/gro/obc/gro_cmd_dict.tsv ({len(rows)} rows, in order) with out-of-range / not-allowed values, "
+            f"of fsw/gro/obc/cmd/gro_cmd_dict.tsv ({len(rows)} rows, in order) with out-of-range / not-allowed values, "
             "NaN/Inf, the maximum, a valid value, a reserved CMD_VALUE for fixed commands, a wrong CMD_TYPE and "
             "(every third row) a short frame; then unknown opcodes and the R*8 two-frame faults. "
             f"{n_frames} GND_CMD frames, at most {FRAMES_PER_TICK} per tick; each acknowledgement's status and "
             "value in effect (a rejected frame's ack shows the value before it: nothing changed) is compared with "
             "an independent model of the dictionary. The spacecraft holds its attitude; the OBC node runs. "
-            "Generated by tools/gen_gro_commands.py."),
+            "Generated by tools/gen_gro_cmd_test_scenario.py."),
         "duration_s": duration,
         "tick_us": 128000,
         "truth_period_s": 1.024,
@@ -587,11 +592,11 @@ def main():
     text = dumps(build())
     if a.check:
         same = os.path.exists(OUT) and open(OUT).read() == text
-        print(f"gen_gro_commands: {OUT} {'matches' if same else 'DIFFERS from'} the dictionary")
+        print(f"gen_gro_cmd_test_scenario: {OUT} {'matches' if same else 'DIFFERS from'} the dictionary")
         return 0 if same else 1
     with open(OUT, "w") as f:
         f.write(text)
-    print(f"gen_gro_commands: wrote {OUT}")
+    print(f"gen_gro_cmd_test_scenario: wrote {OUT}")
     return 0
 
 

@@ -18,34 +18,31 @@ A scenario's ground list for GRO may hold
                                                 as a ground attitude solution would give it
 and resolve_ground() turns each into {"t_s", "frames": [{"id", "data"}], "what"} for pil_gro.
 """
-import csv
 import datetime
 import math
-import os
 import struct
 
 from . import icd
+from .gro_cmd_dict import PATH as DICT_PATH, read_rows
 
-DICT_PATH = os.path.join(icd.ROOT, "fsw", "gro", "obc", "cmd", "gro_cmd_dict.tsv")
 GND_CMD_ID = 0x050
 WIRE = {"Byte": 1, "L1": 2, "I4": 3, "R4": 4, "R8": 5}
 R8_LO = 6
 EARTH_RADIUS_KM = 6378.137        # sim/env/orbit_j2 kEarthRadius
-SCLK_EPOCH_JD = 2436082.5         # 1957-09-01 0h (TCON epoch; the simulator's SCLK counts TT from it)
+SCLK_EPOCH_JD = icd.gro_sclk_epoch_jd()  # 1957-09-01 0h (gro.dbc SCLK; the simulator's SCLK counts TT from it)
 
 
 def load_dictionary(path=DICT_PATH):
-    """mnemonic -> dict(opcode, wire, param, lo, hi, row)."""
+    """mnemonic -> dict(opcode, wire, param, lo, hi, id, units), from the rows of tools/pil/gro_cmd_dict.py."""
     out = {}
-    with open(path, newline="") as f:
-        for row in csv.DictReader(f, delimiter="\t"):
-            ident = row["id"]
-            n = int(ident[1:])
-            opcode = n if ident[0] == "D" else 200 + n
-            lo = float(row["min"]) if row["min"] else None
-            hi = float(row["max"]) if row["max"] else None
-            out[row["mnemonic"]] = {"opcode": opcode, "wire": WIRE[row["type"]], "param": row["kind"] == "param",
-                                    "lo": lo, "hi": hi, "id": ident, "units": row["units"]}
+    for row in read_rows(path):
+        ident = row["id"]
+        n = int(ident[1:])
+        opcode = n if ident[0] == "D" else 200 + n
+        lo = float(row["min"]) if row["min"] else None
+        hi = float(row["max"]) if row["max"] else None
+        out[row["mnemonic"]] = {"opcode": opcode, "wire": WIRE[row["type"]], "param": row["kind"] == "param",
+                                "lo": lo, "hi": hi, "id": ident, "units": row["units"]}
     return out
 
 

@@ -1,4 +1,4 @@
-"""fsw/gro/obc/gen/gro_cmd_table.[ch] are what tools/gen_gro_cmds.py makes from gro_cmd_dict.tsv, and the TSV
+"""fsw/gro/obc/gen/gro_cmd_table.[ch] are what tools/gen_gro_cmd_table.py makes from gro_cmd_dict.tsv, and the TSV
 holds exactly the 187 App. D commands of spec digest F sec 5 (parsed here from the digest markdown, the
 independent source) plus the project additions A001.. (digest F sec 5.1). GRO-D-R1..R6."""
 import os
@@ -10,7 +10,7 @@ import pytest
 
 ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 sys.path.insert(0, os.path.join(ROOT, "tools"))
-import gen_gro_cmds as g  # noqa: E402
+import gen_gro_cmd_table as g  # noqa: E402
 
 DIGEST = os.path.join(os.path.dirname(ROOT), "shared", "spec", "F_sec5.2.4.6-5.2.5_appD.md")
 TYPES = {"Byte": "Byte", "L*1": "L1", "I*4": "I4", "R*4": "R4", "R*8": "R8"}
@@ -37,11 +37,11 @@ def split_var(s):
 
 @pytest.fixture(scope="module")
 def tsv():
-    return g.read_tsv()
+    return g.read_rows()
 
 
 def test_committed_tables_match_the_tsv():
-    r = subprocess.run([sys.executable, os.path.join(ROOT, "tools", "gen_gro_cmds.py"), "--check"],
+    r = subprocess.run([sys.executable, os.path.join(ROOT, "tools", "gen_gro_cmd_table.py"), "--check"],
                        capture_output=True, text=True)
     assert r.returncode == 0, r.stdout + r.stderr
 

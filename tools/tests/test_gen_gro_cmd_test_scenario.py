@@ -1,9 +1,9 @@
-"""hil/scenarios/gro-obc-commands.json is what tools/gen_gro_commands.py makes from the GRO command
+"""hil/scenarios/gro-obc-commands.json is what tools/gen_gro_cmd_test_scenario.py makes from the GRO command
 dictionary, pil encodes its ground list into exactly the frames the generator's model judged, and the
 expected acknowledgements cover what issue 5 asks for: every dictionary row accepted (GRO-D-R1), a wrong
 CMD_TYPE for every row (GRO-D-R3), a value outside every range / allowed set (GRO-D-R5), side effects
-(GRO-D-R6), an acknowledgement for every frame (GRO-D-R7). Also the criteria metrics
-gro_obc_acks_expected / gro_obc_ack_count_error on hand-made telemetry."""
+(GRO-D-R6), an acknowledgement for every frame (GRO-D-R7). The metrics that judge those acknowledgements
+(gro_obc_acks_expected, gro_obc_ack_count_error) are tested in test_criteria_gro_obc.py."""
 import json
 import math
 import os
@@ -11,14 +11,13 @@ import struct
 import subprocess
 import sys
 
-import numpy as np
 import pytest
 
 ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 sys.path.insert(0, os.path.join(ROOT, "tools"))
 sys.path.insert(0, ROOT)
-import gen_gro_commands as g  # noqa: E402
-from tools.pil import criteria, gro_cmd  # noqa: E402
+import gen_gro_cmd_test_scenario as g  # noqa: E402
+from tools.pil import gro_cmd  # noqa: E402
 
 ST = {"ACCEPTED": 0, "UNKNOWN_OPCODE": 1, "OUT_OF_RANGE": 2, "NOT_FINITE": 4, "WRONG_TYPE": 5, "BAD_LENGTH": 6,
       "NOT_ALLOWED": 7, "SEQUENCE": 8, "PENDING": 9, "RESERVED": 10}  # gro.dbc VAL_ 1008, gro_cmd.h
@@ -41,7 +40,7 @@ def rows():
 
 
 def test_committed_scenario_matches_generator():
-    r = subprocess.run([sys.executable, os.path.join(ROOT, "tools", "gen_gro_commands.py"), "--check"],
+    r = subprocess.run([sys.executable, os.path.join(ROOT, "tools", "gen_gro_cmd_test_scenario.py"), "--check"],
                        capture_output=True, text=True)
     assert r.returncode == 0, r.stdout + r.stderr
 
@@ -219,43 +218,3 @@ def test_every_frame_expected_and_some_short(expect, sc):  # GRO-D-R7
     assert len(frames) == len(expect)
     short = [f for f in frames if len(f["data"]) < 8]
     assert len(short) >= 80 and {len(f["data"]) for f in short} >= {0, 2, 4, 5, 6, 7}
-
-
-# ----------------------------------------------------------------------------- the metrics
-def _tl(acks):
-    cols = {k: np.array([a[i] for a in acks], dtype=float) for i, k in enumerate(
-        ["t_s", "OBC_CMD_ACK.ACK_SEQ", "OBC_CMD_ACK.ACK_OPCODE", "OBC_CMD_ACK.ACK_STATUS", "OBC_CMD_ACK.ACK_VALUE"])}
-    return {"telemetry": cols}
-
-
-def _exp(acks, req=("R1",)):
-    return [{"t_s": a[0], "seq": a[1], "opcode": a[2], "status": a[3], "value_bits": a[4], "req": list(req)}
-            for a in acks]
-
-
-def test_metric_acks_expected():
-    acks = [(0.256, 255, 3, 0, 7), (0.256, 0, 3, 2, 7), (0.384, 0, 3, 0, 9)]  # seq wraps, (0, 3) twice
-    ctx = _tl(acks)
-    assert criteria.gro_obc_acks_expected(ctx, {"expect": _exp(acks)}) == 0
-    bad = _exp(acks)
-    bad[1]["value_bits"] = 8
-    assert criteria.gro_obc_acks_expected(ctx, {"expect": bad}) == 1
-    assert criteria.gro_obc_acks_expected(ctx, {"expect": bad, "only": "R5"}) == 0
-    late = _exp(acks)
-    late[2]["t_s"] = 0.512  # acknowledged in another tick: missing
-    assert criteria.gro_obc_acks_expected(ctx, {"expect": late}) == 1
-    assert criteria.gro_obc_acks_expected(_tl(acks[:2]), {"expect": _exp(acks)}) == 1
-    with pytest.raises(ValueError):
-        criteria.gro_obc_acks_expected(ctx, {"expect": _exp(acks), "n_expected": 4})
-    ref = {"scenario": {"criteria": [{"metric": "gro_obc_acks_expected", "expect": bad, "n_expected": 3}]}}
-    assert criteria.gro_obc_acks_expected(dict(ctx, **ref), {"only": "R1"}) == 1
-    assert "gro_obc_acks_expected" in criteria.METRICS and "gro_obc_ack_count_error" in criteria.METRICS
-
-
-def test_metric_ack_count():
-    sc = {"ground": [{"t_s": 0.0, "cmd": "TAM2"}, {"t_s": 0.0, "cmd": "TTURN", "value": 5.0},
-                     {"t_s": 0.128, "raw": {"id": 80, "data": [1]}}]}  # 1 + 2 + 1 frames
-    acks = [(0.0, 1, 156, 0, 2), (0.0, 2, 163, 9, 0), (0.0, 3, 163, 0, 0)]
-    assert criteria.gro_obc_ack_count_error(dict(_tl(acks), scenario=sc), {}) == -1
-    acks.append((0.128, 0, 0, 6, 0))
-    assert criteria.gro_obc_ack_count_error(dict(_tl(acks), scenario=sc), {}) == 0
