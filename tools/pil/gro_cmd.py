@@ -25,9 +25,10 @@ import struct
 from . import icd
 from .gro_cmd_dict import PATH as DICT_PATH, read_rows
 
-GND_CMD_ID = 0x050
-WIRE = {"Byte": 1, "L1": 2, "I4": 3, "R4": 4, "R8": 5}
-R8_LO = 6
+GND_CMD_ID = icd.message("gro", "GND_CMD").frame_id                    # 0x050
+_CMD_TYPE = icd.choices("gro", "GND_CMD", "CMD_TYPE")                   # VAL_ 80 CMD_TYPE
+WIRE = {t: _CMD_TYPE[v] for t, v in (("Byte", "BYTE"), ("L1", "L1"), ("I4", "I4"), ("R4", "R4"), ("R8", "R8_HI"))}
+R8_LO = _CMD_TYPE["R8_LO"]
 EARTH_RADIUS_KM = 6378.137        # sim/env/orbit_j2 kEarthRadius
 SCLK_EPOCH_JD = icd.gro_sclk_epoch_jd()  # 1957-09-01 0h (gro.dbc SCLK; the simulator's SCLK counts TT from it)
 

@@ -13,9 +13,34 @@ import numpy as np
 from .. import icd
 from .core import column
 
-GRO_TICK_S = 0.128
 ARCSEC = math.pi / 648000.0
-GRO_IRU_LSB_RAD = {0: 0.8 * ARCSEC, 1: 0.05 * ARCSEC}        # high (0) / low (1) range, seed Sec 1.2.1.2
+
+# ICD facts, read from fsw/icd/gro.dbc through tools/pil/icd.py (never copied): the signal's scale, bit width
+# and range where the DBC states them as numbers, its message comment where it states them in words.
+GRO_TICK_S = icd.tick_s("gro")                                 # STEP: "tick k (128 ms)"
+_IRU_LSB = icd.comment_match("gro", "IRU_A", r"LSB ([\d.]+) arcsec \(high rate\) or ([\d.]+) arcsec \(low rate\)")
+GRO_IRU_LSB_RAD = {0: float(_IRU_LSB.group(1)) * ARCSEC,      # high (0) / low (1) range (IRU_LOW_Gn); the
+                   1: float(_IRU_LSB.group(2)) * ARCSEC}      # seed's Sec 1.2.1.2 0.8" and 0.05" per count
+GRO_IRU_MODULUS = icd.modulus(icd.signal("gro", "IRU_A", "IRU_CH1"))        # 16-bit pulse counters (ch1..6)
+
+
+def _same_for_all(values, what):
+    """The one value every listed signal states (the metrics take one figure for all of them)."""
+    if len(set(values)) != 1:
+        raise ValueError(f"gro.dbc: {what} differ: {values}")
+    return values[0]
+
+
+_FHST_HV = [icd.signal("gro", f"FHST{u}", f"FHST{u}_{a}") for u in (1, 2) for a in "HV"]
+GRO_FHST_KST_RAD = _same_for_all([s.scale for s in _FHST_HV], "FHST H/V scales")          # KST, 7 arcsec
+GRO_FHST_COUNT_LIMIT = _same_for_all([icd.count_limit(s) for s in _FHST_HV], "FHST H/V ranges")  # +-2047
+GRO_TACH_MODULUS = _same_for_all([icd.modulus(icd.signal("gro", "TACH", f"TACH{i}_COUNT")) for i in range(1, 5)],
+                                 "TACH counter widths")                           # 12-bit up/down counters
+GRO_TACH_RAD_PER_COUNT = 2.0 * math.pi / float(
+    icd.comment_match("gro", "TACH", r"(\d+) counts per wheel revolution").group(1))
+GRO_TACH_PERIOD_S = float(icd.comment_match("gro", "TACH", r"Every (\d+) ms").group(1)) / 1000.0
+GRO_SCLK_EPOCH_JD = icd.gro_sclk_epoch_jd()                    # SCLK: seconds since 1957-09-01 0h
+
 GRO_IRU_AXIS = [0, 0, 1, 1, 2, 2]                              # ch1..6 = XA, XB, YA, YB, ZA, ZB (App. A.7)
 GRO_IRU_GYRO = [0, 2, 1, 2, 0, 1]                              # Table 5-1
 _R2 = math.sqrt(0.5)
@@ -25,10 +50,6 @@ GRO_FSS_MOUNT = [np.array([[0.0, 1.0, 0.0], [-math.sin(math.radians(60)), 0.0, m
                            [math.cos(math.radians(2)), 0.0, -math.sin(math.radians(2))]])]   # App. A.9
 GRO_FHST_MOUNT = [np.array([[-_R2, -_R2, 0.0], [0.0, 0.0, 1.0], [-_R2, _R2, 0.0]]),
                   np.array([[-_R2, _R2, 0.0], [0.0, 0.0, -1.0], [-_R2, -_R2, 0.0]])]            # App. A.8
-GRO_FHST_KST_RAD = 3.3937e-5                                   # FHSTn_H/V LSB (gro.dbc)
-GRO_FHST_COUNT_LIMIT = 2047                                    # 12-bit signed register
-GRO_TACH_RAD_PER_COUNT = 2.0 * math.pi / 60.0                  # 60 counts per revolution (gro.dbc)
-GRO_SCLK_EPOCH_JD = 2436082.5                                  # 1957-09-01 0h (gro.dbc SCLK)
 SPEED_OF_LIGHT = 299792458.0
 EARTH_SPEED = 20.49552 * ARCSEC * SPEED_OF_LIGHT               # IAU 1976 constant of aberration (Eq 2-13 magnitude)
 OBLIQUITY_J2000 = math.radians(23.4392911)

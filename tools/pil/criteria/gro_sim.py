@@ -11,8 +11,9 @@ import numpy as np
 from .. import icd
 from .core import column, metric
 from .gro_common import (ARCSEC, GRO_FHST_COUNT_LIMIT, GRO_FHST_KST_RAD, GRO_FSS_MOUNT, GRO_IRU_AXIS,
-                         GRO_IRU_GYRO, GRO_IRU_LSB_RAD, GRO_SCLK_EPOCH_JD, GRO_TACH_RAD_PER_COUNT, GRO_TICK_S,
-                         align, quat_rotate, quat_rotate_inv, star_in_tracker, truth_vec)
+                         GRO_IRU_GYRO, GRO_IRU_LSB_RAD, GRO_IRU_MODULUS, GRO_SCLK_EPOCH_JD, GRO_TACH_MODULUS,
+                         GRO_TACH_PERIOD_S, GRO_TACH_RAD_PER_COUNT, GRO_TICK_S, align, quat_rotate, quat_rotate_inv,
+                         star_in_tracker, truth_vec)
 
 GRO_MU = 3.986005e14        # GRO-2.2.5.3-R1
 SOLAR_PRESSURE_1AU = 4.56e-6  # N/m2, fully absorbed (seed Sec 2.2.5.2)
@@ -39,7 +40,8 @@ def _iru_increments(ctx, c):
             continue
         N = column(tl, chans[ch])[m]
         low = column(tl, lows[g])[m]
-        dn = (N[1:] - N[:-1] + 32768.0) % 65536.0 - 32768.0
+        half, mod = float(GRO_IRU_MODULUS // 2), float(GRO_IRU_MODULUS)
+        dn = (N[1:] - N[:-1] + half) % mod - half
         ok = consecutive & (low[1:] == low[:-1])
         lsb = np.where(low[1:] > 0.5, GRO_IRU_LSB_RAD[1], GRO_IRU_LSB_RAD[0])
         expect = 0.5 * (w[1:, GRO_IRU_AXIS[ch]] + w[:-1, GRO_IRU_AXIS[ch]]) * dt / lsb
@@ -187,22 +189,24 @@ def gro_fhst_stars(ctx, c):
 
 @metric
 def gro_tach_residual(ctx, c):
-    """Wheel tach count increments (mod 4096 -> -2048..2047) minus truth: the wheel angle relative to the body
-    over the sample interval (trapezoid on the truth speeds at every tick), in counts of 2 pi / 60 rad; max
-    over the four wheels and all consecutive samples."""
+    """Wheel tach count increments (mod 4096 -> -2048..2047, the 12-bit counter of gro.dbc) minus truth: the wheel
+    angle relative to the body over the sample interval (trapezoid on the truth speeds at every tick), in counts
+    of 2 pi / 60 rad (60 counts per revolution, gro.dbc TACH); max over the four wheels and all consecutive
+    samples (256 ms apart, the TACH period)."""
     tl, tr = ctx["telemetry"], ctx["truth"]
     cols = [f"TACH.TACH{i}_COUNT" for i in range(1, 5)]
     m, j = align(ctx, cols)
     t = column(tl, "t_s")[m]
     tt = column(tr, "t_s")
     worst = 0.0
-    ok = np.abs(np.diff(t) - 2 * GRO_TICK_S) < 1e-6
+    ok = np.abs(np.diff(t) - GRO_TACH_PERIOD_S) < 1e-6
     for i in range(4):
         ws = column(tr, f"ws{i + 1}")
         cum = np.concatenate([[0.0], np.cumsum(0.5 * (ws[1:] + ws[:-1]) * np.diff(tt))])  # angle since t0
         ang = cum[j]
         N = column(tl, cols[i])[m]
-        dn = (N[1:] - N[:-1] + 2048.0) % 4096.0 - 2048.0
+        half, mod = float(GRO_TACH_MODULUS // 2), float(GRO_TACH_MODULUS)
+        dn = (N[1:] - N[:-1] + half) % mod - half
         r = (dn - np.diff(ang) / GRO_TACH_RAD_PER_COUNT)[ok]
         worst = max(worst, float(np.max(np.abs(r))))
     return worst
