@@ -63,13 +63,8 @@ def mode_entry_time(ctx, mode, nth=0):
     x = column(tl, "TLM_A.MODE")
     ok = ~np.isnan(x)
     t, x = t[ok], x[ok]
-    n = 0
-    for i in range(len(x)):
-        if x[i] == mode and (i == 0 or x[i - 1] != mode):
-            if n == nth:
-                return float(t[i])
-            n += 1
-    return math.inf
+    entries = np.nonzero((x == mode) & np.concatenate([[True], x[:-1] != mode]))[0]
+    return float(t[entries[nth]]) if 0 <= nth < len(entries) else math.inf
 
 
 def window_start(ctx, c, default=0.0):

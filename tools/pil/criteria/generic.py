@@ -121,10 +121,8 @@ def telemetry_transition_time(ctx, c):
     x = column(tl, c["column"])
     ok = ~np.isnan(x)
     t, x = t[ok], x[ok]
-    for i in range(1, len(x)):
-        if x[i - 1] == c["from"] and x[i] == c["to"]:
-            return float(t[i])
-    return math.inf
+    hits = np.nonzero((x[:-1] == c["from"]) & (x[1:] == c["to"]))[0]
+    return float(t[hits[0] + 1]) if len(hits) else math.inf
 
 
 @metric

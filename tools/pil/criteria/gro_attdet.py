@@ -40,14 +40,26 @@ def gro_attdet_axis_error(ctx, c):
 def _channels_at(c, t):
     """Channel per axis at each time: c["channels"] = [[t_from, "AAA"], [t2, "BAA"], ...] (default all A)."""
     sched = sorted(c.get("channels", [[0.0, "AAA"]]), key=lambda x: x[0])
+    labels = ["AAA"] + [lab for _, lab in sched]
+    which = np.zeros(len(t), dtype=int)  # index into labels: the last schedule entry started at or before t
+    for n, (t0, _) in enumerate(sched, 1):
+        which[np.asarray(t) >= t0] = n
     out = np.zeros((len(t), 3), dtype=int)
-    for k, tk in enumerate(t):
-        lab = "AAA"
-        for t0, l in sched:
-            if tk >= t0:
-                lab = l
-        out[k] = [GRO_IRU_AXIS_CHANNELS[ch][a] for a, ch in enumerate(lab)]
+    for n in np.unique(which):
+        out[which == n] = [GRO_IRU_AXIS_CHANNELS[ch][a] for a, ch in enumerate(labels[n])]
     return out
+
+
+def _truth_drift(ctx, t, ch):
+    """Truth IRU drift (rad/s, truth iru_b1..6 interpolated) at times t of the channel ch[k, a] each axis a uses."""
+    tr = ctx["truth"]
+    tt = column(tr, "t_s")
+    b = np.zeros((len(t), 3))
+    for a in range(3):
+        for n in np.unique(ch[:, a]):
+            sel = ch[:, a] == n
+            b[sel, a] = np.interp(t[sel], tt, column(tr, f"iru_b{n}"))
+    return b
 
 
 @metric
@@ -57,11 +69,7 @@ def gro_attdet_bias_error(ctx, c):
     t, th = _attest_rows(ctx, ["OBC_TLM_THETB.THETB_X", "OBC_TLM_THETB.THETB_Y", "OBC_TLM_THETB.THETB_Z"])
     ok = time_mask(c, t)
     t, th = t[ok], th[ok]
-    ch = _channels_at(c, t)
-    tr = ctx["truth"]
-    tt = column(tr, "t_s")
-    b = np.stack([np.array([np.interp(t[k], tt, column(tr, f"iru_b{ch[k, a]}")) for k in range(len(t))])
-                  for a in range(3)], axis=1)
+    b = _truth_drift(ctx, t, _channels_at(c, t))
     return stat(((th - b) / ARCSEC).ravel(), c)
 
 
@@ -84,11 +92,7 @@ def _attest_normalised(ctx, c):
     sa = np.maximum(x[idx, 1:4], 0.01)
     sb = np.maximum(x[idx, 4:7], 1e-5)
     thetb_next = x[idx + 1, 7:10]
-    ch = _channels_at(c, t[idx])
-    tr = ctx["truth"]
-    tt = column(tr, "t_s")
-    b = np.stack([np.array([np.interp(t[idx][k] + 0.5, tt, column(tr, f"iru_b{ch[k, a]}")) for k in range(n)])
-                  for a in range(3)], axis=1)
+    b = _truth_drift(ctx, t[idx] + 0.5, _channels_at(c, t[idx]))
     zb = ((thetb_next - b) / ARCSEC) / sb
     za = e / sa
     keep = valid
@@ -139,15 +143,22 @@ def gro_attest_star_id_errors(ctx, c):
     t, x = _attest_rows(ctx, ["OBC_TLM_AEST.AE_SENSOR", "OBC_TLM_AEST.AE_VSD", "OBC_TLM_AEST.AE_HR"])
     ok = (x[:, 1] > 0.5) & (x[:, 0] < 1.5) & time_mask(c, t)
     tt = column(tr, "t_s")
+    k = np.nonzero(ok)[0]
+    units = np.round(x[k, 0]).astype(int) + 1
+    j = np.minimum(np.searchsorted(tt, t[k] - 1e-6), len(tt) - 1)
+    # the average STARAVG took spans the last 1.024 s: the tracker must have held that star all along
+    j0 = np.maximum(0, np.searchsorted(tt, t[k] - 1.2))
     bad = 0
-    for k in np.nonzero(ok)[0]:
-        u = int(round(x[k, 0])) + 1
-        j = min(np.searchsorted(tt, t[k] - 1e-6), len(tt) - 1)
-        # the average STARAVG took spans the last 1.024 s: the tracker must have held that star all along
-        j0 = max(0, np.searchsorted(tt, t[k] - 1.2))
-        hr = column(tr, f"fhst{u}_hr")[j0:j + 1]
-        if not np.all(hr == x[k, 2]):
-            bad += 1
+    for u in np.unique(units):
+        hr = column(tr, f"fhst{u}_hr")
+        # first row of the run of equal values each row belongs to: the star held on [j0, j] is hr[j] from
+        # run_start[j] on (a NaN breaks every run)
+        change = np.concatenate([[True], hr[1:] != hr[:-1]])
+        run_start = np.maximum.accumulate(np.where(change, np.arange(len(hr)), 0))
+        sel = units == u
+        ju, j0u, want = j[sel], j0[sel], x[k[sel], 2]
+        held = (j0u > ju) | ((hr[ju] == want) & (run_start[ju] <= j0u))  # an empty span holds trivially
+        bad += int(np.count_nonzero(~held))
     return bad
 
 

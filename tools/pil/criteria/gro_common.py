@@ -120,7 +120,8 @@ def star_in_tracker(ctx, u, hr, jj, aberration=True):
     velocity unless `aberration` is false, then rotated with the truth attitude."""
     tr = ctx["truth"]
     stars = star_units()
-    u0 = np.array([stars[int(k)] for k in hr])
+    hr_used, row = np.unique(np.asarray(hr).astype(np.int64), return_inverse=True)  # each star looked up once
+    u0 = np.array([stars[int(k)] for k in hr_used], dtype=float).reshape(-1, 3)[row.ravel()]
     if aberration:
         W = np.array([0.0, -math.sin(OBLIQUITY_J2000), math.cos(OBLIQUITY_J2000)])
         R = truth_vec(tr, ["esun_x", "esun_y", "esun_z"], jj)

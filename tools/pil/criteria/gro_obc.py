@@ -113,7 +113,7 @@ def gro_obc_sun_error(ctx, c):
         raise ValueError(f"OBC Sun present in only {np.count_nonzero(prs)} samples")
     hn = column(tl, cols[3])[m][prs].astype(int)
     sb = truth_vec(tr, ["sun_bx", "sun_by", "sun_bz"], j)[prs]
-    s = np.stack([GRO_FSS_MOUNT[h] @ v for h, v in zip(hn, sb)])
+    s = np.matmul(np.stack(GRO_FSS_MOUNT)[hn], sb[:, :, None])[:, :, 0]  # each sample in its head's frame
     a_t, b_t = np.arctan2(s[:, 0], s[:, 2]), np.arctan2(s[:, 1], s[:, 2])
     a_m, b_m = np.arctan(column(tl, cols[0])[m][prs]), np.arctan(column(tl, cols[1])[m][prs])
     ctx.setdefault("notes", []).append(f"OBC FSS {np.count_nonzero(prs)} samples")
@@ -187,18 +187,28 @@ def gro_obc_los_error(ctx, c):
     m, j = align(ctx, cols)
     ok = (column(tl, cols[3])[m] > 0.5) & (j >= 6)
     units = column(tl, cols[2])[m].astype(int) + 1
-    errs = []
-    for idx in np.nonzero(ok)[0]:
-        u, jr = int(units[idx]), int(j[idx])
-        hr = column(tr, f"fhst{u}_hr")
-        ks = [jr - k for k in (0, 2, 4, 6)]
-        if hr[jr] <= 0 or any(hr[k] != hr[jr] for k in ks):
-            continue
-        sv = star_in_tracker(ctx, u, hr[ks], np.array(ks), c.get("aberration", True)).mean(axis=0)
-        sv /= np.linalg.norm(sv)
-        x, y = column(tl, cols[0])[m][idx], column(tl, cols[1])[m][idx]
-        los = np.array([x, y, math.sqrt(max(0.0, 1.0 - x * x - y * y))])
-        errs.append(math.acos(min(1.0, float(los @ sv))) / ARCSEC)
+    rows = np.nonzero(ok)[0]
+    ks = j[rows][:, None] - np.array([0, 2, 4, 6])  # truth rows of the four samples of each average
+    mean_sv = np.zeros((len(rows), 3))
+    judged = np.zeros(len(rows), dtype=bool)
+    for u in np.unique(units[rows]):
+        sel = units[rows] == u
+        hr = column(tr, f"fhst{u}_hr")[ks[sel]]
+        keep = ~(hr[:, 0] <= 0) & ~np.any(hr != hr[:, :1], axis=1)  # one star tracked at all four samples
+        sel[sel] = keep
+        sv = star_in_tracker(ctx, int(u), hr[keep].ravel(), ks[sel].ravel(), c.get("aberration", True))
+        mean_sv[sel] = sv.reshape(-1, 4, 3).mean(axis=1)
+        judged |= sel
+    sv, rows = mean_sv[judged], rows[judged]
+    # 1-D dot products (x.dot(x) in np.linalg.norm, los @ sv) row by row: the stacked matmul computes each as
+    # the same BLAS dot the per-sample loop used, so the angles are the same to the last bit
+    dot = lambda a, b: np.matmul(a[:, None, :], b[:, :, None])[:, 0, 0]  # noqa: E731
+    sv = sv / np.sqrt(dot(sv, sv))[:, None]
+    x, y = column(tl, cols[0])[m][rows], column(tl, cols[1])[m][rows]
+    zz = 1.0 - x * x - y * y
+    los = np.stack([x, y, np.sqrt(np.where(zz > 0.0, zz, 0.0))], axis=1)
+    d = dot(los, sv)
+    errs = [math.acos(v) / ARCSEC for v in np.where(d < 1.0, d, 1.0).tolist()]
     if len(errs) < c.get("min_samples", 5):
         raise ValueError(f"OBC LOS: only {len(errs)} judged samples")
     ctx.setdefault("notes", []).append(f"OBC LOS {len(errs)} samples")

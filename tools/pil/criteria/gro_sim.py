@@ -122,8 +122,10 @@ def gro_fss_presence_errors(ctx, c):
     edges = tt[np.nonzero(np.diff(shadow) != 0)[0] + 1]
     t = tt[j]
     near = np.zeros(len(t), dtype=bool)
-    for te in edges:
-        near |= np.abs(t - te) <= c.get("guard_s", 0.3)
+    if len(edges):  # the nearest transition is the one before or the one after t
+        k = np.searchsorted(edges, t)
+        for e in (edges[np.maximum(k - 1, 0)], edges[np.minimum(k, len(edges) - 1)]):
+            near |= np.abs(t - e) <= c.get("guard_s", 0.3)
     lit = shadow[j] < 0.5
     expect_on = inside & lit & ~near
     expect_off = (outside | ~lit) & ~near

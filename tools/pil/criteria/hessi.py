@@ -17,7 +17,7 @@ def telemetry_ack_status(ctx, c):
     tl = ctx["telemetry"]
     ids = column(tl, "ACK.ID")
     st = column(tl, "ACK.STATUS")
-    hits = [s for i, s in zip(ids, st) if i == cid]
+    hits = st[ids == cid]
     n = c.get("nth", 0)
     return float(hits[n]) if len(hits) > n else -1.0
 
@@ -74,11 +74,8 @@ def telemetry_mode_sequence(ctx, c):
         return seq
     x = column(ctx["telemetry"], "TLM_A.MODE")
     x = x[~np.isnan(x)].astype(int)
-    seq = [int(x[0])] if len(x) else []
-    for v in x[1:]:
-        if v != seq[-1]:
-            seq.append(int(v))
-    return seq
+    first = np.concatenate([[True], x[1:] != x[:-1]]) if len(x) else np.zeros(0, dtype=bool)
+    return [int(v) for v in x[first]]
 
 
 @metric
@@ -125,14 +122,14 @@ def truth_spin_phase_drift(ctx, c):
     T = c.get("revs", 10) * 2 * math.pi / c.get("omega_s", 1.57)
     t0, t1 = window_start(ctx, c), window_end(ctx, c, t[-1])
     cum = np.concatenate([[0.0], np.cumsum(0.5 * (wz[1:] + wz[:-1]) * np.diff(t))])
-    worst, n = 0.0, 0
-    for i in np.nonzero((t >= t0) & (t + T <= t1))[0]:
-        j = np.searchsorted(t, t[i] + T)
-        if j >= len(t) or not np.all(lit[i:j + 1] > 0.5):
-            continue
-        drift = abs((cum[j] - cum[i]) - wz[i] * (t[j] - t[i]))
-        worst = max(worst, drift)
-        n += 1
-    if n == 0:
+    i = np.nonzero((t >= t0) & (t + T <= t1))[0]
+    j = np.searchsorted(t, t[i] + T)  # each window ends on the first sample at or after its start + T
+    i, j = i[j < len(t)], j[j < len(t)]
+    dark = np.concatenate([[0], np.cumsum(~(lit > 0.5))])  # samples not lit before each index
+    lit_through = dark[j + 1] - dark[i] == 0
+    i, j = i[lit_through], j[lit_through]
+    if len(i) == 0:
         raise ValueError("no 10-revolution window wholly in sunlight")
+    drift = np.abs((cum[j] - cum[i]) - wz[i] * (t[j] - t[i]))
+    worst = float(np.max(drift[~np.isnan(drift)], initial=0.0))
     return worst * 180.0 / math.pi * 3600.0
