@@ -2,8 +2,8 @@
 //
 // Seed/spec: GRO seed 000 Sec 3.1.1 (run-time stop and interrupts, only at the end of a simulation cycle; every
 // change logged), Sec 4.1.3 (truth every step); DESIGN.md sec 6. Requirements: GRO-3.1.1-R1, GRO-3.1.1-R4,
-// GRO-3.1.1-R5, GRO-3.1.1-R6, GRO-4.1.3-R1. Used by tools/tests/test_dds.py and as a smoke test of a machine's
-// DDS set-up; it is not the simulator (the HESSI / GRO runners publish their own truth through pil_dds).
+// GRO-3.1.1-R5, GRO-3.1.1-R6, GRO-4.1.3-R1. Used by tools/tests/test_dds_monitor.py and as a smoke test of a
+// machine's DDS set-up; it is not the simulator (the HESSI / GRO runners publish their own truth through pil_dds).
 //
 // The body (closed form, so that a subscriber can check every value independently), t = sim_time_us * 1e-6 s:
 //   omega_b = (0.01, -0.02, 0.30) rad/s, constant            q_ib(t) = exp(omega_b t / 2), scalar first, q(0) = 1

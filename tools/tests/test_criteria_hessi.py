@@ -1,0 +1,117 @@
+"""tools/pil/criteria/hessi.py: the mode sequence and entries (telemetry and the run's mode_log), Table 7-1
+acknowledgements and parameter read-back, and the HESSI-3.2-R4 spin-phase drift against its closed form.
+Synthetic data; expected values by inspection or closed form."""
+import math
+import os
+import sys
+
+import numpy as np
+
+sys.path.insert(0, os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__)))))
+from tools.pil.criteria import hessi  # noqa: E402
+
+
+def _ctx(t, **cols):
+    d = {"t_s": list(t)}
+    d.update({k: list(v) for k, v in cols.items()})
+    return {"truth": d, "telemetry": d, "run": {"nodes": [{"name": "ACS", "dead": True, "dead_at_s": 21.0}],
+                                                "sim_seconds": 40.0}}
+
+
+def test_acks_expected_and_params_equal():
+    nan = float("nan")
+    tl = {"t_s": np.array([1.0, 2.0, 3.0, 4.0]),
+          "ACK.SEQ": np.array([20, nan, 21, 22]), "ACK.ID": np.array([22, nan, 22, 1]),
+          "ACK.STATUS": np.array([2, nan, 0, 3]),
+          "P.ACQ_GAIN": np.array([1e11, nan, 1e11, 1e11 * (1 + 1e-7)]), "P.POINT_LOW": np.array([nan, 0.0009, nan, nan])}
+    c = {"telemetry": tl}
+    ok = [{"seq": 20, "cmd": "ACQ_GAIN", "status": 2}, {"seq": 22, "cmd": "MODE_COMMAND", "status": 3}]
+    assert hessi.telemetry_acks_expected(c, {"expect": ok}) == 0.0
+    bad = ok + [{"seq": 21, "cmd": "ACQ_GAIN", "status": 2}, {"seq": 99, "cmd": "ACQ_GAIN", "status": 2}]
+    assert hessi.telemetry_acks_expected(c, {"expect": bad}) == 2.0  # wrong status; never acknowledged
+    assert hessi.telemetry_params_equal(c, {"expect": {"P.ACQ_GAIN": 1e11}, "rel_tol": 1e-6}) == 0.0
+    assert hessi.telemetry_params_equal(c, {"expect": {"P.POINT_LOW": 0.0008725, "P.SAS_DELAY": 2.5},
+                                            "rel_tol": 1e-6}) == 2.0
+    # ACQ_GAIN (id 22) acknowledged twice: OUT_OF_RANGE (2), then ACCEPTED (0); MODE_COMMAND (1) once; -1 = never
+    assert hessi.telemetry_ack_status(c, {"cmd": "ACQ_GAIN"}) == 2.0
+    assert hessi.telemetry_ack_status(c, {"cmd": "ACQ_GAIN", "nth": 1}) == 0.0
+    assert hessi.telemetry_ack_status(c, {"cmd": "ACQ_GAIN", "nth": 2}) == -1.0
+    assert hessi.telemetry_ack_status(c, {"cmd": "MODE_COMMAND"}) == 3.0
+    assert hessi.telemetry_ack_status(c, {"cmd": "TIME_ACQ2PREC"}) == -1.0
+
+
+def test_spin_phase_drift_closed_form():
+    # HESSI-3.2-R4 measure: w_z = W + eps*t -> drift over T = 10*2*pi/W is eps*T^2/2 (trapezoid exact)
+    W, eps = 1.57, 1e-6
+    t = np.arange(0.0, 200.0, 0.5)
+    ctx = _ctx(t, wz=W + eps * t, sunlit=np.ones_like(t))
+    T = 10 * 2 * math.pi / W
+    j = int(np.searchsorted(t, T))       # the window ends on the first sample at or after t0 + T
+    want = eps * t[j] ** 2 / 2 * 180 / math.pi * 3600
+    got = hessi.truth_spin_phase_drift(ctx, {"omega_s": W, "t0_s": 0.0})
+    assert math.isclose(got, want, rel_tol=1e-9)
+    # a window touching eclipse is not used
+    lit = np.ones_like(t)
+    lit[(t > 30) & (t < 200)] = 0
+    ctx = _ctx(t, wz=W + eps * t, sunlit=lit)
+    try:
+        hessi.truth_spin_phase_drift(ctx, {"omega_s": W})
+    except ValueError:
+        pass
+    else:
+        raise AssertionError("eclipse windows must be excluded")
+
+
+def test_spin_phase_drift_uses_only_wholly_lit_windows():
+    # w_z = W plus a step of d on [110, 120): the one window starting at t0 = 100 (t1 admits no other) holds
+    # the whole step, so its drift is d * 10 s (the trapezoid's two half-sample edges add d/4 * 0.5 s each and
+    # lose as much inside)
+    W, d = 1.57, 1e-4
+    t = np.arange(0.0, 400.0, 0.5)
+    wz = np.where((t >= 110) & (t < 120), W + d, W)
+    T = 10 * 2 * math.pi / W
+    one = {"omega_s": W, "t0_s": 100.0, "t1_s": 100.0 + T + 0.4}
+    ctx = _ctx(t, wz=wz, sunlit=np.ones_like(t))
+    assert math.isclose(hessi.truth_spin_phase_drift(ctx, one), d * 10.0 * 180 / math.pi * 3600, rel_tol=1e-9)
+    # one unlit sample inside that window: no window left
+    ctx = _ctx(t, wz=wz, sunlit=np.where(t == 130.0, 0.0, 1.0))
+    try:
+        hessi.truth_spin_phase_drift(ctx, one)
+    except ValueError:
+        pass
+    else:
+        raise AssertionError("a window with an unlit sample must be excluded")
+    # over the whole run with an eclipse: the worst window by a direct loop (numpy's trapezoid per window)
+    lit = np.where((t >= 140) & (t < 170), 0.0, 1.0)
+    ctx = _ctx(t, wz=wz, sunlit=lit)
+    worst = 0.0
+    for i in range(len(t)):
+        j = int(np.searchsorted(t, t[i] + T))
+        if t[i] + T <= t[-1] and j < len(t) and np.all(lit[i:j + 1] > 0.5):
+            worst = max(worst, abs(np.trapezoid(wz[i:j + 1] - wz[i], t[i:j + 1])))
+    assert worst > 0.0
+    assert math.isclose(hessi.truth_spin_phase_drift(ctx, {"omega_s": W}), worst * 180 / math.pi * 3600,
+                        rel_tol=1e-9)
+
+
+def test_mode_sequence_and_entry():
+    t = np.arange(0.0, 8.0, 1.0)
+    ctx = _ctx(t)
+    ctx["telemetry"]["TLM_A.MODE"] = [1, 1, 2, 2, 5, 5, 3, 4]
+    ctx["telemetry"]["TLM_A.TO_IDLE_FLAG"] = [0, 0, 0, 0, 2, 2, 0, 0]
+    assert hessi.telemetry_mode_sequence(ctx, {}) == [1, 2, 5, 3, 4]
+    assert hessi.telemetry_mode_entry(ctx, {"mode": 5}) == 4.0
+    assert hessi.telemetry_value_at_mode_entry(ctx, {"mode": 5, "column": "TLM_A.TO_IDLE_FLAG"}) == 2.0
+
+
+def test_mode_sequence_skips_missing_rows_and_prefers_the_mode_log():
+    nan = float("nan")
+    ctx = _ctx(range(7))
+    ctx["telemetry"]["TLM_A.MODE"] = [nan, 1, nan, 1, 2, nan, 1]
+    assert hessi.telemetry_mode_sequence(ctx, {}) == [1, 2, 1]
+    ctx["telemetry"]["TLM_A.MODE"] = [nan]
+    assert hessi.telemetry_mode_sequence(ctx, {}) == []
+    ctx["run"]["mode_log"] = [{"t_s": 0.0, "mode": 4}, {"t_s": 1.0, "mode": 4}, {"t_s": 2.0, "mode": 5},
+                              {"t_s": 30.0, "mode": 3}]
+    assert hessi.telemetry_mode_sequence(ctx, {}) == [4, 5, 3]
+    assert hessi.time_in_final_mode(ctx, {"mode": 3}) == 10.0 and hessi.time_in_final_mode(ctx, {"mode": 5}) == 0.0
