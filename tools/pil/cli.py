@@ -134,7 +134,8 @@ def main(argv=None):
     p = sub.add_parser("evaluate", help="judge existing run folders again (criteria of this checkout)",
                        description="Re-evaluate the criteria of existing run folders (scenario.json, run.json, "
                        "truth.csv, telemetry.csv) with this checkout's criteria code, without running anything, "
-                       "and print the summary. Exit 0 unless --check finds a difference.")
+                       "and print the summary. Exit 0 when every run passes; with --check, 0 when every measured value and "
+                       "verdict equals the folder's summary.json.")
     p.add_argument("run_dirs", nargs="+", metavar="RUN_DIR", help="run folder(s), e.g. runs/<run>")
     p.add_argument("--scenario", help="judge with this scenario's criteria (a name in hil/scenarios or a .json "
                    "path) instead of the folder's own scenario.json")

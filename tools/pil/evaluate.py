@@ -63,6 +63,8 @@ def evaluate_run(run_dir, scenario=None):
 
 
 def main(args):
+    """Exit status: with --check 0 when every folder's criteria equal its summary.json, else 0 when every folder
+    passes its criteria."""
     from .run import print_summary
     scenario = None
     if args.scenario:
@@ -101,6 +103,8 @@ def main(args):
             with open(spath, "w") as f:
                 json.dump(old, f, indent=2)
         table.append((run_dir, len(results), verdict, diffs, t_read, t_eval))
+        if not args.check and not verdict:
+            status = 1
     if len(table) > 1 or args.check:
         print("\n| run | criteria | pass | against summary.json | read [s] | evaluate [s] |\n|---|---|---|---|---|---|")
         for run_dir, n, verdict, diffs, t_read, t_eval in table:

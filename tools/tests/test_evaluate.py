@@ -69,7 +69,7 @@ def test_differences_are_found_and_written(tmp_path, capsys):
     assert [(i, field) for i, _, field, _, _ in diffs] == [(0, "measured"), (1, "measured"), (2, "pass")]
     assert evaluate.main(_args(d, check=True)) == 1
     assert "DIFFERS" in capsys.readouterr().out
-    assert evaluate.main(_args(d, write=True)) == 0
+    assert evaluate.main(_args(d, write=True)) == 1          # written; the run fails its criteria (A, B)
     assert evaluate.main(_args(d, check=True)) == 0
     with open(p) as f:
         s = json.load(f)
@@ -88,6 +88,7 @@ def test_another_scenarios_criteria(tmp_path):
     other.write_text(json.dumps({"name": "t", "duration_s": 4.0, "criteria": [dict(CRITERIA[0], limit=3.5)]}))
     results, _, _ = evaluate.evaluate_run(d, json.loads(other.read_text()))
     assert len(results) == 1 and results[0]["pass"] is True
+    assert evaluate.main(_args(d, scenario=str(other))) == 0                # passes with the wider limit
     assert evaluate.main(_args(d, scenario=str(other), check=True)) == 1   # summary.json has three criteria
 
 
