@@ -40,7 +40,8 @@ def test_metric_acks_expected():
         gro_obc.gro_obc_acks_expected(ctx, {"expect": _exp(acks), "n_expected": 4})
     ref = {"scenario": {"criteria": [{"metric": "gro_obc_acks_expected", "expect": bad, "n_expected": 3}]}}
     assert gro_obc.gro_obc_acks_expected(dict(ctx, **ref), {"only": "R1"}) == 1
-    assert core.METRICS["gro_obc_acks_expected"] is gro_obc.gro_obc_acks_expected and "gro_obc_ack_count_error" in core.METRICS
+    assert core.METRICS["gro_obc_acks_expected"] is gro_obc.gro_obc_acks_expected
+    assert core.METRICS["gro_obc_ack_count_error"] is gro_obc.gro_obc_ack_count_error
 
 
 def test_metric_ack_count():
@@ -71,7 +72,8 @@ def test_sun_error_in_the_frame_of_the_head_used():
           "OBC_TLM_SUN.FSS_SUNPRS": np.where(np.arange(n) == 5, 0.0, 1.0), "OBC_TLM_SUN.FSS_HN": hn.astype(float)}
     ctx = {"telemetry": tl, "truth": {"t_s": t, "sun_bx": body[:, 0], "sun_by": body[:, 1], "sun_bz": body[:, 2]}}
     assert gro_obc.gro_obc_sun_error(ctx, {}) == pytest.approx(0.02, abs=1e-9)
-    assert gro_obc.gro_obc_sun_error(ctx, {"stat": "rms"}) == pytest.approx(np.sqrt((0.01 ** 2 + 0.02 ** 2) / 2), abs=1e-9)
+    rms = np.sqrt((0.01 ** 2 + 0.02 ** 2) / 2)
+    assert gro_obc.gro_obc_sun_error(ctx, {"stat": "rms"}) == pytest.approx(rms, abs=1e-9)
     with pytest.raises(ValueError, match="present in only"):
         gro_obc.gro_obc_sun_error(ctx, {"min_samples": n})
 
