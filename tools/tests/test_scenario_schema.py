@@ -140,10 +140,9 @@ def test_no_object_takes_unknown_keys():
 
 
 def test_criteria_metrics_are_those_of_tools_pil_criteria():
-    from tools.pil import criteria as crit
-    registry = getattr(crit, "METRICS", None) or getattr(crit, "REGISTRY", None)
-    if registry is None:
-        pytest.skip("tools.pil.criteria has no METRICS registry")
+    from tools.pil.criteria import core
+    registry = core.METRICS  # the @metric registry (importing the package registers every area module)
+    assert registry
     enum = _schemas()["common.schema.json"]["definitions"]["criterion"]["properties"]["metric"]["enum"]
     assert sorted(enum) == sorted(registry)
 
