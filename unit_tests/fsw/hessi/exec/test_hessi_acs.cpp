@@ -1,4 +1,4 @@
-// test_hessi_node.cpp - the HESSI ACS flight node on the bus: lockstep, bad input, commands.
+// test_hessi_acs.cpp - the HESSI ACS flight node (fsw/hessi/exec/hessi_acs*) on the bus: lockstep, bad input, commands.
 // DESIGN.md sec 4 and 7 (bad input is normal input), HESSI spec Table 6-1, 7-1, 7-2, 7-3.
 // Frames are built and read with the generated ICD code; expected values come from the spec
 // (ranges, defaults, mode numbers) and from counting what the test itself sent.
