@@ -17,12 +17,25 @@
 
 #include <string.h>
 
+#include "fsw_counts.h"
 #include "hessi_acs_priv.h"
 #include "hessi_icd.h"
+#include "hessi_icd_scales.h"
 
-#define MAG_LSB_V (5.0 / 32768.0)        /* V per count, MAG1-3 (hessi.dbc) */
-#define CSS_LSB_A 2.5e-8                 /* A per count, CSS1-8 (hessi.dbc) */
-#define FSS_LSB_V (5.0 / 32768.0)        /* V per count, SINX..COSY (hessi.dbc) */
+/* Counts -> engineering units with the scales hessi.dbc gives each signal (issue 12: the DBC is the
+ * single source of scale factors; physical = raw * SCALE, every OFFSET here is 0). */
+static const double MAG_SCALE_V[3] = { HESSI_ICD_MAG_MAG1_SCALE, HESSI_ICD_MAG_MAG2_SCALE,
+                                       HESSI_ICD_MAG_MAG3_SCALE }; /* V per count, MAG1-3 */
+static const double CSS_SCALE_A[8] = { HESSI_ICD_CSS_A_CSS1_SCALE, HESSI_ICD_CSS_A_CSS2_SCALE,
+                                       HESSI_ICD_CSS_A_CSS3_SCALE, HESSI_ICD_CSS_A_CSS4_SCALE,
+                                       HESSI_ICD_CSS_B_CSS5_SCALE, HESSI_ICD_CSS_B_CSS6_SCALE,
+                                       HESSI_ICD_CSS_B_CSS7_SCALE, HESSI_ICD_CSS_B_CSS8_SCALE }; /* A per count */
+static const double FSS_SCALE_V[4] = { HESSI_ICD_FSS_ANA_SINX_SCALE, HESSI_ICD_FSS_ANA_COSX_SCALE,
+                                       HESSI_ICD_FSS_ANA_SINY_SCALE, HESSI_ICD_FSS_ANA_COSY_SCALE }; /* V per count */
+static const double TQR_SCALE_A[3] = { HESSI_ICD_TQR_CMD_IX_SCALE, HESSI_ICD_TQR_CMD_IY_SCALE,
+                                       HESSI_ICD_TQR_CMD_IZ_SCALE }; /* A per count, TQR_CMD IX/IY/IZ */
+static const unsigned TQR_BITS[3] = { HESSI_ICD_TQR_CMD_IX_BITS, HESSI_ICD_TQR_CMD_IY_BITS,
+                                      HESSI_ICD_TQR_CMD_IZ_BITS };
 
 /* Power-on reset (seed Sec 5.1, Sec 7.1): Table 7-1 launch defaults, every sensor module at its
  * default configuration, mode = MODE_COMMAND. HESSI-5.1-R1, HESSI-7.1-R1, HESSI-7.2-R2 (T-09). */
@@ -48,22 +61,22 @@ static void sun_processing(hessi_acs_t *acs, double t_c)
     hessi_sense_t *s = &acs->sense;
     uint32_t i;
 
-    /* HESSI-4.2-R1..R8: CSS counts -> A (hessi.dbc LSB 25 nA) -> Sun vector */
+    /* HESSI-4.2-R1..R8: CSS counts -> A (hessi.dbc CSS1-8, 25 nA per count) -> Sun vector */
     for (i = 0u; i < 8u; ++i) {
-        css_a[i] = (double)acs->in.css_counts[i] * CSS_LSB_A;
+        css_a[i] = (double)acs->in.css_counts[i] * CSS_SCALE_A[i];
     }
     hessi_css_step(&acs->css, &acs->params, css_a);
 
     /* HESSI-4.3-R1..R8: FSS Gray codes and sin/cos volts -> aspect angles -> Sun vector */
     for (i = 0u; i < 4u; ++i) {
-        fss_v[i] = (double)acs->in.fss_ana_counts[i] * FSS_LSB_V;
+        fss_v[i] = (double)acs->in.fss_ana_counts[i] * FSS_SCALE_V[i];
     }
     hessi_fss_step(&acs->fss, &acs->params, acs->in.coarse_gray[0], acs->in.coarse_gray[1], fss_v);
 
     /* HESSI-4.4-R1..R6: a packet completed since the last cycle, read now; propagate every cycle */
     if (acs->in.sas_packet_pending) {
         hessi_sas_packet(&acs->sas, acs->in.sas_x, acs->in.sas_y,
-                         (double)acs->in.sas_time_ticks * HESSI_TICK_S, t_c);
+                         (double)acs->in.sas_time_ticks * HESSI_ICD_SAS_T_SAS_TIME_SCALE, t_c);
         acs->in.sas_packet_pending = false;
     }
     hessi_sas_step(&acs->sas, &acs->params, acs->mag.omega_hat, t_c);
@@ -120,11 +133,11 @@ static void run_cycle(hessi_acs_t *acs, uint32_t tick)
     acs->in.css_b_fresh = false;
     acs->in.fss_ana_fresh = false;
     acs->in.fss_dig_fresh = false;
-    t_c = (double)acs->in.sc_time_ticks * HESSI_TICK_S;
+    t_c = (double)acs->in.sc_time_ticks * HESSI_ICD_SC_TIME_SC_TIME_SCALE;
 
     /* 3. sensor processing, sec 4.1 (HESSI-4.1.1-R1..R4, HESSI-4.1.2-R1..R6) */
     for (i = 0u; i < 3u; ++i) {
-        volts[i] = (double)acs->in.mag_counts[i] * MAG_LSB_V;
+        volts[i] = (double)acs->in.mag_counts[i] * MAG_SCALE_V[i];
     }
     if (acs->in.mag_ever) {
         hessi_mag_step(&acs->mag, &acs->params, volts, acs->i_prev, t_c, HESSI_TICK_S);
@@ -147,8 +160,8 @@ static void run_cycle(hessi_acs_t *acs, uint32_t tick)
                         acs->m_cmd, acs->i_cmd);
     }
     for (i = 0u; i < 3u; ++i) {
-        /* commanded now, flowing during the next MAG sample (P-13) */
-        acs->i_prev[i] = (double)hessi_acs_to_i16(acs->i_cmd[i], TQR_LSB_A) * TQR_LSB_A;
+        /* commanded now, flowing during the next MAG sample (P-13): the current that the TQR_CMD counts carry */
+        acs->i_prev[i] = (double)fsw_counts_s(acs->i_cmd[i], TQR_SCALE_A[i], TQR_BITS[i]) * TQR_SCALE_A[i];
     }
 
     /* 7. outputs */

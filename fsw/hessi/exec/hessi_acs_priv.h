@@ -20,8 +20,6 @@
 extern "C" {
 #endif
 
-#define TQR_LSB_A (0.25 / 32767.0) /* A per count, TQR_CMD IX/IY/IZ (hessi.dbc) */
-
 /* ---- executive (exec/hessi_acs.c) ---- */
 
 /* STEP(k): tick check, the 8 Hz cycle, DONE(k). DESIGN.md Sec 4; P-19. */
@@ -62,9 +60,6 @@ void hessi_acs_tlm_send(hessi_acs_t *acs, uint32_t tick);
 
 /* DONE(k), the last frame of a tick. DESIGN.md Sec 4. */
 void hessi_acs_tlm_done(hessi_acs_t *acs, uint32_t tick);
-
-/* value -> int16 counts of lsb, rounded half up, saturated, NaN -> 0. DESIGN.md Sec 3. */
-int16_t hessi_acs_to_i16(double value, double lsb);
 
 #ifdef __cplusplus
 }

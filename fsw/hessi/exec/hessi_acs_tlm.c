@@ -8,8 +8,10 @@
 #include <math.h>
 #include <string.h>
 
+#include "fsw_counts.h"
 #include "hessi_acs_priv.h"
 #include "hessi_icd.h"
+#include "hessi_icd_scales.h"
 
 /* Telemetry sequence counter slots. */
 enum {
@@ -28,14 +30,46 @@ enum {
     SEQ_TLM_TAU
 };
 
-#define SPIN_LSB (2.0 / 32767.0)         /* rad/s per count, SPIN_RATE_EST */
-#define W_LSB (0.1 / 32767.0)            /* rad/s per count, WX/WY */
-#define ANGLE_LSB 5e-5                   /* rad per count, TLM_CTRL GAMMA_F/BETA_PT, TLM_TAU THETA_BS */
-#define TAU_LSB 1e-5                     /* N*m per count, TLM_TAU TAU_X/TAU_Y */
-#define BF_LSB (1.0e-4 / 32767.0)        /* T per count, MAGX-Z */
-#define DIPOLE_LSB (100.0 / 32767.0)     /* A.m2 per count, MX-MZ */
-#define UNIT_LSB (1.0 / 32767.0)         /* per count, CSSX..FSSZ, SASZ */
-#define SAS_XY_LSB 1.0e-6                /* per count, SASX/SASY */
+/* Engineering value -> counts of signal SIG (HESSI_ICD_<MSG>_<SIG>) with the scale and bit width hessi.dbc
+ * gives it (issue 12: the DBC is the single source of scale factors; every OFFSET here is 0).
+ * ENC_S16: fsw_counts_s, floor(value/scale + 0.5) clamped to the signed 16-bit field, NaN and infinities
+ * -> 0 (what the former hessi_acs_to_i16 did). ENC_U16: to_u16 below (kept rather than fsw_counts_u,
+ * which maps +inf to 0 where to_u16 gives 65535). */
+#define ENC_S16(value, sig) ((int16_t)fsw_counts_s((value), sig##_SCALE, sig##_BITS))
+#define ENC_U16(value, sig) to_u16((value), sig##_SCALE)
+/* Compile-time check that hessi.dbc gives SIG the width an encoder here assumes. */
+#define FIELD_BITS_ARE(sig, n) typedef char sig##_is_##n##_bits[(sig##_BITS == (n##u)) ? 1 : -1]
+FIELD_BITS_ARE(HESSI_ICD_TQR_CMD_IX, 16);
+FIELD_BITS_ARE(HESSI_ICD_TQR_CMD_IY, 16);
+FIELD_BITS_ARE(HESSI_ICD_TQR_CMD_IZ, 16);
+FIELD_BITS_ARE(HESSI_ICD_TLM_A_SPIN_RATE_EST, 16);
+FIELD_BITS_ARE(HESSI_ICD_TLM_A_WX, 16);
+FIELD_BITS_ARE(HESSI_ICD_TLM_A_WY, 16);
+FIELD_BITS_ARE(HESSI_ICD_TLM_MAG_MAGX, 16);
+FIELD_BITS_ARE(HESSI_ICD_TLM_MAG_MAGY, 16);
+FIELD_BITS_ARE(HESSI_ICD_TLM_MAG_MAGZ, 16);
+FIELD_BITS_ARE(HESSI_ICD_TLM_CSS_CSSX, 16);
+FIELD_BITS_ARE(HESSI_ICD_TLM_CSS_CSSY, 16);
+FIELD_BITS_ARE(HESSI_ICD_TLM_CSS_CSSZ, 16);
+FIELD_BITS_ARE(HESSI_ICD_TLM_FSS_FSSX, 16);
+FIELD_BITS_ARE(HESSI_ICD_TLM_FSS_FSSY, 16);
+FIELD_BITS_ARE(HESSI_ICD_TLM_FSS_FSSZ, 16);
+FIELD_BITS_ARE(HESSI_ICD_TLM_SAS_SASX, 16);
+FIELD_BITS_ARE(HESSI_ICD_TLM_SAS_SASY, 16);
+FIELD_BITS_ARE(HESSI_ICD_TLM_SAS_SASZ, 16);
+FIELD_BITS_ARE(HESSI_ICD_TLM_TAU_TAU_X, 16);
+FIELD_BITS_ARE(HESSI_ICD_TLM_TAU_TAU_Y, 16);
+FIELD_BITS_ARE(HESSI_ICD_TLM_SPIN_OMEGA_X_EST, 16);
+FIELD_BITS_ARE(HESSI_ICD_TLM_SPIN_OMEGA_Y_EST, 16);
+FIELD_BITS_ARE(HESSI_ICD_TLM_DIPOLE_MX, 16);
+FIELD_BITS_ARE(HESSI_ICD_TLM_DIPOLE_MY, 16);
+FIELD_BITS_ARE(HESSI_ICD_TLM_DIPOLE_MZ, 16);
+FIELD_BITS_ARE(HESSI_ICD_TLM_CTRL_GAMMA_F, 16);
+FIELD_BITS_ARE(HESSI_ICD_TLM_CTRL_BETA_PT, 16);
+FIELD_BITS_ARE(HESSI_ICD_TLM_CTRL_T_IN_MODE, 16);
+FIELD_BITS_ARE(HESSI_ICD_TLM_TAU_THETA_BS, 16);
+FIELD_BITS_ARE(HESSI_ICD_TLM_TAU_DEWEIGHT, 8);
+FIELD_BITS_ARE(HESSI_ICD_TLM_STATUS_ST_ACQ2_NORM_TIMER, 8);
 
 /* v saturated to 16 bits for a telemetry counter field. DESIGN.md Sec 7 (counters in telemetry). */
 static uint16_t sat_u16(uint32_t v)
@@ -47,24 +81,6 @@ static uint16_t sat_u16(uint32_t v)
 static uint8_t sat_u8(uint32_t v)
 {
     return (v > 0xFFu) ? (uint8_t)0xFFu : (uint8_t)v;
-}
-
-/* Engineering value -> signed 16-bit counts of `lsb`: floor(value/lsb + 0.5), saturated; NaN and
- * infinities -> 0. Seed Table 7-3 (telemetry), DESIGN.md Sec 3 (only counts cross the bus). */
-int16_t hessi_acs_to_i16(double value, double lsb)
-{
-    double c;
-    if (!isfinite(value)) {
-        return 0;
-    }
-    c = floor(value / lsb + 0.5);
-    if (c > 32767.0) {
-        c = 32767.0;
-    }
-    if (c < -32768.0) {
-        c = -32768.0;
-    }
-    return (int16_t)c;
 }
 
 /* Non-negative value -> unsigned 16-bit counts of `lsb`, rounded, saturating (NaN and negative -> 0,
@@ -116,9 +132,9 @@ static void tqr_cmd(hessi_acs_t *acs, uint32_t tick)
 {
     uint8_t buf[8];
     struct hessi_icd_tqr_cmd_t m;
-    m.ix = hessi_acs_to_i16(acs->i_cmd[0], TQR_LSB_A);
-    m.iy = hessi_acs_to_i16(acs->i_cmd[1], TQR_LSB_A);
-    m.iz = hessi_acs_to_i16(acs->i_cmd[2], TQR_LSB_A);
+    m.ix = ENC_S16(acs->i_cmd[0], HESSI_ICD_TQR_CMD_IX);
+    m.iy = ENC_S16(acs->i_cmd[1], HESSI_ICD_TQR_CMD_IY);
+    m.iz = ENC_S16(acs->i_cmd[2], HESSI_ICD_TQR_CMD_IZ);
     m.tqr_mode = acs->ctrl.mode;
     m.tqr_tick_echo = (uint8_t)(tick & 0xFFu);
     hessi_acs_tx_push(acs, HESSI_ICD_TQR_CMD_FRAME_ID, buf, hessi_icd_tqr_cmd_pack(buf, &m, sizeof(buf)));
@@ -131,9 +147,9 @@ static void tlm_a(hessi_acs_t *acs, uint32_t tick)
     uint8_t buf[8];
     struct hessi_icd_tlm_a_t m;
     (void)tick;
-    m.spin_rate_est = hessi_acs_to_i16(acs->mag.omega_hat, SPIN_LSB);
-    m.wx = hessi_acs_to_i16(acs->ctrl.law.w_f[0], W_LSB); /* OCR-29: the filtered estimate the laws use */
-    m.wy = hessi_acs_to_i16(acs->ctrl.law.w_f[1], W_LSB);
+    m.spin_rate_est = ENC_S16(acs->mag.omega_hat, HESSI_ICD_TLM_A_SPIN_RATE_EST);
+    m.wx = ENC_S16(acs->ctrl.law.w_f[0], HESSI_ICD_TLM_A_WX); /* OCR-29: the filtered estimate the laws use */
+    m.wy = ENC_S16(acs->ctrl.law.w_f[1], HESSI_ICD_TLM_A_WY);
     m.mode = acs->ctrl.mode;
     m.to_idle_flag = acs->ctrl.to_idle_flag;
     m.tlm_a_seq = next_seq(acs, SEQ_TLM_A);
@@ -146,9 +162,9 @@ static void tlm_mag(hessi_acs_t *acs, uint32_t tick)
     uint8_t buf[8];
     struct hessi_icd_tlm_mag_t m;
     (void)tick;
-    m.magx = hessi_acs_to_i16(acs->mag.bf[0], BF_LSB);
-    m.magy = hessi_acs_to_i16(acs->mag.bf[1], BF_LSB);
-    m.magz = hessi_acs_to_i16(acs->mag.bf[2], BF_LSB);
+    m.magx = ENC_S16(acs->mag.bf[0], HESSI_ICD_TLM_MAG_MAGX);
+    m.magy = ENC_S16(acs->mag.bf[1], HESSI_ICD_TLM_MAG_MAGY);
+    m.magz = ENC_S16(acs->mag.bf[2], HESSI_ICD_TLM_MAG_MAGZ);
     m.tlm_mag_seq = next_seq(acs, SEQ_TLM_MAG);
     hessi_acs_tx_push(acs, HESSI_ICD_TLM_MAG_FRAME_ID, buf, hessi_icd_tlm_mag_pack(buf, &m, sizeof(buf)));
 }
@@ -159,9 +175,9 @@ static void tlm_css(hessi_acs_t *acs, uint32_t tick)
     uint8_t buf[8];
     struct hessi_icd_tlm_css_t m;
     (void)tick;
-    m.cssx = hessi_acs_to_i16(acs->sense.s_css[0], UNIT_LSB);
-    m.cssy = hessi_acs_to_i16(acs->sense.s_css[1], UNIT_LSB);
-    m.cssz = hessi_acs_to_i16(acs->sense.s_css[2], UNIT_LSB);
+    m.cssx = ENC_S16(acs->sense.s_css[0], HESSI_ICD_TLM_CSS_CSSX);
+    m.cssy = ENC_S16(acs->sense.s_css[1], HESSI_ICD_TLM_CSS_CSSY);
+    m.cssz = ENC_S16(acs->sense.s_css[2], HESSI_ICD_TLM_CSS_CSSZ);
     m.css_k = acs->css.k;
     m.css_spi = acs->sense.spi_css;
     m.tlm_css_seq = next_seq(acs, SEQ_TLM_CSS);
@@ -174,9 +190,9 @@ static void tlm_fss(hessi_acs_t *acs, uint32_t tick)
     uint8_t buf[8];
     struct hessi_icd_tlm_fss_t m;
     (void)tick;
-    m.fssx = hessi_acs_to_i16(acs->sense.s_fss[0], UNIT_LSB);
-    m.fssy = hessi_acs_to_i16(acs->sense.s_fss[1], UNIT_LSB);
-    m.fssz = hessi_acs_to_i16(acs->sense.s_fss[2], UNIT_LSB);
+    m.fssx = ENC_S16(acs->sense.s_fss[0], HESSI_ICD_TLM_FSS_FSSX);
+    m.fssy = ENC_S16(acs->sense.s_fss[1], HESSI_ICD_TLM_FSS_FSSY);
+    m.fssz = ENC_S16(acs->sense.s_fss[2], HESSI_ICD_TLM_FSS_FSSZ);
     m.fss_spi_tlm = acs->sense.spi_fss;
     m.tlm_fss_seq = next_seq(acs, SEQ_TLM_FSS);
     hessi_acs_tx_push(acs, HESSI_ICD_TLM_FSS_FRAME_ID, buf, hessi_icd_tlm_fss_pack(buf, &m, sizeof(buf)));
@@ -188,9 +204,9 @@ static void tlm_sas(hessi_acs_t *acs, uint32_t tick)
     uint8_t buf[8];
     struct hessi_icd_tlm_sas_t m;
     (void)tick;
-    m.sasx = hessi_acs_to_i16(acs->sense.s_sas[0], SAS_XY_LSB);
-    m.sasy = hessi_acs_to_i16(acs->sense.s_sas[1], SAS_XY_LSB);
-    m.sasz = hessi_acs_to_i16(acs->sense.s_sas[2], UNIT_LSB);
+    m.sasx = ENC_S16(acs->sense.s_sas[0], HESSI_ICD_TLM_SAS_SASX);
+    m.sasy = ENC_S16(acs->sense.s_sas[1], HESSI_ICD_TLM_SAS_SASY);
+    m.sasz = ENC_S16(acs->sense.s_sas[2], HESSI_ICD_TLM_SAS_SASZ);
     m.sas_n = acs->sas.n_valid;
     m.sas_spi = acs->sense.spi_sas;
     m.tlm_sas_seq = next_seq(acs, SEQ_TLM_SAS);
@@ -205,8 +221,8 @@ static void tlm_ctrl(hessi_acs_t *acs, uint32_t tick)
     /* digest sec 6.3 control internals, every tick */
     struct hessi_icd_tlm_ctrl_t m;
     (void)tick;
-    m.gamma_f = to_u16(acs->ctrl.law.gamma_f, ANGLE_LSB);
-    m.beta_pt = to_u16(acs->ctrl.beta_pt, ANGLE_LSB);
+    m.gamma_f = ENC_U16(acs->ctrl.law.gamma_f, HESSI_ICD_TLM_CTRL_GAMMA_F);
+    m.beta_pt = ENC_U16(acs->ctrl.beta_pt, HESSI_ICD_TLM_CTRL_BETA_PT);
     m.fine_source = (uint8_t)(acs->ctrl.law.fine_source & 3u);
     m.point_on = acs->ctrl.law.point_on ? 1u : 0u;
     m.spin_on = acs->ctrl.law.spin_on ? 1u : 0u;
@@ -214,7 +230,7 @@ static void tlm_ctrl(hessi_acs_t *acs, uint32_t tick)
     m.reboot_hold = acs->ctrl.law.reboot_hold ? 1u : 0u;
     m.ctrl_point_check = acs->ctrl.law.point_check ? 1u : 0u;
     m.ctrl_spin_check = acs->ctrl.law.spin_check ? 1u : 0u;
-    m.t_in_mode = to_u16(acs->ctrl.t_in_mode - HESSI_TICK_S, 1.0); /* as of this cycle (ctrl has already advanced it) */
+    m.t_in_mode = ENC_U16(acs->ctrl.t_in_mode - HESSI_TICK_S, HESSI_ICD_TLM_CTRL_T_IN_MODE); /* as of this cycle (ctrl has already advanced it) */
     m.tlm_ctrl_seq = next_seq(acs, SEQ_TLM_CTRL);
     hessi_acs_tx_push(acs, HESSI_ICD_TLM_CTRL_FRAME_ID, buf, hessi_icd_tlm_ctrl_pack(buf, &m, sizeof(buf)));
 }
@@ -226,10 +242,10 @@ static void tlm_tau(hessi_acs_t *acs, uint32_t tick)
     /* fine-law internals, 1 Hz, offset from the housekeeping tick to spread the load */
     struct hessi_icd_tlm_tau_t m;
     (void)tick;
-    m.tau_x = hessi_acs_to_i16(acs->ctrl.law.tau[0], TAU_LSB);
-    m.tau_y = hessi_acs_to_i16(acs->ctrl.law.tau[1], TAU_LSB);
-    m.theta_bs = to_u16(acs->ctrl.law.fine.theta, ANGLE_LSB);
-    m.deweight = (uint8_t)to_u16(acs->ctrl.law.fine.deweight, 1.0 / 255.0);
+    m.tau_x = ENC_S16(acs->ctrl.law.tau[0], HESSI_ICD_TLM_TAU_TAU_X);
+    m.tau_y = ENC_S16(acs->ctrl.law.tau[1], HESSI_ICD_TLM_TAU_TAU_Y);
+    m.theta_bs = ENC_U16(acs->ctrl.law.fine.theta, HESSI_ICD_TLM_TAU_THETA_BS);
+    m.deweight = (uint8_t)ENC_U16(acs->ctrl.law.fine.deweight, HESSI_ICD_TLM_TAU_DEWEIGHT);
     m.tlm_tau_seq = next_seq(acs, SEQ_TLM_TAU);
     hessi_acs_tx_push(acs, HESSI_ICD_TLM_TAU_FRAME_ID, buf, hessi_icd_tlm_tau_pack(buf, &m, sizeof(buf)));
 }
@@ -240,8 +256,8 @@ static void tlm_spin(hessi_acs_t *acs, uint32_t tick)
     uint8_t buf[8];
     struct hessi_icd_tlm_spin_t m;
     (void)tick;
-    m.omega_x_est = hessi_acs_to_i16(acs->mag.axis[0].omega, SPIN_LSB);
-    m.omega_y_est = hessi_acs_to_i16(acs->mag.axis[1].omega, SPIN_LSB);
+    m.omega_x_est = ENC_S16(acs->mag.axis[0].omega, HESSI_ICD_TLM_SPIN_OMEGA_X_EST);
+    m.omega_y_est = ENC_S16(acs->mag.axis[1].omega, HESSI_ICD_TLM_SPIN_OMEGA_Y_EST);
     m.spin_crossings = (uint16_t)(acs->mag.crossings & 0xFFFFu);
     m.spin_valid = acs->mag.omega_valid ? 1u : 0u;
     m.spin_gated = acs->mag.gated ? 1u : 0u;
@@ -255,9 +271,9 @@ static void tlm_dipole(hessi_acs_t *acs, uint32_t tick)
     uint8_t buf[8];
     struct hessi_icd_tlm_dipole_t m;
     (void)tick;
-    m.mx = hessi_acs_to_i16(acs->m_cmd[0], DIPOLE_LSB);
-    m.my = hessi_acs_to_i16(acs->m_cmd[1], DIPOLE_LSB);
-    m.mz = hessi_acs_to_i16(acs->m_cmd[2], DIPOLE_LSB);
+    m.mx = ENC_S16(acs->m_cmd[0], HESSI_ICD_TLM_DIPOLE_MX);
+    m.my = ENC_S16(acs->m_cmd[1], HESSI_ICD_TLM_DIPOLE_MY);
+    m.mz = ENC_S16(acs->m_cmd[2], HESSI_ICD_TLM_DIPOLE_MZ);
     m.tlm_dipole_seq = next_seq(acs, SEQ_TLM_DIPOLE);
     hessi_acs_tx_push(acs, HESSI_ICD_TLM_DIPOLE_FRAME_ID, buf, hessi_icd_tlm_dipole_pack(buf, &m, sizeof(buf)));
 }
@@ -287,7 +303,7 @@ static void tlm_status(hessi_acs_t *acs, uint32_t tick)
 {
     uint8_t buf[8];
     struct hessi_icd_tlm_status_t s;
-    double timer = acs->ctrl.acq2norm_timer / 4.0;
+    double timer = acs->ctrl.acq2norm_timer / HESSI_ICD_TLM_STATUS_ST_ACQ2_NORM_TIMER_SCALE; /* truncated */
     memset(&s, 0, sizeof(s));
     s.fsw_tick = tick;
     s.st_css_spi = acs->sense.spi_css;

@@ -8,6 +8,8 @@
 #include <math.h>
 #include <stddef.h>
 
+#include "hessi_icd_scales.h"
+
 #define HESSI_SAS_PI 3.14159265358979323846   /* [rad] */
 
 /* The seed Sec 4.4 packet timing: the defaults of hessi_sas_cfg_t. */
@@ -127,7 +129,9 @@ void hessi_sas_packet(hessi_sas_state_t *st, const int8_t x[8], const int8_t y[8
  * Units: omega_hat [rad/s], t_now [s], SAS_DELAY [s], counts [1/128 deg]. */
 void hessi_sas_step(hessi_sas_state_t *st, const hessi_params_t *p, double omega_hat, double t_now)
 {
-    const double k_rad = HESSI_SAS_PI / (180.0 * 128.0); /* [rad/count] */
+    /* [rad/count]: the SASX1-8 / SASY1-8 count of hessi.dbc (1/128 deg, one scale for every pair, the
+     * rotation below mixes X and Y) in rad */
+    const double k_rad = HESSI_ICD_SAS_X_SASX1_SCALE * (HESSI_SAS_PI / 180.0);
     double sum[3] = { 0.0, 0.0, 0.0 };
     double fused[3];
     double delay;
