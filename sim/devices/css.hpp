@@ -21,13 +21,19 @@
 #include <cstdint>
 
 #include "core/rng.hpp"
+#include "hessi_icd_scales.h"
 
 namespace sim {
 
 constexpr int kCssCount = 8;
 constexpr double kCssScaleA = 1.3e-3;              ///< P-04: full-Sun current at normal incidence
-constexpr double kCssLsbA = 25.0e-9;               ///< §6.1: A per count
-constexpr double kCssFullScaleA = 65536.0 * 25.0e-9;  ///< §6.1 / OCR-34: 1.6384 mA (count 65535 = 1.638375 mA)
+constexpr double kCssLsbA = HESSI_ICD_CSS_A_CSS1_SCALE;  ///< §6.1: A per count (25 nA, hessi.dbc CSS1..8)
+constexpr double kCssFullScaleA = 65536.0 * kCssLsbA;   ///< §6.1 / OCR-34: 1.6384 mA (count 65535 = 1.638375 mA)
+static_assert(HESSI_ICD_CSS_A_CSS2_SCALE == kCssLsbA && HESSI_ICD_CSS_A_CSS3_SCALE == kCssLsbA &&
+                  HESSI_ICD_CSS_A_CSS4_SCALE == kCssLsbA && HESSI_ICD_CSS_B_CSS5_SCALE == kCssLsbA &&
+                  HESSI_ICD_CSS_B_CSS6_SCALE == kCssLsbA && HESSI_ICD_CSS_B_CSS7_SCALE == kCssLsbA &&
+                  HESSI_ICD_CSS_B_CSS8_SCALE == kCssLsbA,
+              "CoarseSunSensors: one lsb_A for CSS1..8");
 constexpr double kCssNoiseSigmaA = 1.0e-6;         ///< digest §7: sigma ~ 1 uA
 
 /// P-05 boresights (body frame): two per array tip, canted +-35.26 deg = atan(1/sqrt 2) out of the array plane;

@@ -33,6 +33,7 @@
 #include <cstdint>
 
 #include "core/rng.hpp"
+#include "hessi_icd_scales.h"
 
 namespace sim {
 
@@ -41,7 +42,10 @@ constexpr double kFssThicknessSq = 0.202644;     ///< t^2
 constexpr double kFssPitch = 0.011;              ///< image-plane units per fine cycle (HESSI-4.3-R5)
 constexpr double kFssHalfRange = 0.176;          ///< |X|, |Y| limit: +-32.0 deg
 constexpr double kFssAmplitudeV = 4.0;           ///< P-09
-constexpr double kFssLsbV = 5.0 / 32768.0;       ///< §6.1
+constexpr double kFssLsbV = HESSI_ICD_FSS_ANA_SINX_SCALE;  ///< §6.1: V per count (5/32768, hessi.dbc SINX..COSY)
+static_assert(HESSI_ICD_FSS_ANA_COSX_SCALE == kFssLsbV && HESSI_ICD_FSS_ANA_SINY_SCALE == kFssLsbV &&
+                  HESSI_ICD_FSS_ANA_COSY_SCALE == kFssLsbV,
+              "FineSunSensor: one lsb_V for SINX, COSX, SINY, COSY");
 constexpr double kFssFullScaleV = 5.0;           ///< Table 7-2: +-5 V
 constexpr double kFssNoiseInnerSigmaRad = 0.0167 * 0.017453292519943295;  ///< P-09: 1 sigma inside the cone
 constexpr double kFssNoiseOuterSigmaRad = 0.033 * 0.017453292519943295;   ///< P-09: 1 sigma outside

@@ -19,11 +19,15 @@
 #include <cstdint>
 
 #include "core/rng.hpp"
+#include "hessi_icd_scales.h"
 
 namespace sim {
 
-constexpr double kMagFieldLsbV = 5.0 / 32768.0;        ///< V per count, MAG1..3 (int16)
-constexpr double kMagTemperatureLsbV = 5.0 / 65536.0;  ///< V per count, MAG_TEMP (uint16)
+// The ADC LSBs are the scales hessi.dbc states (issue 12: the DBC is the single source of scale factors).
+constexpr double kMagFieldLsbV = HESSI_ICD_MAG_MAG1_SCALE;           ///< V per count, MAG1..3 (int16), 5/32768
+constexpr double kMagTemperatureLsbV = HESSI_ICD_MAG_MAG_TEMP_SCALE;  ///< V per count, MAG_TEMP (uint16), 5/65536
+static_assert(HESSI_ICD_MAG_MAG2_SCALE == kMagFieldLsbV && HESSI_ICD_MAG_MAG3_SCALE == kMagFieldLsbV,
+              "Magnetometer: one field_lsb_V for MAG1..3");
 constexpr double kMagFullScaleV = 5.0;                 ///< analog output range +-5 V (Table 7-2)
 constexpr double kMagScaleTPerV = 1.2e-5;              ///< P-07: +-600 mG over +-5 V
 constexpr double kMagNoiseSigmaT = 1.333e-7;           ///< P-07: 4 mG 3-sigma

@@ -30,12 +30,16 @@
 #include <optional>
 
 #include "core/rng.hpp"
+#include "hessi_icd_scales.h"
 
 namespace sim {
 
 constexpr int kSasPairs = 8;
 constexpr std::int8_t kSasNoSolution = -128;
-constexpr double kSasLsbDeg = 1.0 / 128.0;                                        ///< §4.4 / §6.1
+constexpr double kSasLsbDeg = HESSI_ICD_SAS_X_SASX1_SCALE;  ///< §4.4 / §6.1: deg per count (1/128, hessi.dbc SASX/Y)
+static_assert(HESSI_ICD_SAS_X_SASX8_SCALE == kSasLsbDeg && HESSI_ICD_SAS_Y_SASY1_SCALE == kSasLsbDeg &&
+                  HESSI_ICD_SAS_Y_SASY8_SCALE == kSasLsbDeg,
+              "SolarAspectSystem: one lsb_deg for SASX1..8 and SASY1..8");
 constexpr double kSasNoiseSigmaRad = 9.4 / 3600.0 * 0.017453292519943295;        ///< P-10: 9.4" 1 sigma
 constexpr double kSasFovHalfRad = 1.0 * 0.017453292519943295;                    ///< P-10: +-1 deg per axis
 constexpr std::uint64_t kSasSamplePeriodUs = 125000;                              ///< 8 Hz (IDPU)

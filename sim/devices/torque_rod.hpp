@@ -18,9 +18,13 @@
 #include <array>
 #include <cstdint>
 
+#include "hessi_icd_scales.h"
+
 namespace sim {
 
-constexpr double kTqrCurrentLsbA = 0.25 / 32767.0;  ///< A per count (digest §6.2)
+constexpr double kTqrCurrentLsbA = HESSI_ICD_TQR_CMD_IX_SCALE;  ///< A per count, 0.25/32767 (digest §6.2, hessi.dbc)
+static_assert(HESSI_ICD_TQR_CMD_IY_SCALE == kTqrCurrentLsbA && HESSI_ICD_TQR_CMD_IZ_SCALE == kTqrCurrentLsbA,
+              "TorqueRods: one current_lsb_A for IX, IY, IZ");
 constexpr double kTqrScaleAPerAm2 = 0.25 / 60.0;    ///< sf_TQR, A per A m^2 (P-06)
 constexpr double kTqrDipoleLimitAm2 = 60.0;         ///< linear capability (HESSI-3.3-R4)
 

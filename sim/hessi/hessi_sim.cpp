@@ -5,8 +5,15 @@
 
 #include "env/gravity_gradient.hpp"
 #include "hessi_icd.h"
+#include "hessi_icd_scales.h"
 
 namespace sim {
+
+namespace {
+// SC_TIME count in microseconds: the 0.125 s scale of hessi.dbc (issue 12: the DBC is the single source of scales).
+constexpr uint64_t kScTimeCountUs = uint64_t(HESSI_ICD_SC_TIME_SC_TIME_SCALE * 1e6);
+static_assert(double(kScTimeCountUs) == HESSI_ICD_SC_TIME_SC_TIME_SCALE * 1e6, "SC_TIME scale is a whole us");
+}  // namespace
 
 HessiSim::HessiSim(const HessiSimConfig& cfg)
     : cfg_(cfg),
@@ -66,7 +73,7 @@ void HessiSim::sensor_frames(uint64_t t_us, std::vector<CanFrame>& out) {
     {
         // SC_time: spacecraft clock in 1/8-s ticks (P-24)
         hessi_icd_sc_time_t m{};
-        m.sc_time = uint32_t(cfg_.sc_time_epoch_ticks + t_us / 125000u);
+        m.sc_time = uint32_t(cfg_.sc_time_epoch_ticks + t_us / kScTimeCountUs);
         m.sc_time_seq = sc_seq_++;
         CanFrame f;
         f.id = HESSI_ICD_SC_TIME_FRAME_ID;
