@@ -43,6 +43,10 @@ static_assert(HESSI_ICD_SAS_X_SASX8_SCALE == kSasLsbDeg && HESSI_ICD_SAS_Y_SASY1
 constexpr double kSasNoiseSigmaRad = 9.4 / 3600.0 * 0.017453292519943295;        ///< P-10: 9.4" 1 sigma
 constexpr double kSasFovHalfRad = 1.0 * 0.017453292519943295;                    ///< P-10: +-1 deg per axis
 constexpr std::uint64_t kSasSamplePeriodUs = 125000;                              ///< 8 Hz (IDPU)
+// The model counts SAS_time (and SC_time) in sample periods: one 1/8-s tick is one SAS_TIME count of hessi.dbc.
+static_assert(double(kSasSamplePeriodUs) == HESSI_ICD_SAS_T_SAS_TIME_SCALE * 1e6 &&
+                  double(kSasSamplePeriodUs) == HESSI_ICD_SC_TIME_SC_TIME_SCALE * 1e6,
+              "SolarAspectSystem: the sample period is the SAS_TIME / SC_TIME count");
 constexpr std::uint64_t kSasDeliveryDelayUs = 2500000;                            ///< HESSI-4.4-R2: 2.5 s
 
 struct SasConfig {
