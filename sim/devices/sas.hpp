@@ -30,15 +30,23 @@
 #include <optional>
 
 #include "core/rng.hpp"
+#include "hessi_icd_scales.h"
 
 namespace sim {
 
 constexpr int kSasPairs = 8;
 constexpr std::int8_t kSasNoSolution = -128;
-constexpr double kSasLsbDeg = 1.0 / 128.0;                                        ///< §4.4 / §6.1
+constexpr double kSasLsbDeg = HESSI_ICD_SAS_X_SASX1_SCALE;  ///< §4.4 / §6.1: deg per count (1/128, hessi.dbc SASX/Y)
+static_assert(HESSI_ICD_SAS_X_SASX8_SCALE == kSasLsbDeg && HESSI_ICD_SAS_Y_SASY1_SCALE == kSasLsbDeg &&
+                  HESSI_ICD_SAS_Y_SASY8_SCALE == kSasLsbDeg,
+              "SolarAspectSystem: one lsb_deg for SASX1..8 and SASY1..8");
 constexpr double kSasNoiseSigmaRad = 9.4 / 3600.0 * 0.017453292519943295;        ///< P-10: 9.4" 1 sigma
 constexpr double kSasFovHalfRad = 1.0 * 0.017453292519943295;                    ///< P-10: +-1 deg per axis
 constexpr std::uint64_t kSasSamplePeriodUs = 125000;                              ///< 8 Hz (IDPU)
+// The model counts SAS_time (and SC_time) in sample periods: one 1/8-s tick is one SAS_TIME count of hessi.dbc.
+static_assert(double(kSasSamplePeriodUs) == HESSI_ICD_SAS_T_SAS_TIME_SCALE * 1e6 &&
+                  double(kSasSamplePeriodUs) == HESSI_ICD_SC_TIME_SC_TIME_SCALE * 1e6,
+              "SolarAspectSystem: the sample period is the SAS_TIME / SC_TIME count");
 constexpr std::uint64_t kSasDeliveryDelayUs = 2500000;                            ///< HESSI-4.4-R2: 2.5 s
 
 struct SasConfig {
