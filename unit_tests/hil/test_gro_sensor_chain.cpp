@@ -214,9 +214,9 @@ TEST(GroSensorChain, TamSimulatorMagproc)
     sim::GroTam tam(cfg, sim::Rng::stream(11, "gro.tam"));
     gro_magproc_state_t s;
     gro_magproc_init(&s);
-    gro_magproc_config_t c = GRO_MAGPROC_CONFIG_DEFAULT;
+    gro_magproc_cfg_t c = GRO_MAGPROC_CFG_DEFAULT;
     for (int i = 0; i < 3; ++i) c.bb[i] = -bias_T(i) * kTtog;
-    ASSERT_EQ(gro_magproc_load_config(&s, &c), GRO_MAGPROC_OK);
+    ASSERT_EQ(gro_magproc_load(&s, &c), GRO_MAGPROC_OK);
     const Eigen::Vector3d B_T(2.1e-5, -1.3e-5, 3.4e-5);
     const Eigen::Vector3d dipole_counts(1500.0, -800.0, 2000.0);
     const Eigen::Vector3d dipole_Am2 = dipole_counts / kXtde;
@@ -257,7 +257,7 @@ TEST(GroSensorChain, TamSimulatorMagproc)
     in.dpm[2] = rd.dpm_z;
     in.dpm_side = rd.dpm_tde_side;
     in.dpm_fresh = 1u;
-    gro_magproc(&s, &in);
+    gro_magproc_step(&s, &in);
     ASSERT_EQ(s.be_valid, 1u);
     // Without compensation the torquer field is large: check the test would fail uncompensated.
     const Eigen::Vector3d raw = Eigen::Vector3d(s.b[0], s.b[1], s.b[2]);
@@ -305,7 +305,7 @@ TEST(GroSensorChain, TachSimulatorTacpro)
             in.rw_on[i] = on[i];
         }
         in.fresh = 1u;
-        gro_tacpro(&s, &in);
+        gro_tacpro_step(&s, &in);
         if (k == 0) continue;  // MINIT cycle
         for (int i = 0; i < 4; ++i) {
             ASSERT_EQ(s.hw_valid[i], 1u);

@@ -284,13 +284,13 @@ static void run_row(gro_obc_t *obc, enum gro_func f, uint8_t mode, uint32_t k)
         gro_fss_step(&obc->fss, &obc->fss_in, obc->v.hn);
         break;
     case GRO_F_MAGPROC:
-        gro_magproc(&obc->mag, &obc->mag_in);
+        gro_magproc_step(&obc->mag, &obc->mag_in);
         obc->mag_in.tam_fresh[0] = 0u;
         obc->mag_in.tam_fresh[1] = 0u;
         obc->mag_in.dpm_fresh = 0u;
         break;
     case GRO_F_MOMCOMP:
-        gro_tacpro(&obc->tach, &obc->tach_in);
+        gro_tacpro_step(&obc->tach, &obc->tach_in);
         obc->tach_in.fresh = 0u;
         break;
     case GRO_F_STARAVG:

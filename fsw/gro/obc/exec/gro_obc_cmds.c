@@ -211,10 +211,10 @@ void gro_obc_apply_variables(gro_obc_t *obc)
         (void)gro_magproc_select(&obc->mag, (uint8_t)v->selmag, (uint8_t)v->magfig);
     }
     if (v->b0 != a->b0 || v->m0 != a->m0) {
-        gro_magproc_config_t c = obc->mag.cfg;
+        gro_magproc_cfg_t c = obc->mag.cfg;
         c.b0 = v->b0;
         c.m0 = v->m0;
-        (void)gro_magproc_load_config(&obc->mag, &c);
+        (void)gro_magproc_load(&obc->mag, &c);
     }
     if (v->dbc_patch_pend) {
         apply_dbc_patch(obc);

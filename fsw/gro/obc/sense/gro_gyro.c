@@ -19,7 +19,7 @@ static const int8_t GRO_GYRO_OF[GRO_GYRO_AXES][GRO_GYRO_CHANNELS] = { { 0, 2 }, 
 #define GRO_GSFL_NOM 2.4240684055476797e-07
 
 /* Tustin 0.1 Hz per stage at T = 0.256 s: x = pi*0.1*0.256; GPA = (1-x)/(1+x), GPB = x/(1+x). */
-const gro_gyro_config_t GRO_GYRO_CONFIG_DEFAULT = {
+const gro_gyro_cfg_t GRO_GYRO_CFG_DEFAULT = {
     { { GRO_GSFH_NOM, GRO_GSFH_NOM }, { GRO_GSFH_NOM, GRO_GSFH_NOM }, { GRO_GSFH_NOM, GRO_GSFH_NOM } },
     { { GRO_GSFL_NOM, GRO_GSFL_NOM }, { GRO_GSFL_NOM, GRO_GSFL_NOM }, { GRO_GSFL_NOM, GRO_GSFL_NOM } },
     { { 1.0, 0.0, 0.0 }, { 0.0, 1.0, 0.0 }, { 0.0, 0.0, 1.0 } },
@@ -33,6 +33,14 @@ const gro_gyro_config_t GRO_GYRO_CONFIG_DEFAULT = {
     { GRO_IGY_A, GRO_IGY_A, GRO_IGY_A },
     1u
 };
+
+/* Copy GRO_GYRO_CFG_DEFAULT (module shape, issue 12). */
+void gro_gyro_cfg_default(gro_gyro_cfg_t *cfg)
+{
+    if (cfg != NULL) {
+        *cfg = GRO_GYRO_CFG_DEFAULT;
+    }
+}
 
 /* Table 5-1. */
 int gro_gyro_channel_gyro(int axis, int channel)
@@ -60,7 +68,7 @@ static int gro_thetb_ok(const double t[3])
 }
 
 /* Seed Sec 5.2.1.1.1/5.2.1.1.2 inputs; digest C sec 2.1 [DER] coefficient relations. */
-int gro_gyro_config_check(const gro_gyro_config_t *cfg)
+int gro_gyro_cfg_check(const gro_gyro_cfg_t *cfg)
 {
     int i;
     int j;
@@ -125,7 +133,7 @@ void gro_gyro_init(gro_gyro_state_t *s)
     if (s == NULL) {
         return;
     }
-    s->cfg = GRO_GYRO_CONFIG_DEFAULT;
+    s->cfg = GRO_GYRO_CFG_DEFAULT;
     s->nbuf = 0u;
     for (i = 0; i < GRO_GYRO_MAX_SAMPLES; i++) {
         for (j = 0; j < GRO_GYRO_AXES; j++) {
@@ -179,12 +187,12 @@ void gro_gyro_init(gro_gyro_state_t *s)
 }
 
 /* Design guide sec 7: validated whole-table load. */
-int gro_gyro_load_config(gro_gyro_state_t *s, const gro_gyro_config_t *cfg)
+int gro_gyro_load(gro_gyro_state_t *s, const gro_gyro_cfg_t *cfg)
 {
     if (s == NULL) {
         return GRO_GYRO_EINVAL;
     }
-    if (gro_gyro_config_check(cfg) != GRO_GYRO_OK) {
+    if (gro_gyro_cfg_check(cfg) != GRO_GYRO_OK) {
         s->n_rejected_loads++;
         return GRO_GYRO_EINVAL;
     }

@@ -23,6 +23,11 @@
  * Units: counts (NG, DNG, TNG, NGI, NGL, NGF, PNGF, CNF), rad/count (GSFH, GSFL), rad (THETC, WG,
  * THETA), rad/s (THETB, W), ms (ACSINT argument).
  *
+ * Module shape (issue 12): gro_gyro_cfg_t (const GRO_GYRO_CFG_DEFAULT, gro_gyro_cfg_default,
+ * gro_gyro_cfg_check, validated gro_gyro_load), caller-owned gro_gyro_state_t, gro_gyro_init (power-on)
+ * and gro_gyro_request_init / _request_fltinit (re-initialisation at the next GYROD). GYROD and GYROCOMP
+ * stay two steps because the seed runs them at different rates (256 ms; 256 or 512 ms by mode),
+ * gro_gyro_sample buffers the bus sets between them.
  * All state lives in gro_gyro_state_t (caller owned); no statics, no heap, no I/O.
  */
 #ifndef GRO_GYRO_H
@@ -77,16 +82,19 @@ typedef struct {
     int32_t ngs;          /* NGS counter wrap modulus [counts] (= GRO_IRU_COUNTER_MODULUS)     */
     int32_t nglc;         /* NGLC overflow test limit [counts]                                 */
     int32_t dng_max;      /* largest plausible |DNG| between two sample sets [counts]          */
-    int8_t igy[GRO_GYRO_AXES]; /* IGY_i at init: GRO_IGY_A, GRO_IGY_B or GRO_IGY_BAD          */
-    uint8_t fltron;       /* FLTRON: 1 = prefilter runs, 0 = bypass (OFF branch each cycle)    */
-} gro_gyro_config_t;
+    int8_t igy[GRO_GYRO_AXES]; /* IGY_i at init: GRO_IGY_A, GRO_IGY_B or GRO_IGY_BAD [-]      */
+    uint8_t fltron;       /* FLTRON: 1 = prefilter runs, 0 = bypass (OFF branch each cycle) [-] */
+} gro_gyro_cfg_t;
 
 /* Default table. GSFH = 0.8", GSFL = 0.05" per count (Sec 1.2.1.2); GC = I; THETB = 0;
  * prefilter 0.1 Hz per stage, Tustin at T = 0.256 s without prewarp (digest C sec 2.1):
  * GPA = 0.85112379, GPB = 0.07443810, GPBS = 5.541031e-3; NGS = 65536, NGLC = 32768;
  * dng_max = 4608 (4 ticks at the 2 deg/s high-rate limit, 1152 counts per 128 ms); IGY = A, A, A;
  * FLTRON = 1. */
-extern const gro_gyro_config_t GRO_GYRO_CONFIG_DEFAULT;
+extern const gro_gyro_cfg_t GRO_GYRO_CFG_DEFAULT;
+
+/* Copy GRO_GYRO_CFG_DEFAULT into *cfg (NULL ignored). */
+void gro_gyro_cfg_default(gro_gyro_cfg_t *cfg);
 
 /* One IRU sample set as carried by IRU_A / IRU_B. */
 typedef struct {
@@ -97,7 +105,7 @@ typedef struct {
 } gro_iru_sample_t;
 
 typedef struct {
-    gro_gyro_config_t cfg;                  /* RAM copy of the DBCs                          */
+    gro_gyro_cfg_t cfg;                  /* RAM copy of the DBCs                          */
     gro_iru_sample_t buf[GRO_GYRO_MAX_SAMPLES]; /* sample sets of the current 256-ms cycle   */
     uint8_t nbuf;                           /* sets in buf, 0..GRO_GYRO_MAX_SAMPLES          */
     uint8_t sensta[GRO_GYRO_GYROS];         /* latest SENSTA per gyro                        */
@@ -144,7 +152,7 @@ typedef struct {
  * within GRO_GYRO_DC_TOL (the unity-DC-gain and transient-free preconditioning conditions,
  * digest C sec 2.1 [DER]), NGS = 65536, 0 < dng_max < NGLC <= NGS - dng_max, IGY in {-1, 0, 1},
  * FLTRON in {0, 1}. Returns GRO_GYRO_OK or GRO_GYRO_EINVAL. Seed Sec 5.2.1.1.1/5.2.1.1.2 inputs. */
-int gro_gyro_config_check(const gro_gyro_config_t *cfg);
+int gro_gyro_cfg_check(const gro_gyro_cfg_t *cfg);
 
 /* Power-on: RAM DBCs = default, GYRINIT = 1, FLTINIT = 0, IGY and THETB from the table, outputs 0,
  * counters 0. Seed Sec 5.2.1.1.1; GRO-5.2.1.1.1-R3. */
@@ -153,7 +161,7 @@ void gro_gyro_init(gro_gyro_state_t *s);
 /* Validated whole-table load into the RAM copy: rejected entirely (counted) on any error. The live
  * IGY and THETB are not changed by a load (they have their own setters); FLTRON takes effect at the
  * next GYROD. Returns GRO_GYRO_OK / GRO_GYRO_EINVAL. Design guide sec 7 (fixed tables). */
-int gro_gyro_load_config(gro_gyro_state_t *s, const gro_gyro_config_t *cfg);
+int gro_gyro_load(gro_gyro_state_t *s, const gro_gyro_cfg_t *cfg);
 
 /* GYRINIT = 1 (MODECON, SM entry, Table 5-6): applied at the next GYROD. GRO-5.2.1.1.1-R3. */
 void gro_gyro_request_init(gro_gyro_state_t *s);

@@ -10,7 +10,7 @@
 #include "gro_icd_scales.h"
 
 /* Table 5-2 nominal values; KMS and the bus LSBs per K11 / gro.dbc. */
-const gro_magproc_config_t GRO_MAGPROC_CONFIG_DEFAULT = {
+const gro_magproc_cfg_t GRO_MAGPROC_CFG_DEFAULT = {
     -3.315e-4,
     1.0e4,
     GRO_ICD_TAM1_TAM1_X_SCALE, /* -3.315e-8 T per count, every TAMn_X/Y/Z of gro.dbc */
@@ -26,12 +26,20 @@ const gro_magproc_config_t GRO_MAGPROC_CONFIG_DEFAULT = {
     GRO_MAGFIG_A
 };
 
+/* Copy GRO_MAGPROC_CFG_DEFAULT (module shape, issue 12). */
+void gro_magproc_cfg_default(gro_magproc_cfg_t *cfg)
+{
+    if (cfg != NULL) {
+        *cfg = GRO_MAGPROC_CFG_DEFAULT;
+    }
+}
+
 static int gro_mag_fin_abs_le(double x, double hi)
 {
     return isfinite(x) && (fabs(x) <= hi);
 }
 
-int gro_magproc_config_check(const gro_magproc_config_t *cfg)
+int gro_magproc_cfg_check(const gro_magproc_cfg_t *cfg)
 {
     int i;
     int j;
@@ -76,7 +84,7 @@ void gro_magproc_init(gro_magproc_state_t *s)
     if (s == NULL) {
         return;
     }
-    s->cfg = GRO_MAGPROC_CONFIG_DEFAULT;
+    s->cfg = GRO_MAGPROC_CFG_DEFAULT;
     for (i = 0; i < 3; i++) {
         s->dpm_am2[0][i] = 0.0;
         s->dpm_am2[1][i] = 0.0;
@@ -98,12 +106,12 @@ void gro_magproc_init(gro_magproc_state_t *s)
     s->n_rejected_loads = 0u;
 }
 
-int gro_magproc_load_config(gro_magproc_state_t *s, const gro_magproc_config_t *cfg)
+int gro_magproc_load(gro_magproc_state_t *s, const gro_magproc_cfg_t *cfg)
 {
     if (s == NULL) {
         return GRO_MAGPROC_EINVAL;
     }
-    if (gro_magproc_config_check(cfg) != GRO_MAGPROC_OK) {
+    if (gro_magproc_cfg_check(cfg) != GRO_MAGPROC_OK) {
         s->n_rejected_loads++;
         return GRO_MAGPROC_EINVAL;
     }
@@ -154,7 +162,7 @@ static int gro_mag_take_dpm(gro_magproc_state_t *s, const gro_mag_input_t *in)
 }
 
 /* GRO-5.2.1.5-R1..R6. */
-void gro_magproc(gro_magproc_state_t *s, const gro_mag_input_t *in)
+void gro_magproc_step(gro_magproc_state_t *s, const gro_mag_input_t *in)
 {
     int i;
     int t;

@@ -19,9 +19,12 @@
  * MAGFIG: 0 = TDE side A, 1 = side B (App D and the DPM_TDE_SIDE bit; Table 5-2 prints 1/2).
  * The frame carries one side only; the state keeps the latest dipoles of each side.
  *
- * gro_magproc() runs every 512 ms (R1), before MAGCON and STARDAT.
+ * gro_magproc_step() runs every 512 ms (R1), before MAGCON and STARDAT.
  * Bad input (selected TAM stale, off, saturated or beyond +-4095 counts): BE held, be_valid = 0,
  * counted. DPM of the selected side not fresh this cycle: the held dipoles are used, counted.
+ * Module shape (issue 12): gro_magproc_cfg_t (const GRO_MAGPROC_CFG_DEFAULT, gro_magproc_cfg_default,
+ * gro_magproc_cfg_check, validated gro_magproc_load), caller-owned gro_magproc_state_t, gro_magproc_init,
+ * one gro_magproc_step per 512-ms cycle.
  * All state lives in gro_magproc_state_t; no statics, heap or I/O.
  */
 #ifndef GRO_MAGPROC_H
@@ -58,11 +61,14 @@ typedef struct {
     double dpm_lsb_am2;  /* bus DPM LSB [A m^2/count], 1/1.02228 (gro.dbc prints 0.97821)  */
     int32_t m0;          /* M0 dipole zero offset [counts], 0                              */
     double bb[3];        /* BB non-torquer bias [G], 0                                     */
-    uint8_t selmag;      /* SELMAG 1 = TAM1, 2 = TAM2                                      */
-    uint8_t magfig;      /* MAGFIG 0 = TDE A, 1 = TDE B                                    */
-} gro_magproc_config_t;
+    uint8_t selmag;      /* SELMAG 1 = TAM1, 2 = TAM2 [-]                                  */
+    uint8_t magfig;      /* MAGFIG 0 = TDE A, 1 = TDE B [-]                                */
+} gro_magproc_cfg_t;
 
-extern const gro_magproc_config_t GRO_MAGPROC_CONFIG_DEFAULT;
+extern const gro_magproc_cfg_t GRO_MAGPROC_CFG_DEFAULT;
+
+/* Copy GRO_MAGPROC_CFG_DEFAULT into *cfg (NULL ignored). */
+void gro_magproc_cfg_default(gro_magproc_cfg_t *cfg);
 
 /* Inputs of one 512-ms cycle. */
 typedef struct {
@@ -76,7 +82,7 @@ typedef struct {
 } gro_mag_input_t;
 
 typedef struct {
-    gro_magproc_config_t cfg;
+    gro_magproc_cfg_t cfg;
     double dpm_am2[GRO_TDE_SIDES][3]; /* latest measured dipoles per side [A m^2]    */
     uint8_t dpm_have[GRO_TDE_SIDES];  /* 1 once a side has been received             */
     double b[3];       /* B measured field at the TAM [G]                               */
@@ -96,19 +102,19 @@ typedef struct {
 
 /* Every value finite; KMS != 0 and |KMS - TTOG*tam_lsb_t| <= 1e-6 |KMS|; TTOG > 0; XTDE, dpm_lsb > 0;
  * |KB_ij| <= 1e-2; |BB_i| <= 1; |B0| <= 4095; |M0| <= 2047; SELMAG in {1, 2}; MAGFIG in {0, 1}. */
-int gro_magproc_config_check(const gro_magproc_config_t *cfg);
+int gro_magproc_cfg_check(const gro_magproc_cfg_t *cfg);
 
 /* Power-on: default DBCs, no dipoles received (0 A m^2 assumed), outputs 0. */
 void gro_magproc_init(gro_magproc_state_t *s);
 
 /* Validated whole-table load; rejected entirely (counted) on any error. */
-int gro_magproc_load_config(gro_magproc_state_t *s, const gro_magproc_config_t *cfg);
+int gro_magproc_load(gro_magproc_state_t *s, const gro_magproc_cfg_t *cfg);
 
 /* Ground TAM1/TAM2 and MAGFIG commands: selmag in {1, 2}, magfig in {0, 1}. */
 int gro_magproc_select(gro_magproc_state_t *s, uint8_t selmag, uint8_t magfig);
 
 /* One 512-ms MAGPROC cycle. GRO-5.2.1.5-R1..R6. */
-void gro_magproc(gro_magproc_state_t *s, const gro_mag_input_t *in);
+void gro_magproc_step(gro_magproc_state_t *s, const gro_mag_input_t *in);
 
 #ifdef __cplusplus
 }

@@ -11,12 +11,20 @@
  * 0.34689850598789324 N m s / 1.3558179483314004. */
 #define GRO_KWS_NOM 0.25585920765750286
 
-const gro_tacpro_config_t GRO_TACPRO_CONFIG_DEFAULT = {
+const gro_tacpro_cfg_t GRO_TACPRO_CFG_DEFAULT = {
     { GRO_KWS_NOM, GRO_KWS_NOM, GRO_KWS_NOM, GRO_KWS_NOM },
     1600
 };
 
-int gro_tacpro_config_check(const gro_tacpro_config_t *cfg)
+/* Copy GRO_TACPRO_CFG_DEFAULT (module shape, issue 12). */
+void gro_tacpro_cfg_default(gro_tacpro_cfg_t *cfg)
+{
+    if (cfg != NULL) {
+        *cfg = GRO_TACPRO_CFG_DEFAULT;
+    }
+}
+
+int gro_tacpro_cfg_check(const gro_tacpro_cfg_t *cfg)
 {
     int i;
 
@@ -42,7 +50,7 @@ void gro_tacpro_init(gro_tacpro_state_t *s)
     if (s == NULL) {
         return;
     }
-    s->cfg = GRO_TACPRO_CONFIG_DEFAULT;
+    s->cfg = GRO_TACPRO_CFG_DEFAULT;
     s->minit = 1u;
     for (i = 0; i < GRO_TACH_WHEELS; i++) {
         s->owhl[i] = 0u;
@@ -61,12 +69,12 @@ void gro_tacpro_init(gro_tacpro_state_t *s)
     s->n_rejected_loads = 0u;
 }
 
-int gro_tacpro_load_config(gro_tacpro_state_t *s, const gro_tacpro_config_t *cfg)
+int gro_tacpro_load(gro_tacpro_state_t *s, const gro_tacpro_cfg_t *cfg)
 {
     if (s == NULL) {
         return GRO_TACPRO_EINVAL;
     }
-    if (gro_tacpro_config_check(cfg) != GRO_TACPRO_OK) {
+    if (gro_tacpro_cfg_check(cfg) != GRO_TACPRO_OK) {
         s->n_rejected_loads++;
         return GRO_TACPRO_EINVAL;
     }
@@ -99,7 +107,7 @@ int32_t gro_tach_nw(int32_t whl, int32_t owhl)
 }
 
 /* GRO-5.2.1.4-R1, R2, R4..R8. */
-void gro_tacpro(gro_tacpro_state_t *s, const gro_tach_input_t *in)
+void gro_tacpro_step(gro_tacpro_state_t *s, const gro_tach_input_t *in)
 {
     int i;
 

@@ -12,7 +12,7 @@
  *       = 0.848035 kg m^2 * 0.10471976 / 0.256 = 0.34689851 N m s per count (per 256 ms)
  *       = 0.25585921 ft lbf s per count (0.848035 kg m^2 = 0.6254785 slug ft^2, the seed's I_rw).
  *
- * gro_tacpro() is called every 256 ms (R1), before WHECON and MAGCON, with the newest TACH frame.
+ * gro_tacpro_step() is called every 256 ms (R1), before WHECON and MAGCON, with the newest TACH frame.
  *   MINIT = 1: OWHL_i = WHL_i, MINIT = 0 (so NW = 0, HW = 0 on that cycle) (R2)
  *   NW_i = WHL_i - OWHL_i (R4)
  *   if |NW_i| > 2047: NW_i = NW_i - 4096*sign(NW_i) (R5; the printed sign(WHL_i) is wrong for the
@@ -22,6 +22,9 @@
  * Bad input: a count > 4095, a missing (stale) frame or |NW| > nw_max after the rollover correction
  * hold HW_i, are counted, and re-seed OWHL_i from the next good count (a 512-ms gap could alias).
  *
+ * Module shape (issue 12): gro_tacpro_cfg_t (const GRO_TACPRO_CFG_DEFAULT, gro_tacpro_cfg_default,
+ * gro_tacpro_cfg_check, validated gro_tacpro_load), caller-owned gro_tacpro_state_t, gro_tacpro_init /
+ * gro_tacpro_request_init (MINIT), one gro_tacpro_step per 256-ms cycle.
  * Wheel i = 0..3 (wheel 1..4). All state lives in gro_tacpro_state_t; no statics, heap or I/O.
  */
 #ifndef GRO_TACPRO_H
@@ -48,9 +51,12 @@ typedef struct {
     double kws[GRO_TACH_WHEELS]; /* KWS_i [ft lbf s per count per 256 ms], default 0.25585921 */
     int32_t nw_max;              /* largest plausible |NW| [counts per 256 ms], default 1600
                                     (6000 rpm = 1536 counts per 256 ms, Sec 1.2.1.7)             */
-} gro_tacpro_config_t;
+} gro_tacpro_cfg_t;
 
-extern const gro_tacpro_config_t GRO_TACPRO_CONFIG_DEFAULT;
+extern const gro_tacpro_cfg_t GRO_TACPRO_CFG_DEFAULT;
+
+/* Copy GRO_TACPRO_CFG_DEFAULT into *cfg (NULL ignored). */
+void gro_tacpro_cfg_default(gro_tacpro_cfg_t *cfg);
 
 /* One TACH frame. */
 typedef struct {
@@ -60,7 +66,7 @@ typedef struct {
 } gro_tach_input_t;
 
 typedef struct {
-    gro_tacpro_config_t cfg;          /* RAM copy of the DBCs                    */
+    gro_tacpro_cfg_t cfg;          /* RAM copy of the DBCs                    */
     uint8_t minit;                    /* MINIT (from MODECON)                    */
     uint16_t owhl[GRO_TACH_WHEELS];   /* OWHL_i [counts]                         */
     uint8_t owhl_valid[GRO_TACH_WHEELS];
@@ -78,19 +84,19 @@ typedef struct {
 } gro_tacpro_state_t;
 
 /* KWS_i > 0, finite, <= GRO_KWS_MAX; 0 < nw_max <= 2047. Returns GRO_TACPRO_OK / _EINVAL. */
-int gro_tacpro_config_check(const gro_tacpro_config_t *cfg);
+int gro_tacpro_cfg_check(const gro_tacpro_cfg_t *cfg);
 
 /* Power-on: default DBCs, MINIT = 1, outputs 0, counters 0. GRO-5.2.1.4-R2. */
 void gro_tacpro_init(gro_tacpro_state_t *s);
 
 /* Validated whole-table load; rejected entirely (counted) on any error. */
-int gro_tacpro_load_config(gro_tacpro_state_t *s, const gro_tacpro_config_t *cfg);
+int gro_tacpro_load(gro_tacpro_state_t *s, const gro_tacpro_cfg_t *cfg);
 
 /* MINIT = 1 (MODECON / MOMINIT on SM entry, Table 5-6). GRO-5.2.1.4-R2. */
 void gro_tacpro_request_init(gro_tacpro_state_t *s);
 
 /* One 256-ms TACPRO cycle. GRO-5.2.1.4-R1, R2, R4..R8. */
-void gro_tacpro(gro_tacpro_state_t *s, const gro_tach_input_t *in);
+void gro_tacpro_step(gro_tacpro_state_t *s, const gro_tach_input_t *in);
 
 /* The rollover-corrected difference of R4/R5 for two register values (pure; counts need not be
  * reduced: any int32 pair). GRO-5.2.1.4-R4, -R5. */

@@ -79,8 +79,8 @@ double CascadeH(int n, double a, double gpbs)
 // GRO-5.2.1.1-R2: two first-order stages, 0.1 Hz, below the 0.36 Hz bending mode, above 0.013 Hz.
 TEST(GroGyro, DefaultTableIsValidAndMatchesSpec)
 {
-    const gro_gyro_config_t &c = GRO_GYRO_CONFIG_DEFAULT;
-    EXPECT_EQ(gro_gyro_config_check(&c), GRO_GYRO_OK);
+    const gro_gyro_cfg_t &c = GRO_GYRO_CFG_DEFAULT;
+    EXPECT_EQ(gro_gyro_cfg_check(&c), GRO_GYRO_OK);
     // Sec 1.2.1.2 resolutions, by hand: 0.8" = 0.8 * pi / 648000 rad.
     for (int i = 0; i < 3; ++i) {
         for (int j = 0; j < 2; ++j) {
@@ -112,41 +112,41 @@ TEST(GroGyro, LoadRejectsBadTablesWhole)
 {
     gro_gyro_state_t s;
     gro_gyro_init(&s);
-    std::vector<gro_gyro_config_t> bad;
+    std::vector<gro_gyro_cfg_t> bad;
     auto mk = [&](auto f) {
-        gro_gyro_config_t c = GRO_GYRO_CONFIG_DEFAULT;
+        gro_gyro_cfg_t c = GRO_GYRO_CFG_DEFAULT;
         f(c);
         bad.push_back(c);
     };
-    mk([](gro_gyro_config_t &c) { c.gsfh[1][0] = kNaN; });
-    mk([](gro_gyro_config_t &c) { c.gsfl[2][1] = 0.0; });
-    mk([](gro_gyro_config_t &c) { c.gsfl[0][0] = -1e-7; });
-    mk([](gro_gyro_config_t &c) { c.gsfh[0][1] = std::numeric_limits<double>::infinity(); });
-    mk([](gro_gyro_config_t &c) { c.gc[1][2] = kNaN; });
-    mk([](gro_gyro_config_t &c) { c.gc[2][2] = 0.0; c.gc[2][0] = 0.0; c.gc[2][1] = 0.0; });  // det 0
-    mk([](gro_gyro_config_t &c) { c.thetb[1] = kNaN; });
-    mk([](gro_gyro_config_t &c) { c.thetb[0] = 0.1; });
-    mk([](gro_gyro_config_t &c) { c.gpa = 1.0; });
-    mk([](gro_gyro_config_t &c) { c.gpa = kNaN; });
-    mk([](gro_gyro_config_t &c) { c.gpb = 0.08; });    // not (1-GPA)/2: DC gain != 1
-    mk([](gro_gyro_config_t &c) { c.gpbs = 0.006; });  // not GPB^2
-    mk([](gro_gyro_config_t &c) { c.ngs = 32768; });
-    mk([](gro_gyro_config_t &c) { c.nglc = 4000; });   // < dng_max
-    mk([](gro_gyro_config_t &c) { c.dng_max = 0; });
-    mk([](gro_gyro_config_t &c) { c.nglc = 64000; });  // NGS - NGLC < dng_max
-    mk([](gro_gyro_config_t &c) { c.igy[2] = 2; });
-    mk([](gro_gyro_config_t &c) { c.fltron = 2u; });
+    mk([](gro_gyro_cfg_t &c) { c.gsfh[1][0] = kNaN; });
+    mk([](gro_gyro_cfg_t &c) { c.gsfl[2][1] = 0.0; });
+    mk([](gro_gyro_cfg_t &c) { c.gsfl[0][0] = -1e-7; });
+    mk([](gro_gyro_cfg_t &c) { c.gsfh[0][1] = std::numeric_limits<double>::infinity(); });
+    mk([](gro_gyro_cfg_t &c) { c.gc[1][2] = kNaN; });
+    mk([](gro_gyro_cfg_t &c) { c.gc[2][2] = 0.0; c.gc[2][0] = 0.0; c.gc[2][1] = 0.0; });  // det 0
+    mk([](gro_gyro_cfg_t &c) { c.thetb[1] = kNaN; });
+    mk([](gro_gyro_cfg_t &c) { c.thetb[0] = 0.1; });
+    mk([](gro_gyro_cfg_t &c) { c.gpa = 1.0; });
+    mk([](gro_gyro_cfg_t &c) { c.gpa = kNaN; });
+    mk([](gro_gyro_cfg_t &c) { c.gpb = 0.08; });    // not (1-GPA)/2: DC gain != 1
+    mk([](gro_gyro_cfg_t &c) { c.gpbs = 0.006; });  // not GPB^2
+    mk([](gro_gyro_cfg_t &c) { c.ngs = 32768; });
+    mk([](gro_gyro_cfg_t &c) { c.nglc = 4000; });   // < dng_max
+    mk([](gro_gyro_cfg_t &c) { c.dng_max = 0; });
+    mk([](gro_gyro_cfg_t &c) { c.nglc = 64000; });  // NGS - NGLC < dng_max
+    mk([](gro_gyro_cfg_t &c) { c.igy[2] = 2; });
+    mk([](gro_gyro_cfg_t &c) { c.fltron = 2u; });
     for (size_t n = 0; n < bad.size(); ++n) {
-        EXPECT_EQ(gro_gyro_config_check(&bad[n]), GRO_GYRO_EINVAL) << "case " << n;
-        EXPECT_EQ(gro_gyro_load_config(&s, &bad[n]), GRO_GYRO_EINVAL) << "case " << n;
+        EXPECT_EQ(gro_gyro_cfg_check(&bad[n]), GRO_GYRO_EINVAL) << "case " << n;
+        EXPECT_EQ(gro_gyro_load(&s, &bad[n]), GRO_GYRO_EINVAL) << "case " << n;
     }
     EXPECT_EQ(s.n_rejected_loads, bad.size());
-    EXPECT_EQ(s.cfg.gpa, GRO_GYRO_CONFIG_DEFAULT.gpa);
-    EXPECT_EQ(s.cfg.gsfh[1][0], GRO_GYRO_CONFIG_DEFAULT.gsfh[1][0]);
-    EXPECT_EQ(gro_gyro_load_config(&s, nullptr), GRO_GYRO_EINVAL);
-    gro_gyro_config_t good = GRO_GYRO_CONFIG_DEFAULT;
+    EXPECT_EQ(s.cfg.gpa, GRO_GYRO_CFG_DEFAULT.gpa);
+    EXPECT_EQ(s.cfg.gsfh[1][0], GRO_GYRO_CFG_DEFAULT.gsfh[1][0]);
+    EXPECT_EQ(gro_gyro_load(&s, nullptr), GRO_GYRO_EINVAL);
+    gro_gyro_cfg_t good = GRO_GYRO_CFG_DEFAULT;
     good.gsfh[0][0] = 3.9e-6;
-    EXPECT_EQ(gro_gyro_load_config(&s, &good), GRO_GYRO_OK);
+    EXPECT_EQ(gro_gyro_load(&s, &good), GRO_GYRO_OK);
     EXPECT_EQ(s.cfg.gsfh[0][0], 3.9e-6);
 }
 
@@ -342,8 +342,8 @@ TEST(GroGyro, BypassIsExactAndPreconditions)
     const double tng[3] = {1234.0, 77.0, 4000.0};
     for (int i = 0; i < 3; ++i) {
         EXPECT_EQ(s.ngf[i], tng[i]);
-        EXPECT_DOUBLE_EQ(s.ngi[i], tng[i] / (2.0 * GRO_GYRO_CONFIG_DEFAULT.gpb));
-        EXPECT_DOUBLE_EQ(s.ngl[i], tng[i] / (2.0 * GRO_GYRO_CONFIG_DEFAULT.gpbs));
+        EXPECT_DOUBLE_EQ(s.ngi[i], tng[i] / (2.0 * GRO_GYRO_CFG_DEFAULT.gpb));
+        EXPECT_DOUBLE_EQ(s.ngl[i], tng[i] / (2.0 * GRO_GYRO_CFG_DEFAULT.gpbs));
     }
 }
 
@@ -372,8 +372,8 @@ TEST(GroGyro, PreconditionedFilterHasNoTransient)
 TEST(GroGyro, RampResponseMatchesClosedFormCascade)
 {
     gro_gyro_state_t s = Fresh(1u);
-    const double a = GRO_GYRO_CONFIG_DEFAULT.gpa;
-    const double gpbs = GRO_GYRO_CONFIG_DEFAULT.gpbs;
+    const double a = GRO_GYRO_CFG_DEFAULT.gpa;
+    const double gpbs = GRO_GYRO_CFG_DEFAULT.gpbs;
     gro_iru_sample_t smp = Uniform(60000);  // near the wrap: the ramp crosses 65535 at n = 554
     gro_gyro_sample(&s, &smp);
     gro_gyrod(&s);  // n = 0: TNG = 0
@@ -423,7 +423,7 @@ TEST(GroGyro, FltinitPreconditionsOnce)
     smp = Uniform(317);
     gro_gyro_sample(&s, &smp);
     gro_gyrod(&s);
-    EXPECT_NEAR(s.ngf[0], 217.0 + 100.0 * GRO_GYRO_CONFIG_DEFAULT.gpbs, 1e-9);
+    EXPECT_NEAR(s.ngf[0], 217.0 + 100.0 * GRO_GYRO_CFG_DEFAULT.gpbs, 1e-9);
 }
 
 // T-GYROD-11; GRO-5.2.1.1.1-R9: IGY = 1 filters channel B.
@@ -561,13 +561,13 @@ TEST(GroGyro, BadAcsintRejected)
 // T-GYROCOMP-4; GRO-5.2.1.1.2-R5: WG = GC THETC, checked against the permutation by hand and a general GC by Eigen.
 TEST(GroGyro, AlignmentMatrix)
 {
-    gro_gyro_config_t c = GRO_GYRO_CONFIG_DEFAULT;
+    gro_gyro_cfg_t c = GRO_GYRO_CFG_DEFAULT;
     c.fltron = 0u;  // bypass: CNF is exactly the counts of the cycle
     const double p[3][3] = {{0, 1, 0}, {0, 0, 1}, {1, 0, 0}};
     for (int i = 0; i < 3; ++i)
         for (int j = 0; j < 3; ++j) c.gc[i][j] = p[i][j];
     gro_gyro_state_t s = Fresh(0u);
-    ASSERT_EQ(gro_gyro_load_config(&s, &c), GRO_GYRO_OK);
+    ASSERT_EQ(gro_gyro_load(&s, &c), GRO_GYRO_OK);
     gro_iru_sample_t smp = Uniform(0);
     Cycle(s, smp, 512u);
     smp = Sample(100, 0, 200, 0, 300, 0);
@@ -582,7 +582,7 @@ TEST(GroGyro, AlignmentMatrix)
     for (int i = 0; i < 3; ++i)
         for (int j = 0; j < 3; ++j) c.gc[i][j] = gc(i, j);
     gro_gyro_state_t s2 = Fresh(0u);
-    ASSERT_EQ(gro_gyro_load_config(&s2, &c), GRO_GYRO_OK);
+    ASSERT_EQ(gro_gyro_load(&s2, &c), GRO_GYRO_OK);
     smp = Uniform(0);
     Cycle(s2, smp, 512u);
     smp = Sample(1000, 0, 65036, 0, 250, 0);  // Y = -500 counts
@@ -803,4 +803,33 @@ TEST(GroGyro, ClosedFormCountersRandomRates)
             EXPECT_EQ(s.tng[c / 2][c % 2], iru.Counted(c, ticks - 1) - iru.Counted(c, 0)) << "run " << run;
         }
     }
+}
+
+// Module shape (issue 12): gro_gyro_cfg_default gives the const default (GPA = 0.85112379, GPB = (1 - GPA)/2,
+// NGS = 65536), which the validated load accepts; a NaN GPA and GPA = 1 (outside 0 < GPA < 1: the prefilter pole
+// on the unit circle) are rejected whole, the active table kept, counted. GRO-5.2.1.1.1-R9, GRO-5.2.1.1.1-R6.
+TEST(GroGyro, CfgDefaultAndValidatedLoad)
+{
+    gro_gyro_state_t s;
+    gro_gyro_init(&s);
+    gro_gyro_cfg_t c;
+    gro_gyro_cfg_default(&c);
+    EXPECT_NEAR(c.gpa, 0.85112379, 1e-8);
+    EXPECT_NEAR(c.gpb, (1.0 - 0.85112379) / 2.0, 1e-8);
+    EXPECT_EQ(c.ngs, 65536);
+    EXPECT_EQ(gro_gyro_cfg_check(&c), GRO_GYRO_OK);
+    EXPECT_EQ(gro_gyro_load(&s, &c), GRO_GYRO_OK);
+    EXPECT_EQ(s.n_rejected_loads, 0u);
+
+    gro_gyro_cfg_t bad = c;
+    bad.gpa = kNaN;
+    EXPECT_EQ(gro_gyro_cfg_check(&bad), GRO_GYRO_EINVAL);
+    EXPECT_EQ(gro_gyro_load(&s, &bad), GRO_GYRO_EINVAL);
+    bad = c;
+    bad.gpa = 1.0;
+    EXPECT_EQ(gro_gyro_cfg_check(&bad), GRO_GYRO_EINVAL);
+    EXPECT_EQ(gro_gyro_load(&s, &bad), GRO_GYRO_EINVAL);
+    EXPECT_EQ(s.n_rejected_loads, 2u);
+    EXPECT_NEAR(s.cfg.gpa, 0.85112379, 1e-8);
+    gro_gyro_cfg_default(nullptr);  // ignored
 }

@@ -49,8 +49,8 @@ gro_mag_input_t In(int16_t x1, int16_t y1, int16_t z1, int16_t x2, int16_t y2, i
 
 TEST(GroMagproc, DefaultTableAndRejects)
 {
-    const gro_magproc_config_t &d = GRO_MAGPROC_CONFIG_DEFAULT;
-    EXPECT_EQ(gro_magproc_config_check(&d), GRO_MAGPROC_OK);
+    const gro_magproc_cfg_t &d = GRO_MAGPROC_CFG_DEFAULT;
+    EXPECT_EQ(gro_magproc_cfg_check(&d), GRO_MAGPROC_OK);
     EXPECT_EQ(d.kms, -3.315e-4);  // K11
     EXPECT_EQ(d.kb[0][0], -5.662e-5);  // Table 5-2
     EXPECT_EQ(d.kb[2][2], 2.083e-5);
@@ -71,34 +71,34 @@ TEST(GroMagproc, DefaultTableAndRejects)
     gro_magproc_init(&s);
     int n = 0;
     auto reject = [&](auto f) {
-        gro_magproc_config_t c = GRO_MAGPROC_CONFIG_DEFAULT;
+        gro_magproc_cfg_t c = GRO_MAGPROC_CFG_DEFAULT;
         f(c);
-        EXPECT_EQ(gro_magproc_load_config(&s, &c), GRO_MAGPROC_EINVAL) << "case " << n;
+        EXPECT_EQ(gro_magproc_load(&s, &c), GRO_MAGPROC_EINVAL) << "case " << n;
         ++n;
     };
-    reject([](gro_magproc_config_t &c) { c.kms = kNaN; });
-    reject([](gro_magproc_config_t &c) { c.kms = -0.003315; });  // the seed's KMS: inconsistent with the bus LSB
-    reject([](gro_magproc_config_t &c) { c.ttog = 0.0; });
-    reject([](gro_magproc_config_t &c) { c.tam_lsb_t = 0.0; });
-    reject([](gro_magproc_config_t &c) { c.kb[1][2] = kNaN; });
-    reject([](gro_magproc_config_t &c) { c.kb[0][0] = 1.0; });
-    reject([](gro_magproc_config_t &c) { c.xtde[2] = 0.0; });
-    reject([](gro_magproc_config_t &c) { c.dpm_lsb_am2 = -1.0; });
-    reject([](gro_magproc_config_t &c) { c.bb[0] = kNaN; });
-    reject([](gro_magproc_config_t &c) { c.bb[2] = 5.0; });
-    reject([](gro_magproc_config_t &c) { c.b0 = 5000; });
-    reject([](gro_magproc_config_t &c) { c.m0 = -3000; });
-    reject([](gro_magproc_config_t &c) { c.selmag = 0u; });
-    reject([](gro_magproc_config_t &c) { c.selmag = 3u; });
-    reject([](gro_magproc_config_t &c) { c.magfig = 2u; });
-    EXPECT_EQ(gro_magproc_load_config(&s, nullptr), GRO_MAGPROC_EINVAL);
+    reject([](gro_magproc_cfg_t &c) { c.kms = kNaN; });
+    reject([](gro_magproc_cfg_t &c) { c.kms = -0.003315; });  // the seed's KMS: inconsistent with the bus LSB
+    reject([](gro_magproc_cfg_t &c) { c.ttog = 0.0; });
+    reject([](gro_magproc_cfg_t &c) { c.tam_lsb_t = 0.0; });
+    reject([](gro_magproc_cfg_t &c) { c.kb[1][2] = kNaN; });
+    reject([](gro_magproc_cfg_t &c) { c.kb[0][0] = 1.0; });
+    reject([](gro_magproc_cfg_t &c) { c.xtde[2] = 0.0; });
+    reject([](gro_magproc_cfg_t &c) { c.dpm_lsb_am2 = -1.0; });
+    reject([](gro_magproc_cfg_t &c) { c.bb[0] = kNaN; });
+    reject([](gro_magproc_cfg_t &c) { c.bb[2] = 5.0; });
+    reject([](gro_magproc_cfg_t &c) { c.b0 = 5000; });
+    reject([](gro_magproc_cfg_t &c) { c.m0 = -3000; });
+    reject([](gro_magproc_cfg_t &c) { c.selmag = 0u; });
+    reject([](gro_magproc_cfg_t &c) { c.selmag = 3u; });
+    reject([](gro_magproc_cfg_t &c) { c.magfig = 2u; });
+    EXPECT_EQ(gro_magproc_load(&s, nullptr), GRO_MAGPROC_EINVAL);
     EXPECT_EQ(gro_magproc_select(&s, 3u, 0u), GRO_MAGPROC_EINVAL);
     EXPECT_EQ(gro_magproc_select(&s, 1u, 2u), GRO_MAGPROC_EINVAL);
     EXPECT_EQ(s.n_rejected_loads, static_cast<uint32_t>(n + 3));
     EXPECT_EQ(s.cfg.kms, -3.315e-4);
     gro_magproc_init(nullptr);
-    gro_magproc(nullptr, nullptr);
-    gro_magproc(&s, nullptr);
+    gro_magproc_step(nullptr, nullptr);
+    gro_magproc_step(&s, nullptr);
     EXPECT_EQ(s.be_valid, 0u);
 }
 
@@ -108,7 +108,7 @@ TEST(GroMagproc, CountsToGauss)
     gro_magproc_state_t s;
     gro_magproc_init(&s);
     const gro_mag_input_t in = In(-600, 300, -900, 1, 2, 3);
-    gro_magproc(&s, &in);
+    gro_magproc_step(&s, &in);
     ASSERT_EQ(s.be_valid, 1u);
     // -600 * -3.315e-8 T = 1.989e-5 T = 0.1989 G; 300 -> -0.09945 G; -900 -> 0.29835 G.
     EXPECT_NEAR(s.be[0], 0.1989, 1e-12);
@@ -123,16 +123,16 @@ TEST(GroMagproc, ZeroOffsetNotCompounded)
 {
     gro_magproc_state_t s;
     gro_magproc_init(&s);
-    gro_magproc_config_t c = GRO_MAGPROC_CONFIG_DEFAULT;
+    gro_magproc_cfg_t c = GRO_MAGPROC_CFG_DEFAULT;
     c.b0 = 10;
-    ASSERT_EQ(gro_magproc_load_config(&s, &c), GRO_MAGPROC_OK);
+    ASSERT_EQ(gro_magproc_load(&s, &c), GRO_MAGPROC_OK);
     const gro_mag_input_t in = In(-600, 300, -900, 0, 0, 0);
-    gro_magproc(&s, &in);
+    gro_magproc_step(&s, &in);
     EXPECT_NEAR(s.be[0], 0.1989 + 3.315e-3, 1e-12);
     EXPECT_NEAR(s.be[1], -0.09945 + 3.315e-3, 1e-12);
     EXPECT_NEAR(s.be[2], 0.29835 + 3.315e-3, 1e-12);
     const double be0 = s.be[0];
-    for (int k = 0; k < 5; ++k) gro_magproc(&s, &in);
+    for (int k = 0; k < 5; ++k) gro_magproc_step(&s, &in);
     EXPECT_EQ(s.be[0], be0);
     EXPECT_EQ(s.cfg.b0, 10);
 }
@@ -145,19 +145,19 @@ TEST(GroMagproc, TorquerCompensation)
     gro_magproc_init(&s);
     gro_mag_input_t in = In(0, 0, 0, 0, 0, 0);
     in.dpm[0] = 100;
-    gro_magproc(&s, &in);
+    gro_magproc_step(&s, &in);
     EXPECT_NEAR(s.md[0], 100.0, 1e-9);
     EXPECT_EQ(s.md_fresh, 1u);
     EXPECT_NEAR(s.be[0], -5.662e-3, 1e-12);
     EXPECT_NEAR(s.be[1], 0.0, 1e-15);
     EXPECT_NEAR(s.be[2], 1.656e-3, 1e-12);
-    gro_magproc_config_t c = GRO_MAGPROC_CONFIG_DEFAULT;
+    gro_magproc_cfg_t c = GRO_MAGPROC_CFG_DEFAULT;
     c.m0 = 5;
     c.bb[1] = 0.01;
-    ASSERT_EQ(gro_magproc_load_config(&s, &c), GRO_MAGPROC_OK);
+    ASSERT_EQ(gro_magproc_load(&s, &c), GRO_MAGPROC_OK);
     in.dpm[1] = -200;
     in.dpm[2] = 300;
-    gro_magproc(&s, &in);
+    gro_magproc_step(&s, &in);
     const Eigen::Vector3d md(95.0, -205.0, 295.0);
     Eigen::Matrix3d kb;
     for (int i = 0; i < 3; ++i)
@@ -179,7 +179,7 @@ TEST(GroMagproc, SelmagAndMagfigSelect)
     gro_mag_input_t in = In(-600, 300, -900, 1000, -2000, 3000);
     in.dpm_side = GRO_MAGFIG_B;
     in.dpm[2] = 50;
-    gro_magproc(&s, &in);
+    gro_magproc_step(&s, &in);
     // 1000 * -3.315e-4 = -0.3315; -2000 -> 0.663; 3000 -> -0.9945; + KB column Z * 50.
     EXPECT_NEAR(s.b[0], -0.3315, 1e-12);
     EXPECT_NEAR(s.b[1], 0.663, 1e-12);
@@ -188,14 +188,14 @@ TEST(GroMagproc, SelmagAndMagfigSelect)
     EXPECT_NEAR(s.be[0], -0.3315 + 50.0 * -3.901e-6, 1e-12);
     in.dpm_side = GRO_MAGFIG_A;
     in.dpm[2] = 1000;
-    gro_magproc(&s, &in);
+    gro_magproc_step(&s, &in);
     EXPECT_EQ(s.n_dpm_stale, 1u);
     EXPECT_EQ(s.md_fresh, 0u);
     EXPECT_NEAR(s.md[2], 50.0, 1e-9);        // side B held
     EXPECT_NEAR(s.dpm_am2[0][2], 1000.0 / 1.02228, 1e-9);  // side A stored for a later MAGFIG = A
     ASSERT_EQ(gro_magproc_select(&s, GRO_SELMAG_TAM1, GRO_MAGFIG_A), GRO_MAGPROC_OK);
     in.dpm_fresh = 0u;
-    gro_magproc(&s, &in);
+    gro_magproc_step(&s, &in);
     EXPECT_NEAR(s.md[2], 1000.0, 1e-9);
     EXPECT_NEAR(s.b[0], 0.1989, 1e-12);
 }
@@ -218,9 +218,9 @@ TEST(GroMagproc, ClosedLoopWithHandEncodedTam)
     const Eigen::Vector3d bias_T(3e-7, -2e-7, 1e-7);
     gro_magproc_state_t s;
     gro_magproc_init(&s);
-    gro_magproc_config_t c = GRO_MAGPROC_CONFIG_DEFAULT;
+    gro_magproc_cfg_t c = GRO_MAGPROC_CFG_DEFAULT;
     for (int i = 0; i < 3; ++i) c.bb[i] = -bias_T(i) * kTtog;
-    ASSERT_EQ(gro_magproc_load_config(&s, &c), GRO_MAGPROC_OK);
+    ASSERT_EQ(gro_magproc_load(&s, &c), GRO_MAGPROC_OK);
     const Eigen::Vector3d B_T(2.1e-5, -1.3e-5, 3.4e-5);
     const Eigen::Vector3d md(1500.0, -800.0, 2000.0);  // DPM counts = XTDE * dipole [A m^2]
     Eigen::Matrix3d kb;
@@ -245,7 +245,7 @@ TEST(GroMagproc, ClosedLoopWithHandEncodedTam)
     in.tam_fresh[0] = 1u;
     in.dpm_side = GRO_MAGFIG_A;
     in.dpm_fresh = 1u;
-    gro_magproc(&s, &in);
+    gro_magproc_step(&s, &in);
     ASSERT_EQ(s.be_valid, 1u);
     for (int i = 0; i < 3; ++i) EXPECT_NEAR(s.md[i], md(i), 1e-9);
     // Without compensation the torquer field is large: check the test would fail uncompensated.
@@ -280,11 +280,11 @@ TEST(GroMagproc, ClosedLoopRandomFieldsAndDipoles)
         const int t = (selmag == GRO_SELMAG_TAM2) ? 1 : 0;
         gro_magproc_state_t s;
         gro_magproc_init(&s);
-        gro_magproc_config_t c = GRO_MAGPROC_CONFIG_DEFAULT;
+        gro_magproc_cfg_t c = GRO_MAGPROC_CFG_DEFAULT;
         for (int i = 0; i < 3; ++i) c.bb[i] = -bias_T(i) * kTtog;
         c.selmag = selmag;
         c.magfig = magfig;
-        ASSERT_EQ(gro_magproc_load_config(&s, &c), GRO_MAGPROC_OK);
+        ASSERT_EQ(gro_magproc_load(&s, &c), GRO_MAGPROC_OK);
         const Eigen::Vector3d h_T = B_T + bias_T - 1e-4 * (kb * md);
         gro_mag_input_t in{};
         for (int i = 0; i < 3; ++i) {
@@ -298,7 +298,7 @@ TEST(GroMagproc, ClosedLoopRandomFieldsAndDipoles)
         in.tam_fresh[0] = in.tam_fresh[1] = 1u;
         in.dpm_side = magfig;
         in.dpm_fresh = 1u;
-        gro_magproc(&s, &in);
+        gro_magproc_step(&s, &in);
         ASSERT_EQ(s.be_valid, 1u);
         for (int i = 0; i < 3; ++i) {
             ASSERT_NEAR(s.md[i], md(i), 1e-9) << "draw " << n;
@@ -313,29 +313,29 @@ TEST(GroMagproc, BadInputHoldsBe)
     gro_magproc_state_t s;
     gro_magproc_init(&s);
     gro_mag_input_t good = In(-600, 300, -900, 0, 0, 0);
-    gro_magproc(&s, &good);
+    gro_magproc_step(&s, &good);
     const double be0 = s.be[0];
     gro_mag_input_t in = good;
     in.tam[0][0] = 100;  // would change BE if used
     in.tam_fresh[0] = 0u;
-    gro_magproc(&s, &in);
+    gro_magproc_step(&s, &in);
     EXPECT_EQ(s.n_tam_stale, 1u);
     in.tam_fresh[0] = 1u;
     in.tam_on[0] = 0u;
-    gro_magproc(&s, &in);
+    gro_magproc_step(&s, &in);
     EXPECT_EQ(s.n_tam_off, 1u);
     in.tam_on[0] = 1u;
     in.tam_sat[0][1] = 1u;
-    gro_magproc(&s, &in);
+    gro_magproc_step(&s, &in);
     in.tam_sat[0][1] = 0u;
     in.tam[0][2] = 5000;
-    gro_magproc(&s, &in);
+    gro_magproc_step(&s, &in);
     in.tam[0][2] = -32768;
-    gro_magproc(&s, &in);
+    gro_magproc_step(&s, &in);
     EXPECT_EQ(s.n_tam_sat, 3u);
     in.tam[0][2] = 0;
     in.tam_on[0] = 7u;
-    gro_magproc(&s, &in);
+    gro_magproc_step(&s, &in);
     EXPECT_EQ(s.n_bad_flags, 1u);
     EXPECT_EQ(s.be_valid, 0u);
     EXPECT_EQ(s.be[0], be0);
@@ -343,23 +343,54 @@ TEST(GroMagproc, BadInputHoldsBe)
     in = good;
     in.tam_on[1] = 0u;
     in.tam_sat[1][0] = 1u;
-    gro_magproc(&s, &in);
+    gro_magproc_step(&s, &in);
     EXPECT_EQ(s.be_valid, 1u);
     // DPM frames out of range or with a bad side bit are rejected; the held dipoles stay.
     in = good;
     in.dpm[0] = 40;
-    gro_magproc(&s, &in);
+    gro_magproc_step(&s, &in);
     ASSERT_NEAR(s.md[0], 40.0, 1e-9);
     in.dpm[0] = 3000;
-    gro_magproc(&s, &in);
+    gro_magproc_step(&s, &in);
     in.dpm[0] = 41;
     in.dpm_side = 2u;
-    gro_magproc(&s, &in);
+    gro_magproc_step(&s, &in);
     EXPECT_EQ(s.n_dpm_bad, 2u);
     EXPECT_NEAR(s.md[0], 40.0, 1e-9);
     in.dpm_side = 0u;
     in.dpm_fresh = 4u;
-    gro_magproc(&s, &in);
+    gro_magproc_step(&s, &in);
     EXPECT_EQ(s.n_bad_flags, 2u);
     for (int i = 0; i < 3; ++i) EXPECT_TRUE(std::isfinite(s.be[i]));
+}
+
+// Module shape (issue 12): gro_magproc_cfg_default gives the const default (Table 5-2 nominal: SELMAG = TAM1,
+// XTDE 1.02228), which the validated load accepts; a NaN BB and SELMAG = 3 (R2 allows 1, 2) are rejected whole,
+// the active table kept, counted. GRO-5.2.1.5-R2, GRO-5.2.1.5-R5.
+TEST(GroMagproc, CfgDefaultAndValidatedLoad)
+{
+    gro_magproc_state_t s;
+    gro_magproc_init(&s);
+    gro_magproc_cfg_t c;
+    gro_magproc_cfg_default(&c);
+    EXPECT_EQ(c.selmag, 1u);
+    EXPECT_EQ(c.magfig, 0u);
+    EXPECT_DOUBLE_EQ(c.xtde[1], 1.02228);
+    EXPECT_DOUBLE_EQ(c.kms, -3.315e-4);
+    EXPECT_EQ(gro_magproc_cfg_check(&c), GRO_MAGPROC_OK);
+    EXPECT_EQ(gro_magproc_load(&s, &c), GRO_MAGPROC_OK);
+    EXPECT_EQ(s.n_rejected_loads, 0u);
+
+    gro_magproc_cfg_t bad = c;
+    bad.bb[1] = kNaN;
+    EXPECT_EQ(gro_magproc_cfg_check(&bad), GRO_MAGPROC_EINVAL);
+    EXPECT_EQ(gro_magproc_load(&s, &bad), GRO_MAGPROC_EINVAL);
+    bad = c;
+    bad.selmag = 3u;
+    EXPECT_EQ(gro_magproc_cfg_check(&bad), GRO_MAGPROC_EINVAL);
+    EXPECT_EQ(gro_magproc_load(&s, &bad), GRO_MAGPROC_EINVAL);
+    EXPECT_EQ(s.n_rejected_loads, 2u);
+    EXPECT_EQ(s.cfg.selmag, 1u);
+    EXPECT_EQ(s.cfg.bb[1], 0.0);
+    gro_magproc_cfg_default(nullptr);  // ignored
 }

@@ -50,8 +50,8 @@ gro_tach_input_t In(uint16_t a, uint16_t b, uint16_t c, uint16_t d)
 // must equal 2 pi/60 rad per count. T-TACH-8: 393 ft lbf s / (6000 rpm = 628.3185 rad/s) = 0.6254789 slug ft^2.
 TEST(GroTacpro, DefaultKwsMatchesWheelInertiaAndTach)
 {
-    const gro_tacpro_config_t &c = GRO_TACPRO_CONFIG_DEFAULT;
-    EXPECT_EQ(gro_tacpro_config_check(&c), GRO_TACPRO_OK);
+    const gro_tacpro_cfg_t &c = GRO_TACPRO_CFG_DEFAULT;
+    EXPECT_EQ(gro_tacpro_cfg_check(&c), GRO_TACPRO_OK);
     EXPECT_NEAR(kKwsSi, 0.34689851, 1e-8);  // 0.848035 * 0.104719755 / 0.256
     for (int i = 0; i < 4; ++i) {
         EXPECT_NEAR(c.kws[i], kKwsSi / kFtLbfS, 1e-12);
@@ -70,30 +70,30 @@ TEST(GroTacpro, ConfigRejects)
 {
     gro_tacpro_state_t s;
     gro_tacpro_init(&s);
-    gro_tacpro_config_t c = GRO_TACPRO_CONFIG_DEFAULT;
+    gro_tacpro_cfg_t c = GRO_TACPRO_CFG_DEFAULT;
     c.kws[2] = std::numeric_limits<double>::quiet_NaN();
-    EXPECT_EQ(gro_tacpro_load_config(&s, &c), GRO_TACPRO_EINVAL);
-    c = GRO_TACPRO_CONFIG_DEFAULT;
+    EXPECT_EQ(gro_tacpro_load(&s, &c), GRO_TACPRO_EINVAL);
+    c = GRO_TACPRO_CFG_DEFAULT;
     c.kws[0] = 0.0;
-    EXPECT_EQ(gro_tacpro_load_config(&s, &c), GRO_TACPRO_EINVAL);
+    EXPECT_EQ(gro_tacpro_load(&s, &c), GRO_TACPRO_EINVAL);
     c.kws[0] = -0.25;
-    EXPECT_EQ(gro_tacpro_load_config(&s, &c), GRO_TACPRO_EINVAL);
+    EXPECT_EQ(gro_tacpro_load(&s, &c), GRO_TACPRO_EINVAL);
     c.kws[0] = 1e6;
-    EXPECT_EQ(gro_tacpro_load_config(&s, &c), GRO_TACPRO_EINVAL);
-    c = GRO_TACPRO_CONFIG_DEFAULT;
+    EXPECT_EQ(gro_tacpro_load(&s, &c), GRO_TACPRO_EINVAL);
+    c = GRO_TACPRO_CFG_DEFAULT;
     c.nw_max = 0;
-    EXPECT_EQ(gro_tacpro_load_config(&s, &c), GRO_TACPRO_EINVAL);
+    EXPECT_EQ(gro_tacpro_load(&s, &c), GRO_TACPRO_EINVAL);
     c.nw_max = 2048;
-    EXPECT_EQ(gro_tacpro_load_config(&s, &c), GRO_TACPRO_EINVAL);
-    EXPECT_EQ(gro_tacpro_load_config(&s, nullptr), GRO_TACPRO_EINVAL);
+    EXPECT_EQ(gro_tacpro_load(&s, &c), GRO_TACPRO_EINVAL);
+    EXPECT_EQ(gro_tacpro_load(&s, nullptr), GRO_TACPRO_EINVAL);
     EXPECT_EQ(s.n_rejected_loads, 7u);
-    EXPECT_EQ(s.cfg.kws[0], GRO_TACPRO_CONFIG_DEFAULT.kws[0]);
-    c = GRO_TACPRO_CONFIG_DEFAULT;
+    EXPECT_EQ(s.cfg.kws[0], GRO_TACPRO_CFG_DEFAULT.kws[0]);
+    c = GRO_TACPRO_CFG_DEFAULT;
     c.kws[3] = 0.26;
-    EXPECT_EQ(gro_tacpro_load_config(&s, &c), GRO_TACPRO_OK);
+    EXPECT_EQ(gro_tacpro_load(&s, &c), GRO_TACPRO_OK);
     EXPECT_EQ(s.cfg.kws[3], 0.26);
     gro_tacpro_init(nullptr);
-    gro_tacpro(nullptr, nullptr);
+    gro_tacpro_step(nullptr, nullptr);
     gro_tacpro_request_init(nullptr);
 }
 
@@ -104,7 +104,7 @@ TEST(GroTacpro, MinitThenDifference)
     gro_tacpro_init(&s);
     EXPECT_EQ(s.minit, 1u);
     gro_tach_input_t in = In(1000, 10, 2000, 4095);
-    gro_tacpro(&s, &in);
+    gro_tacpro_step(&s, &in);
     EXPECT_EQ(s.minit, 0u);
     for (int i = 0; i < 4; ++i) {
         EXPECT_EQ(s.nw[i], 0);
@@ -113,8 +113,8 @@ TEST(GroTacpro, MinitThenDifference)
         EXPECT_EQ(s.owhl[i], in.count[i]);
     }
     in = In(1500, 0, 2000, 4095);
-    gro_tacpro(&s, &in);
-    const double kws = GRO_TACPRO_CONFIG_DEFAULT.kws[0];
+    gro_tacpro_step(&s, &in);
+    const double kws = GRO_TACPRO_CFG_DEFAULT.kws[0];
     EXPECT_EQ(s.nw[0], 500);
     EXPECT_DOUBLE_EQ(s.hw[0], 500.0 * kws);
     EXPECT_DOUBLE_EQ(s.hw_nms[0], 500.0 * kKwsSi);
@@ -124,7 +124,7 @@ TEST(GroTacpro, MinitThenDifference)
     // MINIT again: the next cycle differences against itself.
     gro_tacpro_request_init(&s);
     in = In(100, 200, 300, 400);
-    gro_tacpro(&s, &in);
+    gro_tacpro_step(&s, &in);
     for (int i = 0; i < 4; ++i) EXPECT_EQ(s.nw[i], 0);
 }
 
@@ -150,15 +150,15 @@ TEST(GroTacpro, RolloverUsesSignOfNw)
     gro_tacpro_state_t s;
     gro_tacpro_init(&s);
     gro_tach_input_t in = In(4000, 100, 4095, 0);
-    gro_tacpro(&s, &in);
+    gro_tacpro_step(&s, &in);
     in = In(100, 4000, 5, 4091);
-    gro_tacpro(&s, &in);
+    gro_tacpro_step(&s, &in);
     EXPECT_EQ(s.nw[0], 196);
     EXPECT_EQ(s.nw[1], -196);
     EXPECT_EQ(s.nw[2], 6);   // 4095 -> 5: -4090 + 4096
     EXPECT_EQ(s.nw[3], -5);  // 0 -> 4091: 4091 - 4096
     EXPECT_EQ(s.n_rollover, 4u);
-    EXPECT_DOUBLE_EQ(s.hw[0], 196.0 * GRO_TACPRO_CONFIG_DEFAULT.kws[0]);
+    EXPECT_DOUBLE_EQ(s.hw[0], 196.0 * GRO_TACPRO_CFG_DEFAULT.kws[0]);
 }
 
 // T-TACH-7; GRO-5.2.1.4-R1, R4..R7: constant wheel speeds (including 6000 rpm and reversed wheels, with many
@@ -198,7 +198,7 @@ TEST(GroTacpro, ClosedFormTachMomentum)
             if (k > 0) wraps[i] += static_cast<uint32_t>(std::llabs(fl(c) - fl(n0[i] + counted(i, k - 1))));
         }
         in.fresh = 1u;
-        gro_tacpro(&s, &in);
+        gro_tacpro_step(&s, &in);
         if (k == 0) continue;  // MINIT cycle
         for (int i = 0; i < 4; ++i) {
             const double w = rpm[i] * 2.0 * kPi / 60.0;  // rad/s
@@ -257,7 +257,7 @@ TEST(GroTacpro, ClosedFormRandomSpeeds)
                 if (k > 0) wraps += static_cast<uint32_t>(std::llabs(fl(c) - fl(n0[i] + counted(i, k - 1))));
             }
             in.fresh = 1u;
-            gro_tacpro(&s, &in);
+            gro_tacpro_step(&s, &in);
             if (k == 0) continue;  // MINIT cycle
             for (int i = 0; i < 4; ++i) {
                 ASSERT_EQ(s.hw_valid[i], 1u);
@@ -278,48 +278,78 @@ TEST(GroTacpro, BadInputCountedAndSurvived)
     gro_tacpro_state_t s;
     gro_tacpro_init(&s);
     gro_tach_input_t in = In(100, 100, 100, 100);
-    gro_tacpro(&s, &in);
+    gro_tacpro_step(&s, &in);
     in = In(200, 200, 200, 200);
-    gro_tacpro(&s, &in);
+    gro_tacpro_step(&s, &in);
     const double hw_prev = s.hw[0];
     ASSERT_GT(hw_prev, 0.0);
     // Count beyond 12 bits on wheel 1: HW held, re-seeded next cycle.
     in = In(5000, 300, 300, 300);
-    gro_tacpro(&s, &in);
+    gro_tacpro_step(&s, &in);
     EXPECT_EQ(s.n_bad_count, 1u);
     EXPECT_EQ(s.hw_valid[0], 0u);
     EXPECT_EQ(s.hw[0], hw_prev);
     in = In(400, 400, 400, 400);
-    gro_tacpro(&s, &in);
+    gro_tacpro_step(&s, &in);
     EXPECT_EQ(s.nw[0], 0);  // re-seeded
     EXPECT_EQ(s.nw[1], 100);
     // Stale frame: everything held, all wheels re-seed (a 512-ms gap can alias).
     const double hw1 = s.hw[1];
     gro_tach_input_t stale = In(0, 0, 0, 0);
     stale.fresh = 0u;
-    gro_tacpro(&s, &stale);
-    gro_tacpro(&s, nullptr);
+    gro_tacpro_step(&s, &stale);
+    gro_tacpro_step(&s, nullptr);
     stale.fresh = 9u;
-    gro_tacpro(&s, &stale);
+    gro_tacpro_step(&s, &stale);
     EXPECT_EQ(s.n_stale, 3u);
     EXPECT_EQ(s.hw[1], hw1);
     in = In(1500, 500, 500, 500);
-    gro_tacpro(&s, &in);
+    gro_tacpro_step(&s, &in);
     for (int i = 0; i < 4; ++i) EXPECT_EQ(s.nw[i], 0);
     // A jump of 1800 counts (> 6000 rpm) is implausible: HW held, OWHL re-referenced.
     in = In(3300, 600, 600, 600);
-    gro_tacpro(&s, &in);
+    gro_tacpro_step(&s, &in);
     EXPECT_EQ(s.n_implausible, 1u);
     EXPECT_EQ(s.hw_valid[0], 0u);
     EXPECT_EQ(s.hw[0], 0.0);
     in = In(3310, 700, 700, 700);
-    gro_tacpro(&s, &in);
+    gro_tacpro_step(&s, &in);
     EXPECT_EQ(s.nw[0], 10);
     // RWON = 0: the wheel is coasting, the tach still counts: processed and counted.
     in = In(3320, 800, 800, 800);
     in.rw_on[2] = 0u;
-    gro_tacpro(&s, &in);
+    gro_tacpro_step(&s, &in);
     EXPECT_EQ(s.n_wheel_off, 1u);
     EXPECT_EQ(s.nw[2], 100);
     for (int i = 0; i < 4; ++i) EXPECT_TRUE(std::isfinite(s.hw[i]));
+}
+
+// Module shape (issue 12): gro_tacpro_cfg_default gives the const default, which the validated load accepts; a NaN
+// KWS and an nw_max above the R5 rollover limit of 2047 counts are rejected whole, the active table kept, counted.
+// GRO-5.2.1.4-R5, GRO-5.2.1.4-R6.
+TEST(GroTacpro, CfgDefaultAndValidatedLoad)
+{
+    gro_tacpro_state_t s;
+    gro_tacpro_init(&s);
+    gro_tacpro_cfg_t c;
+    gro_tacpro_cfg_default(&c);
+    // Hand value: KWS = 0.848035 kg m^2 * (2 pi/60) / 0.256 s / 1.3558179 = 0.25585921 ft lbf s per count.
+    for (int i = 0; i < 4; ++i) EXPECT_NEAR(c.kws[i], 0.25585921, 1e-8);
+    EXPECT_EQ(c.nw_max, 1600);
+    EXPECT_EQ(gro_tacpro_cfg_check(&c), GRO_TACPRO_OK);
+    EXPECT_EQ(gro_tacpro_load(&s, &c), GRO_TACPRO_OK);
+    EXPECT_EQ(s.n_rejected_loads, 0u);
+
+    gro_tacpro_cfg_t bad = c;
+    bad.kws[2] = std::numeric_limits<double>::quiet_NaN();
+    EXPECT_EQ(gro_tacpro_cfg_check(&bad), GRO_TACPRO_EINVAL);
+    EXPECT_EQ(gro_tacpro_load(&s, &bad), GRO_TACPRO_EINVAL);
+    bad = c;
+    bad.nw_max = 2048;  // > 2047: a step could not be told from a rollover (R5)
+    EXPECT_EQ(gro_tacpro_cfg_check(&bad), GRO_TACPRO_EINVAL);
+    EXPECT_EQ(gro_tacpro_load(&s, &bad), GRO_TACPRO_EINVAL);
+    EXPECT_EQ(s.n_rejected_loads, 2u);
+    EXPECT_EQ(s.cfg.nw_max, 1600);
+    EXPECT_TRUE(std::isfinite(s.cfg.kws[2]));
+    gro_tacpro_cfg_default(nullptr);  // ignored
 }
