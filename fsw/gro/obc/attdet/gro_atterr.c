@@ -9,11 +9,19 @@
 
 #include "gro_appc.h"
 
-const gro_atterr_config_t GRO_ATTERR_CONFIG_DEFAULT = {
+const gro_atterr_cfg_t GRO_ATTERR_CFG_DEFAULT = {
     0.01, /* qnorm_tol */
 };
 
-int gro_atterr_config_check(const gro_atterr_config_t *cfg)
+/* Copy GRO_ATTERR_CFG_DEFAULT (module shape, issue 12). */
+void gro_atterr_cfg_default(gro_atterr_cfg_t *cfg)
+{
+    if (cfg != NULL) {
+        *cfg = GRO_ATTERR_CFG_DEFAULT;
+    }
+}
+
+int gro_atterr_cfg_check(const gro_atterr_cfg_t *cfg)
 {
     if ((cfg == NULL) || !isfinite(cfg->qnorm_tol) || !(cfg->qnorm_tol > 0.0) ||
         !(cfg->qnorm_tol <= GRO_ATTERR_QNORM_TOL_LIMIT)) {
@@ -33,7 +41,7 @@ void gro_atterr_init(gro_atterr_state_t *s)
     if (s == NULL) {
         return;
     }
-    s->cfg = GRO_ATTERR_CONFIG_DEFAULT;
+    s->cfg = GRO_ATTERR_CFG_DEFAULT;
     set_identity(s->cmdtmp);
     set_identity(s->taratt);
     set_identity(s->c);
@@ -48,12 +56,12 @@ void gro_atterr_init(gro_atterr_state_t *s)
     s->n_rejected_loads = 0u;
 }
 
-int gro_atterr_load_config(gro_atterr_state_t *s, const gro_atterr_config_t *cfg)
+int gro_atterr_load(gro_atterr_state_t *s, const gro_atterr_cfg_t *cfg)
 {
     if (s == NULL) {
         return GRO_ATTERR_EINVAL;
     }
-    if (gro_atterr_config_check(cfg) != GRO_ATTERR_OK) {
+    if (gro_atterr_cfg_check(cfg) != GRO_ATTERR_OK) {
         ++s->n_rejected_loads;
         return GRO_ATTERR_EINVAL;
     }

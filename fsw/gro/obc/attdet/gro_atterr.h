@@ -31,6 +31,11 @@
  * Bad input: ACADM outside 1..7, or the selected command, QOA or EPA non-finite, zero, or
  * | |q| - 1 | > qnorm_tol: outputs held (E, TARATT, C from the last good step; valid unchanged),
  * counted. Inputs within the tolerance are normalised before use. All state in gro_atterr_state_t.
+ *
+ * Module shape (issue 12): gro_atterr_cfg_t (const GRO_ATTERR_CFG_DEFAULT, gro_atterr_cfg_default,
+ * gro_atterr_cfg_check, validated gro_atterr_load), caller-owned gro_atterr_state_t, gro_atterr_init,
+ * one gro_atterr_step per cycle. D, DTCP, QOA are the node's command variables (App. D DBCs loaded by
+ * ground) and are passed to the step, not held in the cfg.
  */
 #ifndef GRO_ATTERR_H
 #define GRO_ATTERR_H
@@ -46,13 +51,16 @@ extern "C" {
 #define GRO_ATTERR_QNORM_TOL_LIMIT 0.1
 
 typedef struct {
-    double qnorm_tol; /* accepted | |q| - 1 | of D, DTCP, QOA, EPA (default 0.01, as ORIENT) */
-} gro_atterr_config_t;
+    double qnorm_tol; /* accepted | |q| - 1 | of D, DTCP, QOA, EPA (default 0.01, as ORIENT) [-] */
+} gro_atterr_cfg_t;
 
-extern const gro_atterr_config_t GRO_ATTERR_CONFIG_DEFAULT;
+extern const gro_atterr_cfg_t GRO_ATTERR_CFG_DEFAULT;
+
+/* Copy GRO_ATTERR_CFG_DEFAULT into *cfg (NULL ignored). */
+void gro_atterr_cfg_default(gro_atterr_cfg_t *cfg);
 
 typedef struct {
-    gro_atterr_config_t cfg;
+    gro_atterr_cfg_t cfg;
     double cmdtmp[4];     /* CMDTMP used by the last good step (normalised)               */
     double taratt[4];     /* TARATT: ECI -> commanded ACAD body, q4 >= 0 (-> ANTCON, R9)   */
     double c[4];          /* error quaternion, current -> target body, c4 >= 0             */
@@ -67,14 +75,14 @@ typedef struct {
     uint32_t n_rejected_loads; /* config loads rejected                                   */
 } gro_atterr_state_t;
 
-/* 0 < qnorm_tol <= 0.1, finite. */
-int gro_atterr_config_check(const gro_atterr_config_t *cfg);
+/* 0 < qnorm_tol <= 0.1, finite (a NaN fails). Returns GRO_ATTERR_OK / GRO_ATTERR_EINVAL (also for NULL). */
+int gro_atterr_cfg_check(const gro_atterr_cfg_t *cfg);
 
 /* Default config; TARATT = C = (0, 0, 0, 1), E = 0, valid = 0, counters 0. */
 void gro_atterr_init(gro_atterr_state_t *s);
 
 /* Whole-table load, rejected entirely (counted) on error. */
-int gro_atterr_load_config(gro_atterr_state_t *s, const gro_atterr_config_t *cfg);
+int gro_atterr_load(gro_atterr_state_t *s, const gro_atterr_cfg_t *cfg);
 
 /* One ATTERR cycle. d = D (DBC), dtcp = DTCP (THRUSTR; may be NULL while THRUSTR does not exist,
  * then modes 6, 7 are rejected as a bad command), qoa = QOA (DBC), epa = EPA (KININT).

@@ -9,7 +9,7 @@
 
 #include "gro_appc.h"
 
-const gro_kinint_config_t GRO_KININT_CONFIG_DEFAULT = {
+const gro_kinint_cfg_t GRO_KININT_CFG_DEFAULT = {
     0.1,    /* rate_max_rad_s    */
     0.1,    /* se_att_max_rad    */
     1.0e-4, /* se_bias_max_rad_s */
@@ -17,12 +17,20 @@ const gro_kinint_config_t GRO_KININT_CONFIG_DEFAULT = {
     0.01,   /* qnorm_tol         */
 };
 
+/* Copy GRO_KININT_CFG_DEFAULT (module shape, issue 12). */
+void gro_kinint_cfg_default(gro_kinint_cfg_t *cfg)
+{
+    if (cfg != NULL) {
+        *cfg = GRO_KININT_CFG_DEFAULT;
+    }
+}
+
 static int in_range(double x, double hi)
 {
     return isfinite(x) && (x > 0.0) && (x <= hi);
 }
 
-int gro_kinint_config_check(const gro_kinint_config_t *cfg)
+int gro_kinint_cfg_check(const gro_kinint_cfg_t *cfg)
 {
     if (cfg == NULL) {
         return GRO_KININT_EINVAL;
@@ -49,7 +57,7 @@ void gro_kinint_init(gro_kinint_state_t *s)
     if (s == NULL) {
         return;
     }
-    s->cfg = GRO_KININT_CONFIG_DEFAULT;
+    s->cfg = GRO_KININT_CFG_DEFAULT;
     set_identity(s->epa);
     set_identity(s->epa_good);
     for (i = 0; i < 3; ++i) {
@@ -72,12 +80,12 @@ void gro_kinint_init(gro_kinint_state_t *s)
     s->n_rejected_loads = 0u;
 }
 
-int gro_kinint_load_config(gro_kinint_state_t *s, const gro_kinint_config_t *cfg)
+int gro_kinint_load(gro_kinint_state_t *s, const gro_kinint_cfg_t *cfg)
 {
     if (s == NULL) {
         return GRO_KININT_EINVAL;
     }
-    if (gro_kinint_config_check(cfg) != GRO_KININT_OK) {
+    if (gro_kinint_cfg_check(cfg) != GRO_KININT_OK) {
         ++s->n_rejected_loads;
         return GRO_KININT_EINVAL;
     }

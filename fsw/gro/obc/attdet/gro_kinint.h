@@ -36,6 +36,10 @@
  *   - A corrupted state EPA (non-finite or | |q| - 1 | > qnorm_tol at the start of a step, e.g. an
  *     external write) is replaced by the last good EPA, counted. A non-finite result is never stored.
  *
+ * Module shape (issue 12): gro_kinint_cfg_t (const GRO_KININT_CFG_DEFAULT, gro_kinint_cfg_default,
+ * gro_kinint_cfg_check, validated gro_kinint_load), caller-owned gro_kinint_state_t, gro_kinint_init,
+ * one gro_kinint_step per cycle.
+ *
  * All state lives in gro_kinint_state_t (caller owned): no statics, no heap, no I/O.
  */
 #ifndef GRO_KININT_H
@@ -58,21 +62,24 @@ extern "C" {
 #define GRO_KININT_QNORM_TOL_LIMIT 0.1
 
 typedef struct {
-    double rate_max_rad_s;   /* |THETA| / ACSINT above this is a bad increment (default 0.1 rad/s)   */
-    double se_att_max_rad;   /* |SE1..3| bound (default 0.1 rad)                                    */
-    double se_bias_max_rad_s;/* |SE4..6| bound (default 1e-4 rad/s)                                 */
-    double thetb_max_rad_s;  /* |THETB| bound after an update (default 1e-3 rad/s)                  */
-    double qnorm_tol;        /* accepted | |q| - 1 | of attitude loads and of the state (0.01)      */
-} gro_kinint_config_t;
+    double rate_max_rad_s;   /* |THETA| / ACSINT above this is a bad increment (default 0.1) [rad/s] */
+    double se_att_max_rad;   /* |SE1..3| bound (default 0.1) [rad]                                  */
+    double se_bias_max_rad_s;/* |SE4..6| bound (default 1e-4) [rad/s]                               */
+    double thetb_max_rad_s;  /* |THETB| bound after an update (default 1e-3) [rad/s]                */
+    double qnorm_tol;        /* accepted | |q| - 1 | of attitude loads and of the state (0.01) [-]  */
+} gro_kinint_cfg_t;
 
 /* Defaults: rate_max 0.1 rad/s (about 3x the IRU high range of 2 deg/s, Sec 1.2.1.2; at 512 ms
  * B <= 0.0256 and the 3-term series is exact to 1e-13); se_att_max 0.1 rad (beyond the 8 deg FHST
  * field no correction can come from a star); se_bias_max 1e-4 rad/s (6x the IRU AIDR bound of
  * about 1.7e-5 rad/s); thetb_max 1e-3 rad/s (GRO_GYRO_THETB_MAX); qnorm_tol 0.01 (as ORIENT). */
-extern const gro_kinint_config_t GRO_KININT_CONFIG_DEFAULT;
+extern const gro_kinint_cfg_t GRO_KININT_CFG_DEFAULT;
+
+/* Copy GRO_KININT_CFG_DEFAULT into *cfg (NULL ignored). */
+void gro_kinint_cfg_default(gro_kinint_cfg_t *cfg);
 
 typedef struct {
-    gro_kinint_config_t cfg; /* RAM copy of the limits                                        */
+    gro_kinint_cfg_t cfg; /* RAM copy of the limits                                        */
     double epa[4];           /* EPA1..4: ECI -> ACAD body, unit, epa[3] >= 0 (output, R13)     */
     double epa_good[4];      /* last good EPA (restored if the state is found corrupted)       */
     double thetb[3];         /* THETB_X,Y,Z gyro drift compensation [rad/s] (output -> GYROCOMP) */
@@ -94,14 +101,14 @@ typedef struct {
 
 /* Validate a config: all finite, 0 < rate_max <= 1, 0 < se_att_max <= 0.5,
  * 0 < se_bias_max <= 1e-3, 0 < thetb_max <= 1e-3, 0 < qnorm_tol <= 0.1. */
-int gro_kinint_config_check(const gro_kinint_config_t *cfg);
+int gro_kinint_cfg_check(const gro_kinint_cfg_t *cfg);
 
 /* Power-on: default config, EPA = (0, 0, 0, 1) (App. D DINIT default), THETB = 0, SE = 0,
  * UPDATE = 0, valid = 0, counters 0. */
 void gro_kinint_init(gro_kinint_state_t *s);
 
 /* Whole-table load; rejected entirely (counted) on any error. */
-int gro_kinint_load_config(gro_kinint_state_t *s, const gro_kinint_config_t *cfg);
+int gro_kinint_load(gro_kinint_state_t *s, const gro_kinint_cfg_t *cfg);
 
 /* Attitude load (DINIT = App. D Q1..Q4 at initialisation, or a ground EPA, R13): q / |q| with
  * q4 >= 0; rejected (counted, EPA held) per the header. Sets valid = 1. */
