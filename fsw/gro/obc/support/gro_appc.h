@@ -168,13 +168,13 @@ int gro_tcon40_packed(double packed, double *t_s);
 
 /* Mean Keplerian elements (in the frame they are defined in; the OBC uses J2000 ECI). */
 typedef struct {
-    double a_km;     /* semi-major axis */
-    double e;        /* eccentricity, 0 <= e < 1 */
-    double i_rad;    /* inclination, 0..pi */
-    double raan_rad; /* right ascension of the ascending node */
-    double argp_rad; /* argument of perigee */
-    double m0_rad;   /* mean anomaly at epoch */
-    double epoch_s;  /* epoch t0 (TCON seconds since 1957-09-01 0h UT) */
+    double a_km;     /* semi-major axis [km] */
+    double e;        /* eccentricity, 0 <= e < 1 [-] */
+    double i_rad;    /* inclination, 0..pi [rad] */
+    double raan_rad; /* right ascension of the ascending node [rad] */
+    double argp_rad; /* argument of perigee [rad] */
+    double m0_rad;   /* mean anomaly at epoch [rad] */
+    double epoch_s;  /* epoch t0 (TCON seconds since 1957-09-01 0h UT) [s] */
 } gro_kep_t;
 
 /* FASTOX (C.2.1, GRO-C.2.1-R1): position (and with GRO_FASTOX_OPT_VEL velocity) at t.

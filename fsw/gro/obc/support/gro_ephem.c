@@ -55,25 +55,34 @@ static void geo_default(gro_ephem_set_t *set, double lon_deg, double epoch_s, do
     set->opts = 0u;
 }
 
-void gro_ephem_init(gro_ephem_state_t *s)
+void gro_ephem_cfg_default(gro_ephem_cfg_t *cfg)
 {
     const double epoch_s = (GRO_EPHEM_DEFAULT_EPOCH_JD - GRO_TCON_EPOCH_JD) * 86400.0;
     const double gmst = gro_gmst_rad(GRO_EPHEM_DEFAULT_EPOCH_JD);
+
+    if (cfg == NULL) {
+        return;
+    }
+    cfg->set[GRO_EPHEM_GRO].el.a_km = GRO_RE_EARTH_KM + 450.0;
+    cfg->set[GRO_EPHEM_GRO].el.e = 0.0;
+    cfg->set[GRO_EPHEM_GRO].el.i_rad = 28.5 * (GRO_PI / 180.0);
+    cfg->set[GRO_EPHEM_GRO].el.raan_rad = 0.0;
+    cfg->set[GRO_EPHEM_GRO].el.argp_rad = 0.0;
+    cfg->set[GRO_EPHEM_GRO].el.m0_rad = 0.0;
+    cfg->set[GRO_EPHEM_GRO].el.epoch_s = epoch_s;
+    cfg->set[GRO_EPHEM_GRO].opts = GRO_FASTOX_OPT_J2;
+    geo_default(&cfg->set[GRO_EPHEM_TDRE], GRO_TDRS_E_LON_DEG, epoch_s, gmst);
+    geo_default(&cfg->set[GRO_EPHEM_TDRW], GRO_TDRS_W_LON_DEG, epoch_s, gmst);
+}
+
+void gro_ephem_init(gro_ephem_state_t *s)
+{
     unsigned b;
 
     if (s == NULL) {
         return;
     }
-    s->set[GRO_EPHEM_GRO].el.a_km = GRO_RE_EARTH_KM + 450.0;
-    s->set[GRO_EPHEM_GRO].el.e = 0.0;
-    s->set[GRO_EPHEM_GRO].el.i_rad = 28.5 * (GRO_PI / 180.0);
-    s->set[GRO_EPHEM_GRO].el.raan_rad = 0.0;
-    s->set[GRO_EPHEM_GRO].el.argp_rad = 0.0;
-    s->set[GRO_EPHEM_GRO].el.m0_rad = 0.0;
-    s->set[GRO_EPHEM_GRO].el.epoch_s = epoch_s;
-    s->set[GRO_EPHEM_GRO].opts = GRO_FASTOX_OPT_J2;
-    geo_default(&s->set[GRO_EPHEM_TDRE], GRO_TDRS_E_LON_DEG, epoch_s, gmst);
-    geo_default(&s->set[GRO_EPHEM_TDRW], GRO_TDRS_W_LON_DEG, epoch_s, gmst);
+    gro_ephem_cfg_default(&s->cfg);
     v3_zero(s->grop);
     v3_zero(s->grov);
     v3_zero(s->tdrep);
@@ -139,8 +148,39 @@ int gro_ephem_load(gro_ephem_state_t *s, unsigned body, const gro_ephem_set_t *s
         ++s->n_load_rejected;
         return GRO_APPC_EBADIN;
     }
-    s->set[body] = *set;
+    s->cfg.set[body] = *set;
     ++s->n_load_ok[body];
+    return GRO_APPC_OK;
+}
+
+int gro_ephem_cfg_check(const gro_ephem_cfg_t *cfg)
+{
+    unsigned b;
+    if (cfg == NULL) {
+        return GRO_APPC_EBADIN;
+    }
+    for (b = 0u; b < GRO_EPHEM_BODIES; ++b) {
+        if (gro_ephem_set_ok(&cfg->set[b]) == 0) {
+            return GRO_APPC_EBADIN;
+        }
+    }
+    return GRO_APPC_OK;
+}
+
+int gro_ephem_cfg_load(gro_ephem_state_t *s, const gro_ephem_cfg_t *cfg)
+{
+    unsigned b;
+    if (s == NULL) {
+        return GRO_APPC_EBADIN;
+    }
+    if (gro_ephem_cfg_check(cfg) != GRO_APPC_OK) {
+        ++s->n_load_rejected;
+        return GRO_APPC_EBADIN;
+    }
+    s->cfg = *cfg;
+    for (b = 0u; b < GRO_EPHEM_BODIES; ++b) {
+        ++s->n_load_ok[b];
+    }
     return GRO_APPC_OK;
 }
 
@@ -160,8 +200,8 @@ void gro_ephem_step(gro_ephem_state_t *s, double t_s)
     }
     for (b = 0u; b < GRO_EPHEM_BODIES; ++b) {
         double r[3], v[3];
-        const unsigned opts = s->set[b].opts | ((b == GRO_EPHEM_GRO) ? GRO_FASTOX_OPT_VEL : 0u);
-        const int rc = gro_fastox(&s->set[b].el, t_s, GRO_MU_EARTH_KM3S2, opts, r, v, NULL);
+        const unsigned opts = s->cfg.set[b].opts | ((b == GRO_EPHEM_GRO) ? GRO_FASTOX_OPT_VEL : 0u);
+        const int rc = gro_fastox(&s->cfg.set[b].el, t_s, GRO_MU_EARTH_KM3S2, opts, r, v, NULL);
         if ((rc != GRO_APPC_OK) && (rc != GRO_APPC_ENOCONV)) {
             ++s->n_fastox_fail[b];
             any_bad = 1;
@@ -170,7 +210,7 @@ void gro_ephem_step(gro_ephem_state_t *s, double t_s)
         if (rc == GRO_APPC_ENOCONV) {
             ++s->n_kepler_noconv[b];
         }
-        s->stale[b] = (fabs(t_s - s->set[b].el.epoch_s) > GRO_EPHEM_STALE_S) ? 1u : 0u;
+        s->stale[b] = (fabs(t_s - s->cfg.set[b].el.epoch_s) > GRO_EPHEM_STALE_S) ? 1u : 0u;
         if (b == GRO_EPHEM_GRO) {
             v3_copy(r, s->grop);
             v3_copy(v, s->grov);

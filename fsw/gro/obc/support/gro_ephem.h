@@ -28,6 +28,10 @@
  * Step: bad time (NaN/Inf, < 0) -> outputs held, counted. A body whose FASTOX call fails holds its
  * last output (counted per body); a Kepler non-convergence still updates (finite) and is counted.
  * |t - epoch| > GRO_EPHEM_STALE_S sets the stale flag of that body (outputs still produced).
+ *
+ * Module shape (issue 12): gro_ephem_cfg_t (the three element sets; gro_ephem_cfg_default,
+ * gro_ephem_cfg_check, validated gro_ephem_cfg_load, and the per-body ground load gro_ephem_load of
+ * EPHLOAD) in the caller-owned gro_ephem_state_t, gro_ephem_init, one gro_ephem_step.
  */
 #ifndef GRO_EPHEM_H
 #define GRO_EPHEM_H
@@ -57,18 +61,24 @@ extern "C" {
 
 /* Uplinked element set for one body. */
 typedef struct {
-    gro_kep_t el;
-    unsigned opts; /* GRO_FASTOX_OPT_J2 allowed; OPT_VEL is added internally for GRO */
+    gro_kep_t el;  /* mean elements, J2000 ECI (units in gro_kep_t: km, rad, s) */
+    unsigned opts; /* GRO_FASTOX_OPT_J2 allowed; OPT_VEL is added internally for GRO [-] */
 } gro_ephem_set_t;
 
+/* EPHEM configuration: the element sets of the three bodies (ground loadable, per body with
+ * gro_ephem_load or as a whole with gro_ephem_cfg_load). */
 typedef struct {
-    gro_ephem_set_t set[GRO_EPHEM_BODIES]; /* active element sets */
+    gro_ephem_set_t set[GRO_EPHEM_BODIES]; /* [GRO_EPHEM_GRO / _TDRE / _TDRW] element sets */
+} gro_ephem_cfg_t;
+
+typedef struct {
+    gro_ephem_cfg_t cfg; /* active element sets */
     /* outputs (GRO-5.2.2.1-R3), ECI J2000 */
     double grop[3];  /* GRO position [km] */
     double grov[3];  /* GRO velocity [km/s] */
     double tdrep[3]; /* TDRS-East position [km] */
     double tdrwp[3]; /* TDRS-West position [km] */
-    double si[3];    /* Sun unit vector (SMPOS) */
+    double si[3];    /* Sun unit vector (SMPOS) [-] */
     double ve[3];    /* VE: Earth orbital velocity, J2000 [km/s] (ATTEST aberration, D-069) */
     double t_last_s; /* time of the last good step */
     uint8_t valid;   /* 1 after the first good step */
@@ -82,6 +92,16 @@ typedef struct {
     uint32_t n_kepler_noconv[GRO_EPHEM_BODIES];
     uint32_t n_smpos_fail;
 } gro_ephem_state_t;
+
+/* The default element sets (above). NULL ignored. */
+void gro_ephem_cfg_default(gro_ephem_cfg_t *cfg);
+
+/* Validate all three sets (gro_ephem_set_ok each). Returns GRO_APPC_OK or GRO_APPC_EBADIN (also NULL). */
+int gro_ephem_cfg_check(const gro_ephem_cfg_t *cfg);
+
+/* Whole-table load: GRO_APPC_OK (n_load_ok of every body counted), or GRO_APPC_EBADIN (rejected,
+ * counted in n_load_rejected, active sets unchanged). */
+int gro_ephem_cfg_load(gro_ephem_state_t *s, const gro_ephem_cfg_t *cfg);
 
 /* Defaults above; outputs zero, valid = 0. NULL ignored. */
 void gro_ephem_init(gro_ephem_state_t *s);

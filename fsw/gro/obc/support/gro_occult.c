@@ -10,7 +10,7 @@
 #include "gro_appc.h"
 #include "fsw_vec.h"
 
-void gro_occult_default_params(gro_occult_params_t *p)
+void gro_occult_cfg_default(gro_occult_cfg_t *p)
 {
     const double ifov = 4.0 * sqrt(2.0) * (GRO_PI / 180.0);
     if (p == NULL) {
@@ -36,7 +36,7 @@ void gro_occult_init(gro_occult_state_t *s)
     if (s == NULL) {
         return;
     }
-    gro_occult_default_params(&s->p);
+    gro_occult_cfg_default(&s->cfg);
     s->orbrad_km = 0.0;
     s->eang_rad = 0.5 * GRO_PI;
     s->ang_rad[0] = s->ang_rad[1] = 0.0;
@@ -48,36 +48,36 @@ void gro_occult_init(gro_occult_state_t *s)
     s->n_load_rejected = 0u;
 }
 
-int gro_occult_params_ok(const gro_occult_params_t *p)
+int gro_occult_cfg_check(const gro_occult_cfg_t *p)
 {
     int i;
     if (p == NULL || !isfinite(p->georad_km) || !(p->georad_km > 0.0) || (p->georad_km > 1.0e5)) {
-        return 0;
+        return GRO_APPC_EBADIN;
     }
     for (i = 0; i < GRO_OCCULT_FHST; ++i) {
         if (!isfinite(p->ifov_rad[i]) || !(p->ifov_rad[i] > 0.0) || !(p->ifov_rad[i] < 0.5 * GRO_PI)) {
-            return 0;
+            return GRO_APPC_EBADIN;
         }
         if (!isfinite(p->insel_rad[i]) || (p->insel_rad[i] < 0.0) || (p->insel_rad[i] > GRO_PI)) {
-            return 0;
+            return GRO_APPC_EBADIN;
         }
         if (!isfinite(p->insaz_rad[i]) || (fabs(p->insaz_rad[i]) > 2.0 * GRO_TWO_PI)) {
-            return 0;
+            return GRO_APPC_EBADIN;
         }
     }
-    return 1;
+    return GRO_APPC_OK;
 }
 
-int gro_occult_load(gro_occult_state_t *s, const gro_occult_params_t *p)
+int gro_occult_load(gro_occult_state_t *s, const gro_occult_cfg_t *p)
 {
     if (s == NULL) {
         return GRO_APPC_EBADIN;
     }
-    if (gro_occult_params_ok(p) == 0) {
+    if (gro_occult_cfg_check(p) != GRO_APPC_OK) {
         ++s->n_load_rejected;
         return GRO_APPC_EBADIN;
     }
-    s->p = *p;
+    s->cfg = *p;
     ++s->n_load_ok;
     return GRO_APPC_OK;
 }
@@ -103,20 +103,20 @@ int gro_occult_step(gro_occult_state_t *s, double geoaz_rad, double geoel_rad, c
         fail_safe(s);
         return GRO_APPC_EBADIN;
     }
-    if (orbrad <= s->p.georad_km) {
+    if (orbrad <= s->cfg.georad_km) {
         eang = 0.5 * GRO_PI; /* inside the GEORAD sphere: everything below the horizon plane */
         ++s->n_below_georad;
     } else {
-        eang = asin(s->p.georad_km / orbrad); /* R2 */
+        eang = asin(s->cfg.georad_km / orbrad); /* R2 */
     }
     s->orbrad_km = orbrad;
     s->eang_rad = eang;
     for (i = 0; i < GRO_OCCULT_FHST; ++i) {
-        double ca = cos(s->p.insel_rad[i]) * cos(geoel_rad) +
-                    sin(s->p.insel_rad[i]) * sin(geoel_rad) * cos(s->p.insaz_rad[i] - geoaz_rad); /* R3 */
+        double ca = cos(s->cfg.insel_rad[i]) * cos(geoel_rad) +
+                    sin(s->cfg.insel_rad[i]) * sin(geoel_rad) * cos(s->cfg.insaz_rad[i] - geoaz_rad); /* R3 */
         ca = (ca > 1.0) ? 1.0 : ((ca < -1.0) ? -1.0 : ca);
         s->ang_rad[i] = acos(ca);
-        s->ocstat[i] = (s->ang_rad[i] < eang + s->p.ifov_rad[i]) ? 1u : 0u; /* R4 */
+        s->ocstat[i] = (s->ang_rad[i] < eang + s->cfg.ifov_rad[i]) ? 1u : 0u; /* R4 */
     }
     return GRO_APPC_OK;
 }

@@ -15,6 +15,9 @@
  *     (ATTEST then does not use the trackers), counted.
  *   - DBC loads are validated as a set: GEORAD in (0, 1e5] km, IFOV in (0, pi/2), INSEL in [0, pi],
  *     INSAZ finite with |INSAZ| <= 4 pi; a rejected set leaves the active one, counted.
+ *
+ * Module shape (issue 12): gro_occult_cfg_t (gro_occult_cfg_default, gro_occult_cfg_check, validated
+ * gro_occult_load) held in the caller-owned gro_occult_state_t, gro_occult_init, one gro_occult_step.
  */
 #ifndef GRO_OCCULT_H
 #define GRO_OCCULT_H
@@ -28,18 +31,19 @@ extern "C" {
 #define GRO_OCCULT_FHST 2
 #define GRO_OCCULT_GEORAD_KM 6500.0
 
+/* OCCULT DBCs (ground loadable as a validated set). */
 typedef struct {
-    double georad_km;
-    double ifov_rad[GRO_OCCULT_FHST];
-    double insaz_rad[GRO_OCCULT_FHST];
-    double insel_rad[GRO_OCCULT_FHST];
-} gro_occult_params_t;
+    double georad_km;                  /* GEORAD occulting Earth radius [km], (0, 1e5]               */
+    double ifov_rad[GRO_OCCULT_FHST];  /* IFOV_i FHST field half-angle margin [rad], (0, pi/2)       */
+    double insaz_rad[GRO_OCCULT_FHST]; /* INSAZ_i FHST boresight azimuth, body axes [rad], |.| <= 4pi */
+    double insel_rad[GRO_OCCULT_FHST]; /* INSEL_i FHST boresight elevation from +Z [rad], [0, pi]    */
+} gro_occult_cfg_t;
 
 typedef struct {
-    gro_occult_params_t p;
-    double orbrad_km;
-    double eang_rad;
-    double ang_rad[GRO_OCCULT_FHST];
+    gro_occult_cfg_t cfg;             /* active DBC set                                  */
+    double orbrad_km;                 /* ORBRAD = |GROP| [km]                            */
+    double eang_rad;                  /* EANG Earth angular radius [rad]                 */
+    double ang_rad[GRO_OCCULT_FHST];  /* ANG_i boresight to Earth centre [rad]           */
     uint8_t ocstat[GRO_OCCULT_FHST]; /* 1 = FHST i occulted (to ATTEST) */
     uint32_t n_step;
     uint32_t n_bad_input;
@@ -50,10 +54,13 @@ typedef struct {
 
 /* Default DBCs (above); OCSTAT = 1 (occulted) until the first good step. */
 void gro_occult_init(gro_occult_state_t *s);
-void gro_occult_default_params(gro_occult_params_t *p);
-int gro_occult_params_ok(const gro_occult_params_t *p);
-/* Returns GRO_APPC_OK or GRO_APPC_EBADIN (rejected, counted). */
-int gro_occult_load(gro_occult_state_t *s, const gro_occult_params_t *p);
+/* The default DBC set (above). NULL ignored. */
+void gro_occult_cfg_default(gro_occult_cfg_t *p);
+/* Validate a DBC set (limits above; a NaN/Inf anywhere fails). Returns GRO_APPC_OK or GRO_APPC_EBADIN
+ * (also for NULL). */
+int gro_occult_cfg_check(const gro_occult_cfg_t *p);
+/* Validated load: GRO_APPC_OK, or GRO_APPC_EBADIN (rejected, counted, active set unchanged). */
+int gro_occult_load(gro_occult_state_t *s, const gro_occult_cfg_t *p);
 /* One OCCULT execution with ORIENT's GEOAZ, GEOEL and EPHEM's GROP. Returns OK or EBADIN. */
 int gro_occult_step(gro_occult_state_t *s, double geoaz_rad, double geoel_rad, const double grop_km[3]);
 

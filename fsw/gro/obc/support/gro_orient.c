@@ -11,11 +11,48 @@
 #include "fsw_counts.h"
 #include "fsw_vec.h"
 
+const gro_orient_cfg_t GRO_ORIENT_CFG_DEFAULT = {
+    GRO_ORIENT_QNORM_TOL, /* qnorm_tol [-]  */
+    GRO_ORIENT_MIN_R_KM   /* min_r_km [km]  */
+};
+
+void gro_orient_cfg_default(gro_orient_cfg_t *cfg)
+{
+    if (cfg != NULL) {
+        *cfg = GRO_ORIENT_CFG_DEFAULT;
+    }
+}
+
+int gro_orient_cfg_check(const gro_orient_cfg_t *cfg)
+{
+    if ((cfg == NULL) || !isfinite(cfg->qnorm_tol) || !(cfg->qnorm_tol > 0.0) ||
+        !(cfg->qnorm_tol <= GRO_ORIENT_QNORM_TOL_LIMIT) || !isfinite(cfg->min_r_km) || !(cfg->min_r_km > 0.0) ||
+        !(cfg->min_r_km <= GRO_ORIENT_MIN_R_KM_LIMIT)) {
+        return GRO_APPC_EBADIN;
+    }
+    return GRO_APPC_OK;
+}
+
+int gro_orient_load(gro_orient_state_t *s, const gro_orient_cfg_t *cfg)
+{
+    if (s == NULL) {
+        return GRO_APPC_EBADIN;
+    }
+    if (gro_orient_cfg_check(cfg) != GRO_APPC_OK) {
+        ++s->n_load_rejected;
+        return GRO_APPC_EBADIN;
+    }
+    s->cfg = *cfg;
+    ++s->n_load_ok;
+    return GRO_APPC_OK;
+}
+
 void gro_orient_init(gro_orient_state_t *s)
 {
     if (s == NULL) {
         return;
     }
+    s->cfg = GRO_ORIENT_CFG_DEFAULT;
     s->epo[0] = s->epo[1] = s->epo[2] = 0.0;
     s->epo[3] = 1.0;
     s->q_body_km[0] = s->q_body_km[1] = s->q_body_km[2] = 0.0;
@@ -27,17 +64,19 @@ void gro_orient_init(gro_orient_state_t *s)
     s->valid = 0u;
     s->n_step = 0u;
     s->n_bad_input = 0u;
+    s->n_load_ok = 0u;
+    s->n_load_rejected = 0u;
 }
 
-/* 1 if q is finite and | |q| - 1 | <= GRO_ORIENT_QNORM_TOL (local: fsw/lib has no quaternion helpers). */
-static int quat_ok(const double q[4])
+/* 1 if q is finite and | |q| - 1 | <= tol (local: fsw/lib has no quaternion helpers). */
+static int quat_ok(const double q[4], double tol)
 {
     double n;
     if (q == NULL || !isfinite(q[0]) || !isfinite(q[1]) || !isfinite(q[2]) || !isfinite(q[3])) {
         return 0;
     }
     n = sqrt(q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3]);
-    return (fabs(n - 1.0) <= GRO_ORIENT_QNORM_TOL) ? 1 : 0;
+    return (fabs(n - 1.0) <= tol) ? 1 : 0;
 }
 
 static double wrap_2pi(double x)
@@ -58,8 +97,8 @@ int gro_orient_step(gro_orient_state_t *s, const double epa[4], const double qoa
         return GRO_APPC_EBADIN;
     }
     ++s->n_step;
-    if (!quat_ok(epa) || !quat_ok(qoa) || (grop_km == NULL) || !fsw_v3_finite(grop_km) ||
-        !(fsw_v3_norm(grop_km) >= GRO_ORIENT_MIN_R_KM)) {
+    if (!quat_ok(epa, s->cfg.qnorm_tol) || !quat_ok(qoa, s->cfg.qnorm_tol) || (grop_km == NULL) ||
+        !fsw_v3_finite(grop_km) || !(fsw_v3_norm(grop_km) >= s->cfg.min_r_km)) {
         ++s->n_bad_input;
         return GRO_APPC_EBADIN;
     }
