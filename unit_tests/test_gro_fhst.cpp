@@ -5,7 +5,6 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <iostream>
 #include <vector>
@@ -603,9 +602,9 @@ TEST(GroFhst, BusFramesFollowTheDbc) {
 }
 
 // GRO-4.2.4.4-R2 with the real catalogue: at 300 attitudes the search tests exactly the stars that an independent
-// angular-distance count puts within the TFOV half-diagonal (+ margin); prints the time per update (no assertion
-// on time).
-TEST(GroFhst, SearchOverRealCatalogueAndTimePerCall) {
+// angular-distance count puts within the TFOV half-diagonal (+ margin). No wall clock in unit tests (shared
+// machine): the FHST's cost is part of the device share that `./pil bench` reports.
+TEST(GroFhst, SearchOverRealCatalogueTestsTheConeStars) {
   const fh::StarCatalog& c = bsc();
   fh::FhstConfig cfg = fh::gro_fhst_config(2);
   cfg.tfov_frame_s = 0.0;
@@ -618,7 +617,6 @@ TEST(GroFhst, SearchOverRealCatalogueAndTimePerCall) {
   const double cone = std::atan(std::sqrt(2.0) * std::tan(4.0 * kDeg)) + 2e-4;
   const int n = 300;
   int tracked = 0;
-  double total_s = 0.0;
   std::size_t total_candidates = 0;
   for (int i = 0; i < n; ++i) {
     Eigen::Quaterniond q(att.gaussian(), att.gaussian(), att.gaussian(), att.gaussian());
@@ -631,15 +629,13 @@ TEST(GroFhst, SearchOverRealCatalogueAndTimePerCall) {
     t.command(cmd);
     cmd.seq = static_cast<std::uint8_t>(cmd.seq + 1);
     cmd.break_track = true;  // every call searches
-    const auto t0 = std::chrono::steady_clock::now();
     t.update(kDt, in, rng);
-    total_s += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     if (t.tracked_index() >= 0) ++tracked;
     ASSERT_EQ(t.last_candidates(), want) << i;
     total_candidates += t.last_candidates();
   }
-  std::cout << "[ FHST     ] search update over " << c.size() << " stars: " << 1e6 * total_s / n
-            << " us per call (mean of " << n << "), " << static_cast<double>(total_candidates) / n
+  std::cout << "[ FHST     ] search update over " << c.size() << " stars: "
+            << static_cast<double>(total_candidates) / n
             << " candidates in the cone, " << tracked << "/" << n << " attitudes acquired a V <= 3 star\n";
   EXPECT_GT(tracked, 0);
   EXPECT_LT(tracked, n);

@@ -5,7 +5,6 @@
 // the seed and gro.dbc), or conservation laws.
 #include <gtest/gtest.h>
 
-#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <map>
@@ -301,10 +300,8 @@ TEST(GroSim, TorqueFreeDynamicsConserveMomentum) {
   sim::GroSim s(c);
   const Eigen::Vector3d H0 = s.momentum_inertial();
   const double w3_0 = s.wheel_speeds_relative()[2];
-  const auto t0 = std::chrono::steady_clock::now();
   const uint64_t n = uint64_t(std::ceil(600.0 / kTickS));
   for (uint64_t k = 0; k < n; ++k) s.propagate(k * kTick, (k + 1) * kTick);
-  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   const Eigen::Vector3d H1 = s.momentum_inertial();
   EXPECT_LT((H1 - H0).norm() / H0.norm(), 1e-9) << "H0 " << H0.transpose() << " H1 " << H1.transpose();
   EXPECT_GT(w3_0, 4.0);
@@ -313,7 +310,8 @@ TEST(GroSim, TorqueFreeDynamicsConserveMomentum) {
   EXPECT_LT(std::abs(s.wheel_speeds_relative()[2]), 0.05);
   EXPECT_GT(s.body_rate().norm(), 1e-3);  // the body really moved
   EXPECT_EQ(s.integrator_counters().halvings_refused, 0u);
-  EXPECT_LT(wall, 1.0);
+  // no wall-clock assertion here (shared machine): the propagation speed is a figure of `./pil bench`
+  // (gro-sim-orbit sim/wall and its integrator share)
 }
 
 // DESIGN sec 6 (faults scheduled in simulation time): FSS head 1 dead from t = 1.28 s: the frames before report the
