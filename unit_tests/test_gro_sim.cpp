@@ -289,6 +289,50 @@ TEST(GroSim, BadFramesAreCounted) {
   EXPECT_EQ(s.rwa().commanded_counts()[0], 0);
 }
 
+// The simulation time moves only with the state (issue 12): sensor frames are sampled at the state's time, and a
+// propagate() starts where the last one ended. A caller that asks for frames at another time, or propagates from
+// another time, gets std::logic_error and the simulator is left as it was (before the fix, sensor_frames() moved
+// t_s_ to the requested time without integrating, so the frames and the next propagate() used a state of another
+// time). The lockstep order (sensor_frames(t_k), propagate(t_k, t_k+1)) never trips it.
+TEST(GroSim, TimeMovesOnlyWithTheState) {
+  sim::GroSim s(torque_free_dynamics());
+  Stepper st{s};
+  for (int i = 0; i < 4; ++i) EXPECT_NO_THROW(st.tick());  // the lockstep order
+  const double t = s.time_s();
+  EXPECT_DOUBLE_EQ(t, 4 * kTickS);
+  const Eigen::Quaterniond q = s.attitude();
+  std::vector<sim::CanFrame> out;
+  // frames one tick ahead of the state (no propagate in between): refused
+  EXPECT_THROW(s.sensor_frames(5 * kTick, out), std::logic_error);
+  // and behind it (a rewind)
+  EXPECT_THROW(s.sensor_frames(3 * kTick, out), std::logic_error);
+  // a propagate that skips a tick (t0 != the state's time) or restarts behind it: refused
+  EXPECT_THROW(s.propagate(5 * kTick, 6 * kTick), std::logic_error);
+  EXPECT_THROW(s.propagate(3 * kTick, 4 * kTick), std::logic_error);
+  EXPECT_TRUE(out.empty());
+  EXPECT_EQ(s.time_s(), t);  // unchanged by the refused calls
+  EXPECT_EQ(s.attitude().coeffs(), q.coeffs());
+  // at the state's time both work, and the run goes on
+  EXPECT_NO_THROW(s.sensor_frames(4 * kTick, out));
+  EXPECT_FALSE(out.empty());
+  EXPECT_NO_THROW(s.propagate(4 * kTick, 5 * kTick));
+  EXPECT_DOUBLE_EQ(s.time_s(), 5 * kTickS);
+}
+
+// The SA and HGA drives' advance() throws for dt <= 0; the only caller, propagate() (step_drives(t1 - t0)), refuses
+// t1_us <= t0_us (std::invalid_argument) and, for times so large that two microsecond counts round to the same double
+// second (beyond ~4.5e9 s), dt == 0 (std::logic_error), before any drive is stepped.
+TEST(GroSim, PropagateNeverStepsTheDrivesWithZeroDt) {
+  sim::GroSim s(torque_free_dynamics());
+  EXPECT_THROW(s.propagate(0, 0), std::invalid_argument);
+  const uint64_t big = uint64_t(1) << 60;  // 2^60 us: 2^60 + 1 converts to the same double
+  ASSERT_EQ(double(big + 1) / 1e6, double(big) / 1e6);
+  EXPECT_THROW(s.propagate(big, big + 1), std::logic_error);
+  EXPECT_EQ(s.time_s(), 0.0);
+  Stepper st{s};
+  EXPECT_NO_THROW(st.tick());
+}
+
 // GRO-4.2.1.6-R3, GRO-4.1.1-R6, GRO-4.2.1.6-R4: with every external torque off, the total angular momentum in
 // inertial axes is constant (L_T' = L_T x w in body) while the body tumbles and friction (internal) slows the
 // wheels, one of them to rest: |H(600 s) - H(0)| / |H(0)| < 1e-9.

@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 #include <stdexcept>
 
@@ -416,6 +417,22 @@ void GroSim::integrate(double t0, double t1) {
 void GroSim::propagate(uint64_t t0_us, uint64_t t1_us) {
   if (t1_us <= t0_us) throw std::invalid_argument("GroSim::propagate: t1 must be after t0");
   const double t0 = double(t0_us) / 1e6, t1 = double(t1_us) / 1e6;
+  // dt = t1 - t0 > 0 is what the drives (GroSaDrive/GroHgaDrive::advance throw for dt <= 0), the thrusters and the
+  // integrator need. For t1_us > t0_us it holds while the spacing of doubles stays below 1 us (t < 2^52 us, about
+  // 4.5e9 s); beyond, two us counts can round to the same second: refused here, before anything is stepped.
+  if (!(t1 > t0)) {
+    char msg[200];
+    std::snprintf(msg, sizeof msg, "GroSim::propagate: t0_us = %llu and t1_us = %llu give the same time in seconds",
+                  static_cast<unsigned long long>(t0_us), static_cast<unsigned long long>(t1_us));
+    throw std::logic_error(msg);
+  }
+  // The state is at t_s_; a tick that starts elsewhere would integrate it from the wrong time (a gap moves the clock
+  // without the dynamics, an overlap runs a stretch twice).
+  if (std::abs(t0 - t_s_) > 1e-9) {
+    char msg[200];
+    std::snprintf(msg, sizeof msg, "GroSim::propagate: t0 = %.6f s is not the state's time %.6f s", t0, t_s_);
+    throw std::logic_error(msg);
+  }
   {
     const AddElapsed timer{&cost_.devices_s};
     apply_faults(t0_us);

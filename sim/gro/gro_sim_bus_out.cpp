@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <cstring>
 #include <stdexcept>
 
@@ -255,12 +256,19 @@ void GroSim::push_sensors_odd(uint64_t, const Env& e, const Kinematics& s, std::
 
 void GroSim::sensor_frames(uint64_t t_us, std::vector<CanFrame>& out) {
   const AddElapsed timer{&cost_.devices_s};
-  apply_faults(t_us);
+  // The frames are the truth state sampled at its own time: t must be the time the last propagate() ended at (0
+  // before any). Moving t_s_ to t here without integrating would report the state of another time and make the next
+  // propagate() integrate that state from the wrong time (a silent time jump), so a mismatch is a caller's error.
+  // The lockstep harness calls sensor_frames(t_k) after propagate(t_k-1, t_k): exactly equal (the same us -> s
+  // conversion).
   const double t = double(t_us) / 1e6;
   if (std::abs(t - t_s_) > 1e-9) {
-    // The harness samples at the propagated time; a caller that does not is given the truth state at t_s_.
-    t_s_ = t;
+    char msg[200];
+    std::snprintf(msg, sizeof msg,
+                  "GroSim::sensor_frames: t = %.6f s is not the state's time %.6f s (propagate() to t first)", t, t_s_);
+    throw std::logic_error(msg);
   }
+  apply_faults(t_us);
   if (env_.t != t_s_) env_ = env_at(t_s_, true);
   const uint64_t k = t_us / cfg_.tick_us;
   const std::size_t n0 = out.size();
