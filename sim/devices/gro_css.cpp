@@ -38,8 +38,8 @@ void draw_gro_css_unit_errors(GroCssConfig& cfg, Rng& rng) {
 }
 
 GroCss::GroCss(const GroCssConfig& config, Rng rng) : config_(config), rng_(rng), enabled_(config.initial_enabled) {
-  if (!(config.counts_at_normal > 0.0) || config.max_count <= 0 || config.max_count > 65535) {
-    throw std::invalid_argument("GroCss: K_c must be positive and max count in 1..65535");
+  if (!(config.counts_at_normal > 0.0) || config.max_count <= 0 || config.max_count > kGroCssMaxCount) {
+    throw std::invalid_argument("GroCss: K_c must be positive and max count in 1..4095 (the 12-bit CSSn_COUNT)");
   }
   for (const double s : config.noise_sigma_rad) {
     if (!(s >= 0.0)) {

@@ -30,12 +30,13 @@
 
 #include "core/rng.hpp"
 #include "devices/gro_fault.hpp"
+#include "gro_icd_scales.h"
 
 namespace sim {
 
 constexpr int kGroCssCells = 4;
 constexpr double kGroCssCountsAtNormal = 3307.6;  ///< K_c (gro.dbc, digest I K15: 1/(sqrt 2 CSF))
-constexpr int kGroCssMaxCount = 4095;             ///< 12-bit register
+constexpr int kGroCssMaxCount = (1 << GRO_ICD_CSS_CSS1_COUNT_BITS) - 1;  ///< 4095: 12-bit register (gro.dbc CSSn_COUNT)
 /// Half-width of the per-cell scale-factor error: the 12.6 % "variation" of Sec 1.2.1.5 read as a total spread,
 /// eps ~ U(-6.3 %, +6.3 %) [decision].
 constexpr double kGroCssScaleHalfSpread = 0.063;

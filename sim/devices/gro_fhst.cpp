@@ -137,10 +137,17 @@ std::int16_t angle_counts(double angle_rad, double lsb_rad, int limit) {
 
 namespace {
 
+// FHSTn_MAG: a signed field of GRO_ICD_FHST1_FHST1_MAG_BITS (16) bits (gro.dbc)
+static_assert(GRO_ICD_FHST1_FHST1_MAG_BITS == 16 && GRO_ICD_FHST1_FHST1_MAG_SIGNED == 1 &&
+                  GRO_ICD_FHST2_FHST2_MAG_BITS == 16 && GRO_ICD_FHST2_FHST2_MAG_SIGNED == 1,
+              "FHSTn_MAG is packed from an int16");
+constexpr double kMagCountMin = -static_cast<double>(1L << (GRO_ICD_FHST1_FHST1_MAG_BITS - 1));
+constexpr double kMagCountMax = static_cast<double>((1L << (GRO_ICD_FHST1_FHST1_MAG_BITS - 1)) - 1);
+
 std::int16_t mag_counts(double mag, double lsb) {
   const double c = std::round(mag / lsb);
   if (std::isnan(c)) return 0;
-  return static_cast<std::int16_t>(std::clamp(c, -32768.0, 32767.0));
+  return static_cast<std::int16_t>(std::clamp(c, kMagCountMin, kMagCountMax));
 }
 
 /// True if unit vector `body_dir` (may be zero = absent) lies within `half_angle` of the boresight.

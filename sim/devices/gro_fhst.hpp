@@ -72,15 +72,23 @@
 #include "core/rng.hpp"
 #include "core/sim_model.hpp"
 #include "devices/gro_fault.hpp"
+#include "gro_icd_scales.h"
 
 namespace sim::fhst {
 
 constexpr double kPi = 3.14159265358979323846;
 constexpr double kDegToRad = kPi / 180.0;
 constexpr double kArcsecToRad = kPi / 648000.0;
-constexpr double kKstRad = 3.3937e-5;                ///< H, V LSB: 7 arcsec (DBC factor, digest I K17)
-constexpr int kCountLimit = 2047;                     ///< 12-bit signed H, V
-constexpr double kIntensityLsbMag = 0.01;             ///< digest I: intensity in 0.01 mag
+constexpr double kKstRad = GRO_ICD_FHST1_FHST1_H_SCALE;  ///< H, V LSB: 7 arcsec, 3.3937e-5 rad (gro.dbc, digest I K17)
+static_assert(GRO_ICD_FHST1_FHST1_V_SCALE == kKstRad && GRO_ICD_FHST2_FHST2_H_SCALE == kKstRad &&
+                  GRO_ICD_FHST2_FHST2_V_SCALE == kKstRad && GRO_ICD_OBC_FHST1_CMD_RFOV_H_SCALE == kKstRad &&
+                  GRO_ICD_OBC_FHST1_CMD_RFOV_V_SCALE == kKstRad && GRO_ICD_OBC_FHST2_CMD_RFOV_H_SCALE == kKstRad &&
+                  GRO_ICD_OBC_FHST2_CMD_RFOV_V_SCALE == kKstRad,
+              "gro.dbc: one KST for both trackers' H, V and RFOV");
+/// 12-bit signed H, V: the tracker's own register, carried in the 16-bit DBC field (a device limit, not the DBC's)
+constexpr int kCountLimit = 2047;
+constexpr double kIntensityLsbMag = GRO_ICD_FHST1_FHST1_MAG_SCALE;  ///< intensity in 0.01 mag (gro.dbc, digest I)
+static_assert(GRO_ICD_FHST2_FHST2_MAG_SCALE == kIntensityLsbMag, "gro.dbc: one intensity LSB for both trackers");
 constexpr double kTfovHalfRad = 4.0 * kDegToRad;      ///< 8 x 8 deg TFOV
 constexpr double kRfovHalfRad = 0.75 * kDegToRad;     ///< 1.5 x 1.5 deg RFOV
 constexpr double kNoiseSigmaRad = 10.0 * kArcsecToRad;  ///< 10 arcsec 1 sigma

@@ -28,13 +28,22 @@
 
 #include "core/rng.hpp"
 #include "devices/gro_fault.hpp"
+#include "gro_icd_scales.h"
 
 namespace sim {
 
 constexpr int kGroFssHeads = 2;
-constexpr double kGroFssTanOffset = -0.62487;  ///< AF11 = AF21 (Table 6-3): tan at count 0
-constexpr double kGroFssTanLsb = 7.628e-5;     ///< AF12 = AF22 (Table 6-3): tan per count
-constexpr int kGroFssMaxCount = 16383;         ///< 14-bit register
+/// AF11 = AF21 (Table 6-3): tan at count 0, -0.62487 (gro.dbc FSS_Hn_ALPHA/BETA offset)
+constexpr double kGroFssTanOffset = GRO_ICD_FSS_FSS_H1_ALPHA_OFFSET;
+/// AF12 = AF22 (Table 6-3): tan per count, 7.628e-5 (gro.dbc FSS_Hn_ALPHA/BETA factor)
+constexpr double kGroFssTanLsb = GRO_ICD_FSS_FSS_H1_ALPHA_SCALE;
+static_assert(GRO_ICD_FSS_FSS_H1_BETA_SCALE == kGroFssTanLsb && GRO_ICD_FSS_FSS_H2_ALPHA_SCALE == kGroFssTanLsb &&
+                  GRO_ICD_FSS_FSS_H2_BETA_SCALE == kGroFssTanLsb &&
+                  GRO_ICD_FSS_FSS_H1_BETA_OFFSET == kGroFssTanOffset &&
+                  GRO_ICD_FSS_FSS_H2_ALPHA_OFFSET == kGroFssTanOffset &&
+                  GRO_ICD_FSS_FSS_H2_BETA_OFFSET == kGroFssTanOffset,
+              "gro.dbc: one AF11/AF12 for both heads and axes");
+constexpr int kGroFssMaxCount = (1 << GRO_ICD_FSS_FSS_H1_ALPHA_BITS) - 1;  ///< 16383: 14-bit register (gro.dbc)
 constexpr double kGroFssHalfFovRad = 32.0 * 3.14159265358979323846 / 180.0;  ///< Sec 1.2.1.4: 64 x 64 deg
 /// 1-sigma angle noise per axis: the 0.019 deg "nominal accuracy" of Sec 1.2.1.4 read as 1-sigma [decision].
 constexpr double kGroFssNoiseSigmaRad = 0.019 * 3.14159265358979323846 / 180.0;

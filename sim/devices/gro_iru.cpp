@@ -6,6 +6,13 @@
 #include <stdexcept>
 #include <string>
 
+#include "gro_icd_scales.h"
+
+// The pulse counters wrap modulo 2^16 through std::uint16_t: the width of gro.dbc IRU_CH1..6.
+static_assert(GRO_ICD_IRU_A_IRU_CH1_BITS == 16 && GRO_ICD_IRU_A_IRU_CH4_BITS == 16 &&
+                  GRO_ICD_IRU_B_IRU_CH5_BITS == 16 && GRO_ICD_IRU_B_IRU_CH6_BITS == 16,
+              "IRU_CHn are 16-bit counters");
+
 namespace sim {
 
 namespace {

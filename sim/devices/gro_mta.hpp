@@ -36,11 +36,22 @@
 #include <array>
 #include <cstdint>
 
+#include "gro_icd_scales.h"
+
 namespace sim {
 
 constexpr int kGroTorquers = 3;
 constexpr double kGroMtaXtde = 1.02228;                           ///< counts per A m^2 (seed Table 6-3, line 3159)
 constexpr double kGroMtaCountLsbAm2 = 1.0 / kGroMtaXtde;          ///< 0.97821 A m^2 per count (S of 4-57)
+// Kept as 1/XTDE = 0.97820557968... on purpose: gro.dbc's OBC_MTA/ACE_MTA/MTA_DPM factor 0.97821 is that value rounded
+// to 5 digits (its own comment: "counts of 1/XTDE = 0.97821 A m2"); the hardware is XTDE (seed Table 6-3). Using the
+// decimal factor would change every torquer dipole by 4.5e-6 relative (the truth's magnetic torque and the DPM
+// counts). The check ties the two: the DBC factor must stay the rounding of 1/XTDE.
+static_assert(GRO_ICD_OBC_MTA_MTORQ1_SCALE - kGroMtaCountLsbAm2 < 0.5e-5 &&
+                  kGroMtaCountLsbAm2 - GRO_ICD_OBC_MTA_MTORQ1_SCALE < 0.5e-5 &&
+                  GRO_ICD_ACE_MTA_MTORQ1_SCALE == GRO_ICD_OBC_MTA_MTORQ1_SCALE &&
+                  GRO_ICD_MTA_DPM_DPM_X_SCALE == GRO_ICD_OBC_MTA_MTORQ1_SCALE,
+              "gro.dbc MTORQn / DPM_n factor is 1/XTDE to 5 digits");
 constexpr int kGroMtaMaxCounts = 2047;
 constexpr double kGroMtaSaturationAm2 = 2000.0;                   ///< Sec 1.2.1.6 maximum dipole
 constexpr double kGroMtaResidualAm2 = 20.0;                       ///< Sec 1.2.1.6 "< 20 A m^2": the bound [decision]

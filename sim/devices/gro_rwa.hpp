@@ -44,10 +44,17 @@
 #include <cstdint>
 #include <vector>
 
+#include "gro_icd_scales.h"
+
 namespace sim {
 
 constexpr int kGroRwaWheels = 4;
-constexpr double kGroRwCountLsbNm = 4.2256e-4;                            ///< N m per count at zero speed (gro.dbc)
+constexpr double kGroRwCountLsbNm = GRO_ICD_OBC_RW_RW1_CMD_SCALE;  ///< 4.2256e-4 N m per count at zero speed (gro.dbc)
+static_assert(GRO_ICD_OBC_RW_RW2_CMD_SCALE == kGroRwCountLsbNm && GRO_ICD_OBC_RW_RW3_CMD_SCALE == kGroRwCountLsbNm &&
+                  GRO_ICD_OBC_RW_RW4_CMD_SCALE == kGroRwCountLsbNm && GRO_ICD_ACE_RW_RW1_CMD_SCALE == kGroRwCountLsbNm &&
+                  GRO_ICD_ACE_RW_RW2_CMD_SCALE == kGroRwCountLsbNm && GRO_ICD_ACE_RW_RW3_CMD_SCALE == kGroRwCountLsbNm &&
+                  GRO_ICD_ACE_RW_RW4_CMD_SCALE == kGroRwCountLsbNm,
+              "gro.dbc: one wheel command LSB");
 constexpr int kGroRwMaxCounts = 2047;                                     ///< 12-bit signed command register
 constexpr double kGroRwMaxTorqueNm = kGroRwMaxCounts * kGroRwCountLsbNm;  ///< 0.86498 N m
 constexpr double kGroRwRpmToRadS = 3.14159265358979323846 / 30.0;         ///< rad/s per rpm

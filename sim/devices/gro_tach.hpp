@@ -26,12 +26,13 @@
 
 #include "core/rng.hpp"
 #include "devices/gro_fault.hpp"
+#include "gro_icd_scales.h"
 
 namespace sim {
 
 constexpr int kGroTachWheels = 4;
 constexpr double kGroTachCountsPerRev = 60.0;  ///< digest I K10
-constexpr int kGroTachModulus = 4096;          ///< 12-bit register
+constexpr int kGroTachModulus = 1 << GRO_ICD_TACH_TACH1_COUNT_BITS;  ///< 4096: 12-bit register (gro.dbc TACHn_COUNT)
 
 /// Seed Sec 4.2.4.5 step 1: wheel speed (rad/s) from its momentum along the spin axis (N m s) and inertia (kg m^2).
 double gro_wheel_speed(double momentum_Nms, double inertia_kgm2);

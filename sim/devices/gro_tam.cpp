@@ -80,8 +80,9 @@ Eigen::Matrix3d gro_tam_misalignment(double phi_rad, double theta_rad, double ps
 GroTamUnitConfig::GroTamUnitConfig() : coupling_T_per_Am2(gro_tam_coupling_from_kb(gro_tam_kb_table())) {}
 
 GroTam::GroTam(const GroTamConfig& config, Rng rng) : config_(config), rng_(rng) {
-  if (!(config.lsb_T != 0.0) || !std::isfinite(config.lsb_T) || config.max_count <= 0 || config.max_count > 32767) {
-    throw std::invalid_argument("GroTam: LSB must be non-zero and max count in 1..32767");
+  if (!(config.lsb_T != 0.0) || !std::isfinite(config.lsb_T) || config.max_count <= 0 ||
+      config.max_count > kGroTamFieldMaxCount) {
+    throw std::invalid_argument("GroTam: LSB must be non-zero and max count in 1..32767 (the TAMn field)");
   }
   for (int t = 0; t < kGroTams; ++t) {
     const auto u = static_cast<std::size_t>(t);

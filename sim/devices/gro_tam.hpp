@@ -27,12 +27,19 @@
 
 #include "core/rng.hpp"
 #include "devices/gro_fault.hpp"
+#include "gro_icd_scales.h"
 
 namespace sim {
 
 constexpr int kGroTams = 2;
-constexpr double kGroTamCmsGaussPerCount = -3.315e-4;                 ///< CMS (Table 6-3, gro.dbc)
-constexpr double kGroTamLsbT = kGroTamCmsGaussPerCount * 1e-4;        ///< -3.315e-8 T per count
+constexpr double kGroTamLsbT = GRO_ICD_TAM1_TAM1_X_SCALE;            ///< CMS = -3.315e-8 T per count (gro.dbc)
+constexpr double kGroTamCmsGaussPerCount = kGroTamLsbT * 1e4;         ///< CMS in G per count (Table 6-3: -3.315e-4)
+static_assert(GRO_ICD_TAM1_TAM1_Y_SCALE == kGroTamLsbT && GRO_ICD_TAM1_TAM1_Z_SCALE == kGroTamLsbT &&
+                  GRO_ICD_TAM2_TAM2_X_SCALE == kGroTamLsbT && GRO_ICD_TAM2_TAM2_Y_SCALE == kGroTamLsbT &&
+                  GRO_ICD_TAM2_TAM2_Z_SCALE == kGroTamLsbT,
+              "gro.dbc: one CMS for both magnetometers' axes");
+/// The largest max_count a TAMn_X/Y/Z field (16-bit signed, gro.dbc) can carry.
+constexpr int kGroTamFieldMaxCount = (1 << (GRO_ICD_TAM1_TAM1_X_BITS - 1)) - 1;
 constexpr int kGroTamMaxCount = 4095;                                 ///< 13-bit signed register
 constexpr double kGroXtdeCountsPerAm2 = 1.02228;                      ///< XTDE (Table 5-2)
 /// 1-sigma noise per axis: "< 6 mV peak to peak" at 10 V / 1600 mG is 0.96 mG = 9.6e-8 T p-p, read as 6 sigma

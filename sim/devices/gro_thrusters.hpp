@@ -50,6 +50,8 @@
 #include <array>
 #include <cstdint>
 
+#include "gro_icd_scales.h"
+
 namespace sim {
 
 constexpr int kGroActs = 8;
@@ -64,8 +66,10 @@ constexpr double kGroOatRiseS = 0.050;
 constexpr double kGroOatFallS = 0.100;
 constexpr double kGroActIspS = 220.0;              ///< representative hydrazine values [decision]
 constexpr double kGroOatIspS = 230.0;
-constexpr double kGroOatTimerLsbS = 0.128;         ///< gro.dbc TIMER_LOAD
-constexpr std::uint16_t kGroOatTimerNoChange = 65535;
+constexpr double kGroOatTimerLsbS = GRO_ICD_OBC_OAT_TIMER_LOAD_SCALE;  ///< 0.128 s per count (gro.dbc TIMER_LOAD)
+static_assert(GRO_ICD_ACE_OAT_TIMER_LOAD_SCALE == kGroOatTimerLsbS, "gro.dbc: one TIMER_LOAD LSB for OBC and ACE");
+/// TIMER_LOAD all ones (65535, 16 bits) = no change
+constexpr std::uint16_t kGroOatTimerNoChange = static_cast<std::uint16_t>((1UL << GRO_ICD_OBC_OAT_TIMER_LOAD_BITS) - 1);
 constexpr double kGroThrusterG0 = 9.80665;       ///< m/s^2, for Isp
 
 /// Index of ACT n (1..8) and of OAT n (1..4 = A..D).

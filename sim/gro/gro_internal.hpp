@@ -78,6 +78,8 @@
 
 #include "env/surface_torques.hpp"
 
+#include "gro_icd_scales.h"
+
 namespace sim {
 
 /// One rigid part of the spacecraft in the reference geometry (every joint angle 0).
@@ -243,7 +245,14 @@ struct GroSaDriveCommand {
 /// One solar-array drive (stepper), the semantics of gro.dbc / digest I (see the file comment).
 class GroSaDrive {
  public:
+  /// 2 pi/16384 rad per step, as gro.dbc's OBC_SA/SA_POS comments state: its SAn_TARGET/SAn_POS factor 0.000383495 is
+  /// this value rounded (3.8349519697e-4); the model keeps the exact step (the decimal would move the arrays by
+  /// 5.1e-7 relative, changing the truth's SA angles, CSS shadowing and the inertia with internal motion).
   static constexpr double kStepRad = 2.0 * 3.14159265358979323846 / 16384.0;
+  static_assert(GRO_ICD_SA_POS_SA1_POS_SCALE - kStepRad < 0.5e-9 && kStepRad - GRO_ICD_SA_POS_SA1_POS_SCALE < 0.5e-9 &&
+                    GRO_ICD_OBC_SA_SA1_TARGET_SCALE == GRO_ICD_SA_POS_SA1_POS_SCALE &&
+                    GRO_ICD_ACE_SA_SA1_TARGET_SCALE == GRO_ICD_SA_POS_SA1_POS_SCALE,
+                "gro.dbc SA factor is 2 pi/16384 to 6 digits");
   static constexpr int kTravelSteps = 4574;
 
   explicit GroSaDrive(int position_steps = 0);
@@ -275,7 +284,15 @@ class GroSaDrive {
 /// The HGA az/el gimbal drives (OBC_HGA / HGA_POS, gro.dbc).
 class GroHgaDrive {
  public:
+  /// 2^-13 rad per step = resolver count (RPC), as gro.dbc's OBC_HGA/HGA_POS comments state: its ANAZ/AZRES factor
+  /// 0.00012207 is 2^-13 = 1.220703125e-4 rounded; the model keeps the exact binary step (the decimal would move the
+  /// gimbals by 2.6e-5 relative, changing the truth's HGA angles and, with internal motion, the dynamics).
   static constexpr double kStepRad = 1.0 / 8192.0;
+  static_assert(GRO_ICD_HGA_POS_AZRES_SCALE - kStepRad < 0.5e-8 && kStepRad - GRO_ICD_HGA_POS_AZRES_SCALE < 0.5e-8 &&
+                    GRO_ICD_HGA_POS_ELRES_SCALE == GRO_ICD_HGA_POS_AZRES_SCALE &&
+                    GRO_ICD_OBC_HGA_ANAZ_SCALE == GRO_ICD_HGA_POS_AZRES_SCALE &&
+                    GRO_ICD_OBC_HGA_ANEL_SCALE == GRO_ICD_HGA_POS_AZRES_SCALE,
+                "gro.dbc HGA factor is 2^-13 to 5 digits");
   static constexpr int kAzStopSteps = 28595;  ///< floor(200 deg / 2^-13 rad)
   static constexpr int kElStopSteps = 15727;  ///< floor(110 deg / 2^-13 rad)
 

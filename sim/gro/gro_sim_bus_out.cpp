@@ -11,6 +11,7 @@
 
 #include "gro/gro_sim_detail.hpp"
 #include "gro_icd.h"
+#include "gro_icd_scales.h"
 
 namespace sim {
 
@@ -63,9 +64,23 @@ CanFrame encode_fhst_frame(int unit, const FhstSample& s) {
 
 namespace {
 
+// HGA_POS AZRES/ELRES and SA_POS SAn_POS: signed fields of 16 bits (gro.dbc); the steps saturate at their range.
+static_assert(GRO_ICD_HGA_POS_AZRES_BITS == 16 && GRO_ICD_HGA_POS_AZRES_SIGNED == 1 &&
+                  GRO_ICD_HGA_POS_ELRES_BITS == 16 && GRO_ICD_HGA_POS_ELRES_SIGNED == 1 &&
+                  GRO_ICD_SA_POS_SA1_POS_BITS == 16 && GRO_ICD_SA_POS_SA1_POS_SIGNED == 1 &&
+                  GRO_ICD_SA_POS_SA2_POS_BITS == 16 && GRO_ICD_SA_POS_SA2_POS_SIGNED == 1,
+              "the step positions are packed from int16");
 int16_t sat16(long v) {
-  return static_cast<int16_t>(std::clamp<long>(v, -32768, 32767));
+  constexpr long kMin = -(1L << (GRO_ICD_HGA_POS_AZRES_BITS - 1)), kMax = (1L << (GRO_ICD_HGA_POS_AZRES_BITS - 1)) - 1;
+  return static_cast<int16_t>(std::clamp<long>(v, kMin, kMax));
 }
+
+// SCLK_FRAC: 2^-GRO_ICD_SCLK_SCLK_FRAC_BITS s per count. The DBC factor 1.525878906e-05 is 2^-16 rounded to 10
+// digits; the counter is binary, so the fraction is scaled by ldexp with the bit count (exact), as the flight side
+// (gro_obc_rx.c) reads it.
+constexpr double kSclkFracMaxCount = static_cast<double>((1UL << GRO_ICD_SCLK_SCLK_FRAC_BITS) - 1);
+// HW_STATUS OAT_TIMER: unsigned 16-bit count of GRO_ICD_HW_STATUS_OAT_TIMER_SCALE s
+constexpr double kOatTimerMaxCount = static_cast<double>((1UL << GRO_ICD_HW_STATUS_OAT_TIMER_BITS) - 1);
 
 CanFrame make_frame(uint32_t id, int len, const uint8_t* data) {
   CanFrame f;
@@ -139,7 +154,8 @@ void GroSim::push_sensors_every(uint64_t k, const Env&, const Kinematics& s, std
     }
     gro_icd_sclk_t m{};
     m.sclk_s = static_cast<uint32_t>(std::fmod(whole, 4294967296.0));
-    m.sclk_frac = static_cast<uint16_t>(std::min(65535.0, std::floor(frac * 65536.0)));
+    m.sclk_frac = static_cast<uint16_t>(
+        std::min(kSclkFracMaxCount, std::floor(std::ldexp(frac, static_cast<int>(GRO_ICD_SCLK_SCLK_FRAC_BITS)))));
     m.sclk_valid = 1;
     m.sclk_sync = 1;
     m.sclk_seq = static_cast<uint8_t>(k & 0xFFu);
@@ -315,7 +331,8 @@ void GroSim::sensor_frames(uint64_t t_us, std::vector<CanFrame>& out) {
     m.pe_bank2 = oat_bank2_;
     m.pe_source = static_cast<uint8_t>(sources_.pe_act);
     m.oat_timer =
-        static_cast<uint16_t>(std::min(65535.0, std::floor(thr_.oat_timer_remaining_s(t_s_) / kGroOatTimerLsbS)));
+        static_cast<uint16_t>(std::min(kOatTimerMaxCount,
+                                       std::floor(thr_.oat_timer_remaining_s(t_s_) / GRO_ICD_HW_STATUS_OAT_TIMER_SCALE)));
     m.act_last_mask = thr_.act_last_fired_mask();
     push(out, GRO_ICD_HW_STATUS_FRAME_ID, m, gro_icd_hw_status_pack);
     hw_changed_ = false;
