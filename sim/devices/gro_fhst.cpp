@@ -137,6 +137,16 @@ std::int16_t angle_counts(double angle_rad, double lsb_rad, int limit) {
 
 namespace {
 
+// The device's count limit times the DBC factor is the DBC field's stated range (gro.dbc [min|max], printed to ~9
+// digits): the register and the interface contract agree.
+constexpr bool dbc_range_matches(double limit_physical, double dbc_bound) {
+  const double d = limit_physical - dbc_bound, tol = 1e-8 * (dbc_bound < 0 ? -dbc_bound : dbc_bound);
+  return d <= tol && -d <= tol;
+}
+static_assert(dbc_range_matches(kCountLimit * kKstRad, GRO_ICD_FHST1_FHST1_H_MAX) &&
+                  dbc_range_matches(-kCountLimit * kKstRad, GRO_ICD_FHST1_FHST1_H_MIN),
+              "FHST H/V: +-2047 counts of KST = the DBC range");
+
 // FHSTn_MAG: a signed field of GRO_ICD_FHST1_FHST1_MAG_BITS (16) bits (gro.dbc)
 static_assert(GRO_ICD_FHST1_FHST1_MAG_BITS == 16 && GRO_ICD_FHST1_FHST1_MAG_SIGNED == 1 &&
                   GRO_ICD_FHST2_FHST2_MAG_BITS == 16 && GRO_ICD_FHST2_FHST2_MAG_SIGNED == 1,

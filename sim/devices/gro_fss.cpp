@@ -7,6 +7,19 @@
 
 namespace sim {
 
+namespace {
+
+// The device's count limit times the DBC factor is the DBC field's stated range (gro.dbc [min|max], printed to ~9
+// digits): the register and the interface contract agree.
+constexpr bool dbc_range_matches(double limit_physical, double dbc_bound) {
+  const double d = limit_physical - dbc_bound, tol = 1e-8 * (dbc_bound < 0 ? -dbc_bound : dbc_bound);
+  return d <= tol && -d <= tol;
+}
+static_assert(dbc_range_matches(kGroFssTanOffset + kGroFssMaxCount * kGroFssTanLsb, GRO_ICD_FSS_FSS_H1_ALPHA_MAX),
+              "FSS: counts 0..16383 = the DBC range");
+
+}  // namespace
+
 Eigen::Matrix3d gro_fss_mounting(int head) {
   Eigen::Matrix3d m;
   if (head == 0) {

@@ -9,6 +9,17 @@
 namespace sim {
 
 namespace {
+
+// The device's count limit times the DBC factor is the DBC field's stated range (gro.dbc [min|max], printed to ~9
+// digits): the register and the interface contract agree.
+constexpr bool dbc_range_matches(double limit_physical, double dbc_bound) {
+  const double d = limit_physical - dbc_bound, tol = 1e-8 * (dbc_bound < 0 ? -dbc_bound : dbc_bound);
+  return d <= tol && -d <= tol;
+}
+// (the DBC's range is 2047 x its decimal factor 0.97821, not x 1/XTDE: see gro_mta.hpp)
+static_assert(dbc_range_matches(kGroMtaMaxCounts * GRO_ICD_OBC_MTA_MTORQ1_SCALE, GRO_ICD_OBC_MTA_MTORQ1_MAX) &&
+                  dbc_range_matches(-kGroMtaMaxCounts * GRO_ICD_OBC_MTA_MTORQ1_SCALE, GRO_ICD_OBC_MTA_MTORQ1_MIN),
+              "MTA: +-2047 counts = the DBC range");
 constexpr double kDegToRad = 3.14159265358979323846 / 180.0;
 }  // namespace
 

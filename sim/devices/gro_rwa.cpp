@@ -10,6 +10,16 @@ namespace sim {
 
 namespace {
 
+// The device's count limit times the DBC factor is the DBC field's stated range (gro.dbc [min|max], printed to ~9
+// digits): the register and the interface contract agree.
+constexpr bool dbc_range_matches(double limit_physical, double dbc_bound) {
+  const double d = limit_physical - dbc_bound, tol = 1e-8 * (dbc_bound < 0 ? -dbc_bound : dbc_bound);
+  return d <= tol && -d <= tol;
+}
+static_assert(dbc_range_matches(kGroRwMaxTorqueNm, GRO_ICD_OBC_RW_RW1_CMD_MAX) &&
+                  dbc_range_matches(-kGroRwMaxTorqueNm, GRO_ICD_OBC_RW_RW1_CMD_MIN),
+              "RWA: +-2047 counts of 4.2256e-4 N m = the DBC range");
+
 constexpr double kDegToRad = 3.14159265358979323846 / 180.0;
 
 double sgn(double x) { return x > 0.0 ? 1.0 : (x < 0.0 ? -1.0 : 0.0); }

@@ -9,6 +9,16 @@ namespace sim {
 
 namespace {
 
+// The device's count limit times the DBC factor is the DBC field's stated range (gro.dbc [min|max], printed to ~9
+// digits): the register and the interface contract agree.
+constexpr bool dbc_range_matches(double limit_physical, double dbc_bound) {
+  const double d = limit_physical - dbc_bound, tol = 1e-8 * (dbc_bound < 0 ? -dbc_bound : dbc_bound);
+  return d <= tol && -d <= tol;
+}
+static_assert(dbc_range_matches(-kGroTamMaxCount * kGroTamLsbT, GRO_ICD_TAM1_TAM1_X_MAX) &&
+                  dbc_range_matches(kGroTamMaxCount * kGroTamLsbT, GRO_ICD_TAM1_TAM1_X_MIN),
+              "TAM: +-4095 counts of CMS = the DBC range");
+
 void check_unit(int unit) {
   if (unit < 0 || unit >= kGroTams) {
     throw std::out_of_range("GroTam: unit index out of range");
