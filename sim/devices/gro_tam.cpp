@@ -9,6 +9,16 @@ namespace sim {
 
 namespace {
 
+// The device's count limit times the DBC factor is the DBC field's stated range (gro.dbc [min|max], printed to ~9
+// digits): the register and the interface contract agree.
+constexpr bool dbc_range_matches(double limit_physical, double dbc_bound) {
+  const double d = limit_physical - dbc_bound, tol = 1e-8 * (dbc_bound < 0 ? -dbc_bound : dbc_bound);
+  return d <= tol && -d <= tol;
+}
+static_assert(dbc_range_matches(-kGroTamMaxCount * kGroTamLsbT, GRO_ICD_TAM1_TAM1_X_MAX) &&
+                  dbc_range_matches(kGroTamMaxCount * kGroTamLsbT, GRO_ICD_TAM1_TAM1_X_MIN),
+              "TAM: +-4095 counts of CMS = the DBC range");
+
 void check_unit(int unit) {
   if (unit < 0 || unit >= kGroTams) {
     throw std::out_of_range("GroTam: unit index out of range");
@@ -80,8 +90,9 @@ Eigen::Matrix3d gro_tam_misalignment(double phi_rad, double theta_rad, double ps
 GroTamUnitConfig::GroTamUnitConfig() : coupling_T_per_Am2(gro_tam_coupling_from_kb(gro_tam_kb_table())) {}
 
 GroTam::GroTam(const GroTamConfig& config, Rng rng) : config_(config), rng_(rng) {
-  if (!(config.lsb_T != 0.0) || !std::isfinite(config.lsb_T) || config.max_count <= 0 || config.max_count > 32767) {
-    throw std::invalid_argument("GroTam: LSB must be non-zero and max count in 1..32767");
+  if (!(config.lsb_T != 0.0) || !std::isfinite(config.lsb_T) || config.max_count <= 0 ||
+      config.max_count > kGroTamFieldMaxCount) {
+    throw std::invalid_argument("GroTam: LSB must be non-zero and max count in 1..32767 (the TAMn field)");
   }
   for (int t = 0; t < kGroTams; ++t) {
     const auto u = static_cast<std::size_t>(t);
