@@ -31,6 +31,11 @@ import numpy as np
 from . import icd
 
 DEG = math.pi / 180.0
+# SAS angle per count [deg] and the no-solution code [counts]: hessi.dbc SAS_X.SASX1 (scale 1/128 deg, 8-bit
+# signed), seed sec 4.4 (-128 = no solution, the most negative 8-bit value)
+_SAS = icd.signal("hessi", "SAS_X", "SASX1")
+SAS_DEG_PER_COUNT = _SAS.scale
+SAS_NO_SOLUTION = -(1 << (_SAS.length - 1))
 
 
 class GroundModel:
@@ -56,9 +61,9 @@ def sas_sun_vectors(x_counts, y_counts):
     1/128 deg each (seed sec 4.4); S_x, S_y = angle (rad) as direction cosines, S_z = sqrt(1 - ...)."""
     x = np.asarray(x_counts, dtype=float).ravel()
     y = np.asarray(y_counts, dtype=float).ravel()
-    ok = ~np.isnan(x) & ~np.isnan(y) & (x != -128) & (y != -128)
-    sx = x[ok] / 128.0 * DEG
-    sy = y[ok] / 128.0 * DEG
+    ok = ~np.isnan(x) & ~np.isnan(y) & (x != SAS_NO_SOLUTION) & (y != SAS_NO_SOLUTION)
+    sx = x[ok] * SAS_DEG_PER_COUNT * DEG
+    sy = y[ok] * SAS_DEG_PER_COUNT * DEG
     return np.column_stack([sx, sy, np.sqrt(1.0 - sx * sx - sy * sy)])
 
 
@@ -81,8 +86,8 @@ def sas_counts_from_telemetry(telem):
         cx, cy = f"SAS_X.SASX{i}", f"SAS_Y.SASY{i}"
         if cx not in telem or cy not in telem:
             raise KeyError(f"telemetry has no {cx} / {cy}: was the SAS on and the bus logged every tick?")
-        xs.append(np.round(np.asarray(telem[cx], dtype=float) * 128.0))
-        ys.append(np.round(np.asarray(telem[cy], dtype=float) * 128.0))
+        xs.append(np.round(np.asarray(telem[cx], dtype=float) / icd.signal("hessi", "SAS_X", f"SASX{i}").scale))
+        ys.append(np.round(np.asarray(telem[cy], dtype=float) / icd.signal("hessi", "SAS_Y", f"SASY{i}").scale))
     return np.concatenate(xs), np.concatenate(ys)
 
 
