@@ -12,6 +12,7 @@
 #include "core/attitude.hpp"
 #include "core/rng.hpp"
 #include "devices/gro_fhst.hpp"
+#include "gro/gro_fhst_frames.hpp"
 #include "gro_icd.h"
 
 namespace {

@@ -274,14 +274,4 @@ class StarTracker {
   std::vector<int> candidates_;
 };
 
-// ---------------------------------------------------------------------------------------------------------------
-// Bus encoding (fsw/icd/gro.dbc through the generated gro_icd pack/unpack). Defined with the simulator's bus I/O
-// (sim/gro/gro_sim_bus_out.cpp, gro_sim_bus_in.cpp), the only simulator files that include the generated ICD.
-
-/// FHSTn frame (unit 1 -> 0x110, 2 -> 0x111). Throws std::invalid_argument for another unit.
-CanFrame encode_fhst_frame(int unit, const FhstSample& s);
-/// Decodes OBC_FHST1_CMD (0x046) or OBC_FHST2_CMD (0x047); returns false (cmd untouched) for another id or a
-/// short frame. `unit` receives 1 or 2.
-bool decode_fhst_command(const CanFrame& f, FhstCommand& cmd, int& unit);
-
 }  // namespace sim::fhst

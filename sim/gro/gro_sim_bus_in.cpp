@@ -7,6 +7,7 @@
 #include <algorithm>
 
 #include "gro/gro_sim_detail.hpp"
+#include "gro/gro_fhst_frames.hpp"
 #include "gro_icd.h"
 
 namespace sim {

@@ -10,6 +10,7 @@
 #include <stdexcept>
 
 #include "gro/gro_sim_detail.hpp"
+#include "gro/gro_fhst_frames.hpp"
 #include "gro_icd.h"
 #include "gro_icd_scales.h"
 

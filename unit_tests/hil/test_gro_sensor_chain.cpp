@@ -19,6 +19,7 @@
 #include "devices/gro_iru.hpp"
 #include "devices/gro_tach.hpp"
 #include "devices/gro_tam.hpp"
+#include "gro/gro_fhst_frames.hpp"
 #include "gro_icd.h"
 #include "gro_icd_scales.h"
 

@@ -71,18 +71,6 @@ FIELD_BITS_ARE(HESSI_ICD_TLM_TAU_THETA_BS, 16);
 FIELD_BITS_ARE(HESSI_ICD_TLM_TAU_DEWEIGHT, 8);
 FIELD_BITS_ARE(HESSI_ICD_TLM_STATUS_ST_ACQ2_NORM_TIMER, 8);
 
-/* v saturated to 16 bits for a telemetry counter field. DESIGN.md Sec 7 (counters in telemetry). */
-static uint16_t sat_u16(uint32_t v)
-{
-    return (v > 0xFFFFu) ? (uint16_t)0xFFFFu : (uint16_t)v;
-}
-
-/* v saturated to 8 bits for a telemetry counter field. DESIGN.md Sec 7 (counters in telemetry). */
-static uint8_t sat_u8(uint32_t v)
-{
-    return (v > 0xFFu) ? (uint8_t)0xFFu : (uint8_t)v;
-}
-
 /* Non-negative value -> unsigned 16-bit counts of `lsb`, rounded, saturating (NaN and negative -> 0,
  * +inf -> 65535). Seed Table 7-3 (telemetry), DESIGN.md Sec 3. */
 static uint16_t to_u16(double value, double lsb)
@@ -327,10 +315,10 @@ static void tlm_err1(hessi_acs_t *acs, uint32_t tick)
     uint8_t buf[8];
     struct hessi_icd_tlm_err1_t e1;
     (void)tick;
-    e1.err_unknown_id = sat_u16(acs->err.unknown_id);
-    e1.err_bad_dlc = sat_u16(acs->err.bad_dlc);
-    e1.err_out_of_range = sat_u16(acs->err.out_of_range);
-    e1.err_step_repeat = sat_u8(acs->err.step_repeat);
+    e1.err_unknown_id = fsw_sat_u16(acs->err.unknown_id);
+    e1.err_bad_dlc = fsw_sat_u16(acs->err.bad_dlc);
+    e1.err_out_of_range = fsw_sat_u16(acs->err.out_of_range);
+    e1.err_step_repeat = fsw_sat_u8(acs->err.step_repeat);
     e1.tlm_err1_seq = next_seq(acs, SEQ_TLM_ERR1);
     hessi_acs_tx_push(acs, HESSI_ICD_TLM_ERR1_FRAME_ID, buf, hessi_icd_tlm_err1_pack(buf, &e1, sizeof(buf)));
 }
@@ -341,11 +329,11 @@ static void tlm_err2(hessi_acs_t *acs, uint32_t tick)
     uint8_t buf[8];
     struct hessi_icd_tlm_err2_t e2;
     (void)tick;
-    e2.err_step_skip = sat_u16(acs->err.step_skip);
-    e2.err_sensor_missing = sat_u16(acs->err.sensor_missing);
+    e2.err_step_skip = fsw_sat_u16(acs->err.step_skip);
+    e2.err_sensor_missing = fsw_sat_u16(acs->err.sensor_missing);
     e2.cmd_accepted = (uint8_t)(acs->err.cmd_accepted & 0xFFu);
     e2.cmd_rejected = (uint8_t)(acs->err.cmd_rejected & 0xFFu);
-    e2.err_rx_overflow = sat_u8(acs->err.rx_overflow);
+    e2.err_rx_overflow = fsw_sat_u8(acs->err.rx_overflow);
     e2.tlm_err2_seq = next_seq(acs, SEQ_TLM_ERR2);
     hessi_acs_tx_push(acs, HESSI_ICD_TLM_ERR2_FRAME_ID, buf, hessi_icd_tlm_err2_pack(buf, &e2, sizeof(buf)));
 }
@@ -410,9 +398,9 @@ void hessi_acs_tlm_done(hessi_acs_t *acs, uint32_t tick)
     uint8_t buf[8];
     struct hessi_icd_done_acs_t d;
     d.done_tick = tick;
-    d.done_rx_frames = sat_u16(acs->rx_frames_tick);
+    d.done_rx_frames = fsw_sat_u16(acs->rx_frames_tick);
     /* DONE is the last frame of the tick: count what is queued before it */
-    d.done_tx_frames = sat_u8(acs->tx_count);
+    d.done_tx_frames = fsw_sat_u8(acs->tx_count);
     hessi_acs_tx_push(acs, HESSI_ICD_DONE_ACS_FRAME_ID, buf, hessi_icd_done_acs_pack(buf, &d, sizeof(buf)));
     acs->rx_frames_tick = 0u;
 }
