@@ -39,7 +39,11 @@ VALIJSON_DIR = os.path.join(ROOT, ".cache", "valijson")
 VALIJSON_INCLUDE = os.path.join(VALIJSON_DIR, "usr", "include")
 
 BUILDS = {
-    "release": ("build", ["-DCMAKE_BUILD_TYPE=RelWithDebInfo"], []),
+    # -O2 without debug information: the code GCC generates does not depend on -g, and leaving it out saves about a
+    # fifth of the compile time (./pil test on a fresh clone builds everything). For a debugger, configure a tree
+    # of your own: cmake -S . -B build-dbg -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo (the default build type).
+    "release": ("build", ["-DCMAKE_BUILD_TYPE=Release", "-DCMAKE_C_FLAGS_RELEASE=-O2 -DNDEBUG",
+                          "-DCMAKE_CXX_FLAGS_RELEASE=-O2 -DNDEBUG"], []),
     # ASan + UBSan at -O1 with line tables (-g1): what the sanitizers' own documentation advises, quicker to
     # compile than -O2 -g and fast enough for the sanitizer tier's short scenarios. Only what that tier runs
     # is built (the unit tests and the two runners, without DDS, which the tier does not use).
