@@ -17,8 +17,11 @@ target_include_directories(pil_harness PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_include_directories(pil_harness SYSTEM PRIVATE ${PIL_VALIJSON_INCLUDE_DIR})
 target_link_libraries(pil_harness PUBLIC sim fsw_hal nlohmann_json::nlohmann_json)
 target_compile_options(pil_harness PRIVATE ${SIM_CXX_WARNINGS})
+# -Wno-maybe-uninitialized: GCC 12's false positive inside std::regex (valijson's pattern keyword) at -O1 with
+# -fsanitize (the sanitizer build); unit_tests/CMakeLists.txt waives the same warning for the same reason.
 set_source_files_properties(scenario_schema.cpp PROPERTIES COMPILE_DEFINITIONS
-                            "PIL_SCHEMA_DIR=\"${CMAKE_CURRENT_SOURCE_DIR}/scenarios/schema\"")
+                            "PIL_SCHEMA_DIR=\"${CMAKE_CURRENT_SOURCE_DIR}/scenarios/schema\""
+                            COMPILE_OPTIONS "-Wno-maybe-uninitialized")
 
 # Scenario -> run setup, one pure function per spacecraft (unit-tested in unit_tests/hil/).
 add_library(pil_hessi_setup STATIC hessi_scenario.cpp hessi_operator.cpp)

@@ -639,6 +639,22 @@ int gro_attmeas_set_fhst(gro_attmeas_state_t *s, unsigned fhst)
     return 0;
 }
 
+int gro_attmeas_stardat_alone_unit(const uint8_t usable[2], unsigned last)
+{
+    const unsigned first = (last == 0u) ? 1u : 0u;
+    unsigned k;
+    if (usable == NULL) {
+        return -1;
+    }
+    for (k = 0u; k < 2u; ++k) {
+        const unsigned m = (first + k) % 2u;
+        if (usable[m] != 0u) {
+            return (int)m;
+        }
+    }
+    return -1;
+}
+
 int gro_attmeas_process(gro_attmeas_state_t *s, const gro_attmeas_input_t *in, gro_stardat_state_t *sd,
                         const gro_stardat_input_t *sdin, gro_attmeas_meas_t *out)
 {

@@ -256,6 +256,15 @@ int gro_attmeas_process(gro_attmeas_state_t *s, const gro_attmeas_input_t *in, g
  * one paired with the FSS with ST1 = 0). Returns 0, or -1 (counted in n_bad_input) for another value. */
 int gro_attmeas_set_fhst(gro_attmeas_state_t *s, unsigned fhst);
 
+/* STARDAT alone (the Table 5-5 STARDAT slot when ATTEST did not run this cycle: AEOFF, or no attitude yet):
+ * the FHST whose star data STARDAT processes. usable[m] != 0: FHST m has a valid average (IVASD) and is not
+ * occulted (OCSTATS = 0); last: the unit processed the previous time (0/1). The unit after `last` is
+ * taken first, else `last` again; returns 0 or 1, or -1 when neither is usable. This rule is not
+ * ATTEST's (gro_attmeas_process: longest without a valid measurement, FHST pointer, TRY): with ATTEST
+ * off nothing is measured, so the trackers simply alternate (D-075). Kept here so that one module
+ * holds every FHST selection rule of the OBC. */
+int gro_attmeas_stardat_alone_unit(const uint8_t usable[2], unsigned last);
+
 /* Caller sent CBT for FHST m: clears cbt[m].pending. */
 void gro_attmeas_cbt_ack(gro_attmeas_state_t *s, unsigned m);
 

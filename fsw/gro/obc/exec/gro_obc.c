@@ -79,35 +79,36 @@ static uint32_t acsint_ms(uint8_t mode)
     return (mode >= 6u) ? 256u : 512u; /* GRO-5.2.4.6-R32 */
 }
 
-/* STARDAT on the tracker with a valid average that waited longest (ATTEST's selection rule,
- * GRO-5.2.3 later); returns the unit used or -1. */
+/* STARDAT alone (ATTEST did not run this cycle) on the FHST that gro_attmeas_stardat_alone_unit picks
+ * (the OBC's FHST selection rules all live in gro_attmeas, D-075); returns the unit used or -1. */
 static int run_stardat(gro_obc_t *obc)
 {
     gro_stardat_input_t in;
-    unsigned first = (obc->stardat_last == 0u) ? 1u : 0u;
-    unsigned k;
-    memset(&in, 0, sizeof(in));
-    for (k = 0; k < 2u; ++k) {
-        const unsigned m = (first + k) % 2u;
-        const gro_staravg_unit_t *u = &obc->staravg.u[m];
-        if (u->ivasd == 0u || obc->occult.ocstat[m] != 0u) {
-            continue;
-        }
-        in.h[m] = u->fhha;
-        in.v[m] = u->fhva;
-        in.ts[m] = (double)u->fht;
-        in.is[m] = (double)u->fhm;
-        in.bes[0] = obc->mag.be[0];
-        in.bes[1] = obc->mag.be[1];
-        in.bes[2] = obc->mag.be[2];
-        in.mds[0] = obc->mag.md[0];
-        in.mds[1] = obc->mag.md[1];
-        in.mds[2] = obc->mag.md[2];
-        gro_stardat_step(&obc->stardat, &in, m);
-        obc->stardat_last = (uint8_t)m;
-        return (int)m;
+    uint8_t usable[2];
+    unsigned m;
+    int unit;
+    for (m = 0u; m < 2u; ++m) {
+        usable[m] = (uint8_t)((obc->staravg.u[m].ivasd != 0u && obc->occult.ocstat[m] == 0u) ? 1u : 0u);
     }
-    return -1;
+    unit = gro_attmeas_stardat_alone_unit(usable, obc->stardat_last);
+    if (unit < 0) {
+        return -1;
+    }
+    m = (unsigned)unit;
+    memset(&in, 0, sizeof(in));
+    in.h[m] = obc->staravg.u[m].fhha;
+    in.v[m] = obc->staravg.u[m].fhva;
+    in.ts[m] = (double)obc->staravg.u[m].fht;
+    in.is[m] = (double)obc->staravg.u[m].fhm;
+    in.bes[0] = obc->mag.be[0];
+    in.bes[1] = obc->mag.be[1];
+    in.bes[2] = obc->mag.be[2];
+    in.mds[0] = obc->mag.md[0];
+    in.mds[1] = obc->mag.md[1];
+    in.mds[2] = obc->mag.md[2];
+    gro_stardat_step(&obc->stardat, &in, m);
+    obc->stardat_last = (uint8_t)m;
+    return unit;
 }
 
 /* ---------------------------------------------------------------- ATTEST (D-069) */

@@ -957,4 +957,25 @@ TEST_F(GroObcAttmeas, ConfigLoadValidation)
     EXPECT_EQ(s.n_load_ok, 1u);
 }
 
+// D-075 (a decision, no seed requirement): STARDAT alone (ATTEST off) alternates the usable trackers: the unit after the
+// one processed last, else the same again; none usable -> -1. Expected values by the rule's definition.
+TEST(GroObcAttmeasStardatAlone, AlternatesUsableTrackers)
+{
+    const uint8_t both[2] = {1u, 1u};
+    const uint8_t only0[2] = {1u, 0u};
+    const uint8_t only1[2] = {0u, 1u};
+    const uint8_t none[2] = {0u, 0u};
+    EXPECT_EQ(gro_attmeas_stardat_alone_unit(both, 1u), 0);  // last FHST 2 -> FHST 1
+    EXPECT_EQ(gro_attmeas_stardat_alone_unit(both, 0u), 1);  // last FHST 1 -> FHST 2
+    EXPECT_EQ(gro_attmeas_stardat_alone_unit(only0, 0u), 0); // the other is not usable: the same again
+    EXPECT_EQ(gro_attmeas_stardat_alone_unit(only0, 1u), 0);
+    EXPECT_EQ(gro_attmeas_stardat_alone_unit(only1, 0u), 1);
+    EXPECT_EQ(gro_attmeas_stardat_alone_unit(only1, 1u), 1);
+    EXPECT_EQ(gro_attmeas_stardat_alone_unit(none, 0u), -1);
+    EXPECT_EQ(gro_attmeas_stardat_alone_unit(none, 1u), -1);
+    EXPECT_EQ(gro_attmeas_stardat_alone_unit(nullptr, 0u), -1);
+    // a `last` out of 0/1 (state corruption) is survived: treated as "not FHST 1", FHST 1 first
+    EXPECT_EQ(gro_attmeas_stardat_alone_unit(both, 7u), 0);
+}
+
 }  // namespace
