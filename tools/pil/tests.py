@@ -59,7 +59,7 @@ WALL_LIMIT_S = 600.0
 SANITIZER_SLOWDOWN = 3.0
 # Per-tier budget [s] on this 2-core machine (README "Test tiers"); exceeding it is reported, not failed:
 # timing is no pass/fail criterion on a shared machine.
-TIER_BUDGET_S = {"unit": 60, "sanitizer": 240, "scenarios": 420, "vm": 360}
+TIER_BUDGET_S = {"unit": 60, "sanitizer": 60, "scenarios": 300, "vm": 360}
 # hessi-launch (separation to science, ~44 h simulated) passes with the D-042 Spin-mode gate.
 VM_DURATION_S = 60.0      # socketcan run in the VM (TCG is slow; the inproc twin is compared frame by frame)
 VM_GRO_DURATION_S = 40.96  # 320 ticks: the GRO OBC node over socketcan in the VM, compared with its inproc twin
