@@ -15,6 +15,7 @@
 #include <limits>
 
 #include "test_rng.hpp"
+#include "fsw/gro/obc/attdet/gro_quat_testutil.hpp"
 
 extern "C" {
 #include "gro_kinint.h"
@@ -22,40 +23,7 @@ extern "C" {
 }
 
 namespace {
-
-constexpr double kPi = 3.14159265358979323846;
-constexpr double kDeg = kPi / 180.0;
-constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
-constexpr double kInf = std::numeric_limits<double>::infinity();
-
-Eigen::Quaterniond eig(const double q[4]) { return Eigen::Quaterniond(q[3], q[0], q[1], q[2]); }
-
-void from_eig(const Eigen::Quaterniond& e, double q[4]) {
-  const double s = (e.w() < 0.0) ? -1.0 : 1.0;  // q4 >= 0 like the flight code
-  q[0] = s * e.x();
-  q[1] = s * e.y();
-  q[2] = s * e.z();
-  q[3] = s * e.w();
-}
-
-// Wertz attitude matrix (ECI -> body) of a seed quaternion, via Eigen.
-Eigen::Matrix3d att(const double q[4]) { return eig(q).normalized().toRotationMatrix().transpose(); }
-
-// Seed quaternion of an attitude matrix A (ECI -> body).
-void quat_of(const Eigen::Matrix3d& a, double q[4]) { from_eig(Eigen::Quaterniond(Eigen::Matrix3d(a.transpose())), q); }
-
-// Frame rotation (passive) by angle |v| about v: R such that A_new = R A_old for a body rotated by v.
-Eigen::Matrix3d frame_rot(const Eigen::Vector3d& v) {
-  const double a = v.norm();
-  if (a == 0.0) return Eigen::Matrix3d::Identity();
-  return Eigen::AngleAxisd(a, v / a).toRotationMatrix().transpose();
-}
-
-void random_quat(testutil::Rng& r, double q[4]) {
-  Eigen::Quaterniond e(r.Gauss(), r.Gauss(), r.Gauss(), r.Gauss());
-  e.normalize();
-  from_eig(e, q);
-}
+using namespace gro_quat_test;
 
 double qnorm(const double q[4]) { return std::sqrt(q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3]); }
 
