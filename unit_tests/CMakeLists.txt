@@ -1,6 +1,8 @@
 # One GoogleTest executable covering fsw, sim and hil units, run by ctest. Tests sit in the folder that
-# mirrors their module's (unit_tests/fsw/gro/obc/sense/test_gro_gyro.cpp tests fsw/gro/obc/sense/gro_gyro.c);
-# shared test helpers (test_rng.hpp, ...) stay at the top.
+# mirrors their module's (unit_tests/fsw/gro/obc/sense/test_gro_gyro.cpp tests fsw/gro/obc/sense/gro_gyro.c;
+# unit_tests/sim/<folder>/test_<module>.cpp tests sim/<folder>/<module>, e.g. unit_tests/sim/devices/test_gro_iru.cpp
+# tests sim/devices/gro_iru.cpp); helpers shared by the tests of one folder sit beside them (*_testutil.hpp),
+# those shared more widely (test_rng.hpp, ...) stay at the top.
 find_package(GTest REQUIRED)
 file(GLOB_RECURSE UT_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_executable(unit_tests ${UT_SOURCES})

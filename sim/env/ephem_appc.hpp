@@ -34,8 +34,9 @@
 //       z     = 2306.2181" T + 1.09468" T^2 + 0.018203" T^3
 //       theta = 2004.3109" T - 0.42665" T^2 - 0.041833" T^3.
 //     Nutation (< 20") is not applied: the series give mean (not true) coordinates.
-// ACCURACY (measured against published values in unit_tests/test_gro_ephem.cpp): Sun ~0.002 deg in longitude and
-// 5e-5 au in distance; Moon ~0.1 deg in longitude, ~0.01 deg in latitude, ~0.03 % in distance (Meeus ex. 47.a).
+// ACCURACY (measured against published values in unit_tests/sim/env/test_ephem_appc.cpp): Sun ~0.002 deg in
+// longitude and 5e-5 au in distance; Moon ~0.1 deg in longitude, ~0.01 deg in latitude, ~0.03 % in distance (Meeus
+// ex. 47.a).
 // Both series are geometric (light time / aberration not included): apply aberrate() for the apparent direction.
 //
 // Aberration (Eq 2-12, first order in v/c, the seed's form): apparent = (u0 + V/c) / |u0 + V/c|, V = V_E + V_S,

@@ -25,7 +25,7 @@
 // first-order short-period amplitude, ~7 km at 350 km / 28.5 deg (mostly a constant -1.5 (J2 Re^2/a)(1 - 1.5
 // sin^2 i) = -6.5 km radial offset of the mean radius, plus 2u terms), and its velocity by ~10 m/s; second-order
 // (J2^2) secular terms are omitted (along-track drift ~5 km/day at 350 km; measured against the numerical
-// propagator in unit_tests/test_gro_ephem.cpp: 7.2 km max over the first orbit, 9.1 km over a day).
+// propagator in unit_tests/sim/env/test_orbit_j2.cpp: 7.2 km max over the first orbit, 9.1 km over a day).
 // For attitude work (gravity gradient, field, Sun parallax, aberration) that is negligible, and the analytic model
 // is deterministic, cheap, and evaluable at any t with no integration state. J2Propagator (numerical, RK4 on two-body + J2 acceleration) is
 // the cross-check; it is not the default truth.
