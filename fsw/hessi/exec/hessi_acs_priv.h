@@ -3,7 +3,7 @@
  * hessi_acs.h). The node is split by role (issue 12, cFS sample_app style):
  *   exec/hessi_acs.c       power-on and the executive: STEP(k) -> the 8 Hz cycle in the P-19 order
  *   exec/hessi_acs_rx.c    receive: frames into the latched inputs (Table 7-2) and the command queue
- *   cmd/hessi_acs_cmds.c   ground commands (Table 7-1 single and whole-table uplink, ground_mode,
+ *   exec/hessi_acs_cmds.c   ground commands (Table 7-1 single and whole-table uplink, ground_mode,
  *                          sun_sensor_toggle) and their acknowledgements
  *   exec/hessi_acs_tlm.c   transmit: the output queue, TQR_CMD, the Table 7-3 telemetry, DONE(k)
  * Seed 001 Sec 4-7; DESIGN.md Sec 3, 4, 7.
@@ -25,7 +25,7 @@ extern "C" {
 /* STEP(k): tick check, the 8 Hz cycle, DONE(k). DESIGN.md Sec 4; P-19. */
 void hessi_acs_exec_step(hessi_acs_t *acs, const fsw_can_frame_t *frame);
 
-/* ---- commands (cmd/hessi_acs_cmds.c) ---- */
+/* ---- commands (exec/hessi_acs_cmds.c) ---- */
 
 /* One queued ground command, acknowledged. Seed Sec 7.1, 7.2; HESSI-7.1-R1, HESSI-7.2-R2. */
 void hessi_acs_cmd_handle(hessi_acs_t *acs, const hessi_cmd_t *c);
