@@ -84,6 +84,16 @@ static inline uint32_t fsw_counts_u(double value, double lsb, unsigned bits)
     return (uint32_t)r;
 }
 
+/* The same through a generated signal prefix SIG of <sc>_icd_scales.h (SIG##_SCALE, SIG##_BITS), e.g.
+ * FSW_ENC_S(w[0], GRO_ICD_OBC_TLM_RATE_W_X): the DBC's scale and width, never written again by hand. */
+#define FSW_ENC_S(value, sig) fsw_counts_s((value), sig##_SCALE, sig##_BITS)
+#define FSW_ENC_U(value, sig) fsw_counts_u((value), sig##_SCALE, sig##_BITS)
+/* Largest count of the unsigned integer field SIG (1..31 bits): counters go out modulo the field. */
+#define FSW_FIELD_MAX(sig) ((1u << sig##_BITS) - 1u)
+/* Compile-time check (a file-scope declaration) that the DBC gives SIG the width n that an encoder or a
+ * fsw_sat_u8/u16 saturation assumes: a DBC change that breaks it fails the build. */
+#define FSW_FIELD_BITS_ARE(sig, n) typedef char sig##_is_##n##_bits[(sig##_BITS == (n##u)) ? 1 : -1]
+
 #ifdef __cplusplus
 }
 #endif

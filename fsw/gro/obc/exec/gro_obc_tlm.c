@@ -17,29 +17,24 @@
 #include "gro_sched.h"
 #include "gro_icd_scales.h"
 
-/* Engineering value -> counts of signal SIG (GRO_ICD_<MSG>_<SIG>) with the scale and bit width gro.dbc gives it
- * (fsw_counts_s/u: round half up, clamp to the field, NaN -> 0). */
-#define ENC_S(value, sig) fsw_counts_s((value), sig##_SCALE, sig##_BITS)
-#define ENC_U(value, sig) fsw_counts_u((value), sig##_SCALE, sig##_BITS)
-/* Largest count of the unsigned integer field SIG (1..31 bits): counters go out modulo the field. */
-#define FIELD_MAX(sig) ((1u << sig##_BITS) - 1u)
-/* Compile-time check that gro.dbc gives SIG the width a fsw_sat_u8/u16 saturation here assumes. */
-#define FIELD_BITS_ARE(sig, n) typedef char sig##_is_##n##_bits[(sig##_BITS == (n##u)) ? 1 : -1]
-FIELD_BITS_ARE(GRO_ICD_DONE_OBC_DONE_TX_FRAMES, 8);
-FIELD_BITS_ARE(GRO_ICD_OBC_TLM_STAR1_STAR1_ISTCNT, 8);
-FIELD_BITS_ARE(GRO_ICD_OBC_TLM_STAR2_STAR2_ISTCNT, 8);
-FIELD_BITS_ARE(GRO_ICD_OBC_TLM_EXEC_EXEC_TX_DROPPED, 16);
-FIELD_BITS_ARE(GRO_ICD_OBC_TLM_GYRO_GYRO_WRAPS, 16);
-FIELD_BITS_ARE(GRO_ICD_OBC_TLM_GYRO_GYRO_IRU_INVALID, 16);
-FIELD_BITS_ARE(GRO_ICD_OBC_TLM_GYRO_GYRO_IMPLAUSIBLE, 16);
-FIELD_BITS_ARE(GRO_ICD_OBC_TLM_ERR1_ERR_UNKNOWN_ID, 16);
-FIELD_BITS_ARE(GRO_ICD_OBC_TLM_ERR1_ERR_BAD_DLC, 16);
-FIELD_BITS_ARE(GRO_ICD_OBC_TLM_ERR1_ERR_STEP_REPEAT, 16);
-FIELD_BITS_ARE(GRO_ICD_OBC_TLM_ERR1_ERR_STEP_SKIP, 16);
-FIELD_BITS_ARE(GRO_ICD_OBC_TLM_ERR2_ERR_GYRO, 16);
-FIELD_BITS_ARE(GRO_ICD_OBC_TLM_ERR2_ERR_TACH, 16);
-FIELD_BITS_ARE(GRO_ICD_OBC_TLM_ERR2_ERR_MAG, 16);
-FIELD_BITS_ARE(GRO_ICD_OBC_TLM_ERR2_ERR_STAR, 16);
+/* Values go out through FSW_ENC_S/U (fsw_counts.h: the signal's gro.dbc scale and width, round half up, clamp
+ * to the field, NaN -> 0); counters modulo FSW_FIELD_MAX; FSW_FIELD_BITS_ARE checks the widths that a
+ * fsw_sat_u8/u16 saturation here assumes. */
+FSW_FIELD_BITS_ARE(GRO_ICD_DONE_OBC_DONE_TX_FRAMES, 8);
+FSW_FIELD_BITS_ARE(GRO_ICD_OBC_TLM_STAR1_STAR1_ISTCNT, 8);
+FSW_FIELD_BITS_ARE(GRO_ICD_OBC_TLM_STAR2_STAR2_ISTCNT, 8);
+FSW_FIELD_BITS_ARE(GRO_ICD_OBC_TLM_EXEC_EXEC_TX_DROPPED, 16);
+FSW_FIELD_BITS_ARE(GRO_ICD_OBC_TLM_GYRO_GYRO_WRAPS, 16);
+FSW_FIELD_BITS_ARE(GRO_ICD_OBC_TLM_GYRO_GYRO_IRU_INVALID, 16);
+FSW_FIELD_BITS_ARE(GRO_ICD_OBC_TLM_GYRO_GYRO_IMPLAUSIBLE, 16);
+FSW_FIELD_BITS_ARE(GRO_ICD_OBC_TLM_ERR1_ERR_UNKNOWN_ID, 16);
+FSW_FIELD_BITS_ARE(GRO_ICD_OBC_TLM_ERR1_ERR_BAD_DLC, 16);
+FSW_FIELD_BITS_ARE(GRO_ICD_OBC_TLM_ERR1_ERR_STEP_REPEAT, 16);
+FSW_FIELD_BITS_ARE(GRO_ICD_OBC_TLM_ERR1_ERR_STEP_SKIP, 16);
+FSW_FIELD_BITS_ARE(GRO_ICD_OBC_TLM_ERR2_ERR_GYRO, 16);
+FSW_FIELD_BITS_ARE(GRO_ICD_OBC_TLM_ERR2_ERR_TACH, 16);
+FSW_FIELD_BITS_ARE(GRO_ICD_OBC_TLM_ERR2_ERR_MAG, 16);
+FSW_FIELD_BITS_ARE(GRO_ICD_OBC_TLM_ERR2_ERR_STAR, 16);
 
 /* ---------------------------------------------------------------- transmit queue */
 
@@ -99,7 +94,7 @@ void gro_obc_send_fhst_cmd(gro_obc_t *obc, unsigned unit, uint8_t brk, int16_t r
     c.offset_mode = (rfov_h != 0 || rfov_v != 0) ? 1u : 0u;
     c.shutter_open = obc->v.scshut[unit] ? 1u : 0u;
     c.fhst_power = 1u;
-    c.scthres = (uint8_t)((obc->v.scthres[unit] >= 0 && obc->v.scthres[unit] <= (int32_t)FIELD_MAX(GRO_ICD_OBC_FHST1_CMD_SCTHRES)) ? obc->v.scthres[unit] : 0);
+    c.scthres = (uint8_t)((obc->v.scthres[unit] >= 0 && obc->v.scthres[unit] <= (int32_t)FSW_FIELD_MAX(GRO_ICD_OBC_FHST1_CMD_SCTHRES)) ? obc->v.scthres[unit] : 0);
     c.rfov_h = rfov_h;
     c.rfov_v = rfov_v;
     if (unit == 0u) {
@@ -117,9 +112,9 @@ static void tlm_rate(gro_obc_t *obc)
 {
     uint8_t buf[8];
     struct gro_icd_obc_tlm_rate_t m;
-    m.w_x = ENC_S(obc->gyro.w[0], GRO_ICD_OBC_TLM_RATE_W_X);
-    m.w_y = ENC_S(obc->gyro.w[1], GRO_ICD_OBC_TLM_RATE_W_Y);
-    m.w_z = ENC_S(obc->gyro.w[2], GRO_ICD_OBC_TLM_RATE_W_Z);
+    m.w_x = FSW_ENC_S(obc->gyro.w[0], GRO_ICD_OBC_TLM_RATE_W_X);
+    m.w_y = FSW_ENC_S(obc->gyro.w[1], GRO_ICD_OBC_TLM_RATE_W_Y);
+    m.w_z = FSW_ENC_S(obc->gyro.w[2], GRO_ICD_OBC_TLM_RATE_W_Z);
     m.w_valid = obc->gyro.rates_valid ? 1u : 0u;
     gro_obc_tx_push(obc, GRO_ICD_OBC_TLM_RATE_FRAME_ID, buf, gro_icd_obc_tlm_rate_pack(buf, &m, sizeof(buf)));
 }
@@ -128,9 +123,9 @@ static void tlm_att(gro_obc_t *obc)
 {
     uint8_t buf[8];
     struct gro_icd_obc_tlm_att_t m;
-    m.epa1 = ENC_S(obc->epa[0], GRO_ICD_OBC_TLM_ATT_EPA1);
-    m.epa2 = ENC_S(obc->epa[1], GRO_ICD_OBC_TLM_ATT_EPA2);
-    m.epa3 = ENC_S(obc->epa[2], GRO_ICD_OBC_TLM_ATT_EPA3);
+    m.epa1 = FSW_ENC_S(obc->epa[0], GRO_ICD_OBC_TLM_ATT_EPA1);
+    m.epa2 = FSW_ENC_S(obc->epa[1], GRO_ICD_OBC_TLM_ATT_EPA2);
+    m.epa3 = FSW_ENC_S(obc->epa[2], GRO_ICD_OBC_TLM_ATT_EPA3);
     m.epa_valid = obc->gyro.rates_valid ? 1u : 0u;
     gro_obc_tx_push(obc, GRO_ICD_OBC_TLM_ATT_FRAME_ID, buf, gro_icd_obc_tlm_att_pack(buf, &m, sizeof(buf)));
 }
@@ -139,12 +134,12 @@ static void tlm_sun(gro_obc_t *obc)
 {
     uint8_t buf[8];
     struct gro_icd_obc_tlm_sun_t m;
-    m.fss_ta = ENC_S(obc->fss.ta, GRO_ICD_OBC_TLM_SUN_FSS_TA);
-    m.fss_tb = ENC_S(obc->fss.tb, GRO_ICD_OBC_TLM_SUN_FSS_TB);
+    m.fss_ta = FSW_ENC_S(obc->fss.ta, GRO_ICD_OBC_TLM_SUN_FSS_TA);
+    m.fss_tb = FSW_ENC_S(obc->fss.tb, GRO_ICD_OBC_TLM_SUN_FSS_TB);
     m.fss_hn = obc->fss.hn ? 1u : 0u;
     m.fss_sunprs = obc->fss.sunprs ? 1u : 0u;
     m.fss_valid = obc->fss.valid ? 1u : 0u;
-    m.fss_computed = (uint8_t)(obc->fss.n_computed & FIELD_MAX(GRO_ICD_OBC_TLM_SUN_FSS_COMPUTED));
+    m.fss_computed = (uint8_t)(obc->fss.n_computed & FSW_FIELD_MAX(GRO_ICD_OBC_TLM_SUN_FSS_COMPUTED));
     gro_obc_tx_push(obc, GRO_ICD_OBC_TLM_SUN_FRAME_ID, buf, gro_icd_obc_tlm_sun_pack(buf, &m, sizeof(buf)));
 }
 
@@ -152,12 +147,12 @@ static void tlm_field(gro_obc_t *obc)
 {
     uint8_t buf[8];
     struct gro_icd_obc_tlm_field_t f;
-    f.be_x = ENC_S(obc->mag.be[0], GRO_ICD_OBC_TLM_FIELD_BE_X);
-    f.be_y = ENC_S(obc->mag.be[1], GRO_ICD_OBC_TLM_FIELD_BE_Y);
-    f.be_z = ENC_S(obc->mag.be[2], GRO_ICD_OBC_TLM_FIELD_BE_Z);
+    f.be_x = FSW_ENC_S(obc->mag.be[0], GRO_ICD_OBC_TLM_FIELD_BE_X);
+    f.be_y = FSW_ENC_S(obc->mag.be[1], GRO_ICD_OBC_TLM_FIELD_BE_Y);
+    f.be_z = FSW_ENC_S(obc->mag.be[2], GRO_ICD_OBC_TLM_FIELD_BE_Z);
     f.be_valid = obc->mag.be_valid ? 1u : 0u;
-    f.be_selmag = (uint8_t)(obc->mag.cfg.selmag & FIELD_MAX(GRO_ICD_OBC_TLM_FIELD_BE_SELMAG));
-    f.be_magfig = (uint8_t)(obc->mag.cfg.magfig & FIELD_MAX(GRO_ICD_OBC_TLM_FIELD_BE_MAGFIG));
+    f.be_selmag = (uint8_t)(obc->mag.cfg.selmag & FSW_FIELD_MAX(GRO_ICD_OBC_TLM_FIELD_BE_SELMAG));
+    f.be_magfig = (uint8_t)(obc->mag.cfg.magfig & FSW_FIELD_MAX(GRO_ICD_OBC_TLM_FIELD_BE_MAGFIG));
     gro_obc_tx_push(obc, GRO_ICD_OBC_TLM_FIELD_FRAME_ID, buf, gro_icd_obc_tlm_field_pack(buf, &f, sizeof(buf)));
 }
 
@@ -165,10 +160,10 @@ static void tlm_wheel(gro_obc_t *obc)
 {
     uint8_t buf[8];
     struct gro_icd_obc_tlm_wheel_t w;
-    w.hw1 = (int16_t)ENC_S(obc->tach.hw_nms[0], GRO_ICD_OBC_TLM_WHEEL_HW1);
-    w.hw2 = (int16_t)ENC_S(obc->tach.hw_nms[1], GRO_ICD_OBC_TLM_WHEEL_HW2);
-    w.hw3 = (int16_t)ENC_S(obc->tach.hw_nms[2], GRO_ICD_OBC_TLM_WHEEL_HW3);
-    w.hw4 = (int16_t)ENC_S(obc->tach.hw_nms[3], GRO_ICD_OBC_TLM_WHEEL_HW4);
+    w.hw1 = (int16_t)FSW_ENC_S(obc->tach.hw_nms[0], GRO_ICD_OBC_TLM_WHEEL_HW1);
+    w.hw2 = (int16_t)FSW_ENC_S(obc->tach.hw_nms[1], GRO_ICD_OBC_TLM_WHEEL_HW2);
+    w.hw3 = (int16_t)FSW_ENC_S(obc->tach.hw_nms[2], GRO_ICD_OBC_TLM_WHEEL_HW3);
+    w.hw4 = (int16_t)FSW_ENC_S(obc->tach.hw_nms[3], GRO_ICD_OBC_TLM_WHEEL_HW4);
     gro_obc_tx_push(obc, GRO_ICD_OBC_TLM_WHEEL_FRAME_ID, buf, gro_icd_obc_tlm_wheel_pack(buf, &w, sizeof(buf)));
 }
 
@@ -179,8 +174,8 @@ static void tlm_star(gro_obc_t *obc)
     for (i = 0; i < 2u; ++i) {
         const gro_staravg_unit_t *u = &obc->staravg.u[i];
         struct gro_icd_obc_tlm_star1_t m;
-        m.star1_fhha = (int16_t)ENC_S(u->fhha, GRO_ICD_OBC_TLM_STAR1_STAR1_FHHA);
-        m.star1_fhva = (int16_t)ENC_S(u->fhva, GRO_ICD_OBC_TLM_STAR1_STAR1_FHVA);
+        m.star1_fhha = (int16_t)FSW_ENC_S(u->fhha, GRO_ICD_OBC_TLM_STAR1_STAR1_FHHA);
+        m.star1_fhva = (int16_t)FSW_ENC_S(u->fhva, GRO_ICD_OBC_TLM_STAR1_STAR1_FHVA);
         m.star1_fhm = u->fhm;
         m.star1_ivasd = u->ivasd ? 1u : 0u;
         m.star1_cbt = u->cbt ? 1u : 0u;
@@ -202,11 +197,11 @@ static void tlm_los(gro_obc_t *obc, int fresh)
 {
     uint8_t buf[8];
     struct gro_icd_obc_tlm_los_t m;
-    m.los_xsc = ENC_S(obc->stardat.xsc, GRO_ICD_OBC_TLM_LOS_LOS_XSC);
-    m.los_ysc = ENC_S(obc->stardat.ysc, GRO_ICD_OBC_TLM_LOS_LOS_YSC);
+    m.los_xsc = FSW_ENC_S(obc->stardat.xsc, GRO_ICD_OBC_TLM_LOS_LOS_XSC);
+    m.los_ysc = FSW_ENC_S(obc->stardat.ysc, GRO_ICD_OBC_TLM_LOS_LOS_YSC);
     m.los_fhst = obc->stardat.fhst ? 1u : 0u;
     m.los_valid = (fresh && obc->stardat.valid) ? 1u : 0u;
-    m.los_is = (int16_t)ENC_S(obc->stardat.is, GRO_ICD_OBC_TLM_LOS_LOS_IS);
+    m.los_is = (int16_t)FSW_ENC_S(obc->stardat.is, GRO_ICD_OBC_TLM_LOS_LOS_IS);
     gro_obc_tx_push(obc, GRO_ICD_OBC_TLM_LOS_FRAME_ID, buf, gro_icd_obc_tlm_los_pack(buf, &m, sizeof(buf)));
 }
 
@@ -219,27 +214,27 @@ static void tlm_support(gro_obc_t *obc)
     struct gro_icd_obc_tlm_orient_t o;
     struct gro_icd_obc_tlm_occult_t c;
     const double km = 1000.0;
-    p.grop_x = ENC_S(obc->ephem.grop[0] * km, GRO_ICD_OBC_TLM_POS_GROP_X);
-    p.grop_y = ENC_S(obc->ephem.grop[1] * km, GRO_ICD_OBC_TLM_POS_GROP_Y);
-    p.grop_z = ENC_S(obc->ephem.grop[2] * km, GRO_ICD_OBC_TLM_POS_GROP_Z);
+    p.grop_x = FSW_ENC_S(obc->ephem.grop[0] * km, GRO_ICD_OBC_TLM_POS_GROP_X);
+    p.grop_y = FSW_ENC_S(obc->ephem.grop[1] * km, GRO_ICD_OBC_TLM_POS_GROP_Y);
+    p.grop_z = FSW_ENC_S(obc->ephem.grop[2] * km, GRO_ICD_OBC_TLM_POS_GROP_Z);
     p.grop_valid = obc->ephem.valid ? 1u : 0u;
     gro_obc_tx_push(obc, GRO_ICD_OBC_TLM_POS_FRAME_ID, buf, gro_icd_obc_tlm_pos_pack(buf, &p, sizeof(buf)));
-    e.tdrep_x = ENC_S(obc->ephem.tdrep[0] * km, GRO_ICD_OBC_TLM_TDRE_TDREP_X);
-    e.tdrep_y = ENC_S(obc->ephem.tdrep[1] * km, GRO_ICD_OBC_TLM_TDRE_TDREP_Y);
-    e.tdrep_z = ENC_S(obc->ephem.tdrep[2] * km, GRO_ICD_OBC_TLM_TDRE_TDREP_Z);
+    e.tdrep_x = FSW_ENC_S(obc->ephem.tdrep[0] * km, GRO_ICD_OBC_TLM_TDRE_TDREP_X);
+    e.tdrep_y = FSW_ENC_S(obc->ephem.tdrep[1] * km, GRO_ICD_OBC_TLM_TDRE_TDREP_Y);
+    e.tdrep_z = FSW_ENC_S(obc->ephem.tdrep[2] * km, GRO_ICD_OBC_TLM_TDRE_TDREP_Z);
     gro_obc_tx_push(obc, GRO_ICD_OBC_TLM_TDRE_FRAME_ID, buf, gro_icd_obc_tlm_tdre_pack(buf, &e, sizeof(buf)));
-    w.tdrwp_x = ENC_S(obc->ephem.tdrwp[0] * km, GRO_ICD_OBC_TLM_TDRW_TDRWP_X);
-    w.tdrwp_y = ENC_S(obc->ephem.tdrwp[1] * km, GRO_ICD_OBC_TLM_TDRW_TDRWP_Y);
-    w.tdrwp_z = ENC_S(obc->ephem.tdrwp[2] * km, GRO_ICD_OBC_TLM_TDRW_TDRWP_Z);
+    w.tdrwp_x = FSW_ENC_S(obc->ephem.tdrwp[0] * km, GRO_ICD_OBC_TLM_TDRW_TDRWP_X);
+    w.tdrwp_y = FSW_ENC_S(obc->ephem.tdrwp[1] * km, GRO_ICD_OBC_TLM_TDRW_TDRWP_Y);
+    w.tdrwp_z = FSW_ENC_S(obc->ephem.tdrwp[2] * km, GRO_ICD_OBC_TLM_TDRW_TDRWP_Z);
     gro_obc_tx_push(obc, GRO_ICD_OBC_TLM_TDRW_FRAME_ID, buf, gro_icd_obc_tlm_tdrw_pack(buf, &w, sizeof(buf)));
     o.geoaz = obc->orient.geoaz_cnt; /* GRO-5.2.2.2-R6: LSB 1e-4 rad */
     o.geoel = obc->orient.geoel_cnt;
-    o.ra_z = (uint16_t)ENC_U(obc->orient.ra_z_rad, GRO_ICD_OBC_TLM_ORIENT_RA_Z);
-    o.dec_z = (int16_t)ENC_S(obc->orient.dec_z_rad, GRO_ICD_OBC_TLM_ORIENT_DEC_Z);
+    o.ra_z = (uint16_t)FSW_ENC_U(obc->orient.ra_z_rad, GRO_ICD_OBC_TLM_ORIENT_RA_Z);
+    o.dec_z = (int16_t)FSW_ENC_S(obc->orient.dec_z_rad, GRO_ICD_OBC_TLM_ORIENT_DEC_Z);
     gro_obc_tx_push(obc, GRO_ICD_OBC_TLM_ORIENT_FRAME_ID, buf, gro_icd_obc_tlm_orient_pack(buf, &o, sizeof(buf)));
-    c.ra_x = (uint16_t)ENC_U(obc->orient.ra_x_rad, GRO_ICD_OBC_TLM_OCCULT_RA_X);
-    c.dec_x = (int16_t)ENC_S(obc->orient.dec_x_rad, GRO_ICD_OBC_TLM_OCCULT_DEC_X);
-    c.eang = (uint16_t)ENC_U(obc->occult.eang_rad, GRO_ICD_OBC_TLM_OCCULT_EANG);
+    c.ra_x = (uint16_t)FSW_ENC_U(obc->orient.ra_x_rad, GRO_ICD_OBC_TLM_OCCULT_RA_X);
+    c.dec_x = (int16_t)FSW_ENC_S(obc->orient.dec_x_rad, GRO_ICD_OBC_TLM_OCCULT_DEC_X);
+    c.eang = (uint16_t)FSW_ENC_U(obc->occult.eang_rad, GRO_ICD_OBC_TLM_OCCULT_EANG);
     c.ocstat1 = obc->occult.ocstat[0] ? 1u : 0u;
     c.ocstat2 = obc->occult.ocstat[1] ? 1u : 0u;
     c.orient_valid = obc->orient.valid ? 1u : 0u;
@@ -268,46 +263,46 @@ static void tlm_attest(gro_obc_t *obc)
      * applied (IENUPD = 1 and P stayed positive definite) and waits for the next KININT */
     const int used = ran && at->vsd && mo->vsd;
 
-    e.ae_cycles = (uint16_t)(at->n_cycles & FIELD_MAX(GRO_ICD_OBC_TLM_AEST_AE_CYCLES));
-    e.ae_updates = (uint16_t)(at->n_updates & FIELD_MAX(GRO_ICD_OBC_TLM_AEST_AE_UPDATES));
+    e.ae_cycles = (uint16_t)(at->n_cycles & FSW_FIELD_MAX(GRO_ICD_OBC_TLM_AEST_AE_CYCLES));
+    e.ae_updates = (uint16_t)(at->n_updates & FSW_FIELD_MAX(GRO_ICD_OBC_TLM_AEST_AE_UPDATES));
     e.ae_sensor = (uint8_t)((used && mo->sensor < GRO_ATTMEAS_NONE) ? mo->sensor : GRO_ATTMEAS_NONE);
     e.ae_vsd = used ? 1u : 0u;
     e.ae_update = (used && at->update) ? 1u : 0u;
     e.ae_init = obc->att_init ? 1u : 0u;
-    e.ae_tries = (uint8_t)(ran ? (mo->tries & FIELD_MAX(GRO_ICD_OBC_TLM_AEST_AE_TRIES)) : 0u);
+    e.ae_tries = (uint8_t)(ran ? (mo->tries & FSW_FIELD_MAX(GRO_ICD_OBC_TLM_AEST_AE_TRIES)) : 0u);
     e.ae_aeoff = at->cfg.aeoff ? 1u : 0u;
-    e.ae_reason1 = (uint8_t)(ran ? (mo->reason[0] & FIELD_MAX(GRO_ICD_OBC_TLM_AEST_AE_REASON1)) : 0u);
-    e.ae_reason2 = (uint8_t)(ran ? (mo->reason[1] & FIELD_MAX(GRO_ICD_OBC_TLM_AEST_AE_REASON2)) : 0u);
-    e.ae_hr = (uint16_t)((used && mo->sensor < GRO_ATTMEAS_FSS && mo->hr <= FIELD_MAX(GRO_ICD_OBC_TLM_AEST_AE_HR)) ? mo->hr : 0u);
+    e.ae_reason1 = (uint8_t)(ran ? (mo->reason[0] & FSW_FIELD_MAX(GRO_ICD_OBC_TLM_AEST_AE_REASON1)) : 0u);
+    e.ae_reason2 = (uint8_t)(ran ? (mo->reason[1] & FSW_FIELD_MAX(GRO_ICD_OBC_TLM_AEST_AE_REASON2)) : 0u);
+    e.ae_hr = (uint16_t)((used && mo->sensor < GRO_ATTMEAS_FSS && mo->hr <= FSW_FIELD_MAX(GRO_ICD_OBC_TLM_AEST_AE_HR)) ? mo->hr : 0u);
     e.ae_fhst_next = obc->attm.fhst ? 1u : 0u;
     e.ae_run = (uint8_t)(ran ? 1u : 0u);
     gro_obc_tx_push(obc, GRO_ICD_OBC_TLM_AEST_FRAME_ID, buf, gro_icd_obc_tlm_aest_pack(buf, &e, sizeof(buf)));
 
-    a.ae_sig_ax = (uint16_t)ENC_U(sqrt_pos(at->pm11[0]) * as, GRO_ICD_OBC_TLM_ASIG_AE_SIG_AX);
-    a.ae_sig_ay = (uint16_t)ENC_U(sqrt_pos(at->pm11[4]) * as, GRO_ICD_OBC_TLM_ASIG_AE_SIG_AY);
-    a.ae_sig_az = (uint16_t)ENC_U(sqrt_pos(at->pm11[8]) * as, GRO_ICD_OBC_TLM_ASIG_AE_SIG_AZ);
-    a.ae_n_idfail = (uint8_t)((obc->attm.n_id_fail + obc->attm.n_id_ambig) & FIELD_MAX(GRO_ICD_OBC_TLM_ASIG_AE_N_IDFAIL));
-    a.ae_n_nosensor = (uint8_t)(at->n_nomeas & FIELD_MAX(GRO_ICD_OBC_TLM_ASIG_AE_N_NOSENSOR));
+    a.ae_sig_ax = (uint16_t)FSW_ENC_U(sqrt_pos(at->pm11[0]) * as, GRO_ICD_OBC_TLM_ASIG_AE_SIG_AX);
+    a.ae_sig_ay = (uint16_t)FSW_ENC_U(sqrt_pos(at->pm11[4]) * as, GRO_ICD_OBC_TLM_ASIG_AE_SIG_AY);
+    a.ae_sig_az = (uint16_t)FSW_ENC_U(sqrt_pos(at->pm11[8]) * as, GRO_ICD_OBC_TLM_ASIG_AE_SIG_AZ);
+    a.ae_n_idfail = (uint8_t)((obc->attm.n_id_fail + obc->attm.n_id_ambig) & FSW_FIELD_MAX(GRO_ICD_OBC_TLM_ASIG_AE_N_IDFAIL));
+    a.ae_n_nosensor = (uint8_t)(at->n_nomeas & FSW_FIELD_MAX(GRO_ICD_OBC_TLM_ASIG_AE_N_NOSENSOR));
     gro_obc_tx_push(obc, GRO_ICD_OBC_TLM_ASIG_FRAME_ID, buf, gro_icd_obc_tlm_asig_pack(buf, &a, sizeof(buf)));
 
-    b.ae_sig_bx = (uint16_t)ENC_U(sqrt_pos(at->pm22[0]) * as, GRO_ICD_OBC_TLM_BSIG_AE_SIG_BX);
-    b.ae_sig_by = (uint16_t)ENC_U(sqrt_pos(at->pm22[4]) * as, GRO_ICD_OBC_TLM_BSIG_AE_SIG_BY);
-    b.ae_sig_bz = (uint16_t)ENC_U(sqrt_pos(at->pm22[8]) * as, GRO_ICD_OBC_TLM_BSIG_AE_SIG_BZ);
-    b.ae_vs1 = (uint16_t)ENC_U(ran ? mo->vs1 * as : 0.0, GRO_ICD_OBC_TLM_BSIG_AE_VS1);
+    b.ae_sig_bx = (uint16_t)FSW_ENC_U(sqrt_pos(at->pm22[0]) * as, GRO_ICD_OBC_TLM_BSIG_AE_SIG_BX);
+    b.ae_sig_by = (uint16_t)FSW_ENC_U(sqrt_pos(at->pm22[4]) * as, GRO_ICD_OBC_TLM_BSIG_AE_SIG_BY);
+    b.ae_sig_bz = (uint16_t)FSW_ENC_U(sqrt_pos(at->pm22[8]) * as, GRO_ICD_OBC_TLM_BSIG_AE_SIG_BZ);
+    b.ae_vs1 = (uint16_t)FSW_ENC_U(ran ? mo->vs1 * as : 0.0, GRO_ICD_OBC_TLM_BSIG_AE_VS1);
     gro_obc_tx_push(obc, GRO_ICD_OBC_TLM_BSIG_FRAME_ID, buf, gro_icd_obc_tlm_bsig_pack(buf, &b, sizeof(buf)));
 
-    t.thetb_x = ENC_S(obc->kin.thetb[0], GRO_ICD_OBC_TLM_THETB_THETB_X);
-    t.thetb_y = ENC_S(obc->kin.thetb[1], GRO_ICD_OBC_TLM_THETB_THETB_Y);
-    t.thetb_z = ENC_S(obc->kin.thetb[2], GRO_ICD_OBC_TLM_THETB_THETB_Z);
+    t.thetb_x = FSW_ENC_S(obc->kin.thetb[0], GRO_ICD_OBC_TLM_THETB_THETB_X);
+    t.thetb_y = FSW_ENC_S(obc->kin.thetb[1], GRO_ICD_OBC_TLM_THETB_THETB_Y);
+    t.thetb_z = FSW_ENC_S(obc->kin.thetb[2], GRO_ICD_OBC_TLM_THETB_THETB_Z);
     t.thetb_updated = obc->thetb_updated ? 1u : 0u;
     obc->thetb_updated = 0u;
     gro_obc_tx_push(obc, GRO_ICD_OBC_TLM_THETB_FRAME_ID, buf, gro_icd_obc_tlm_thetb_pack(buf, &t, sizeof(buf)));
 
-    r.ae_z1 = (int16_t)ENC_S(used ? mo->z[0] * as : 0.0, GRO_ICD_OBC_TLM_ARES_AE_Z1);
-    r.ae_z2 = (int16_t)ENC_S(used ? mo->z[1] * as : 0.0, GRO_ICD_OBC_TLM_ARES_AE_Z2);
-    r.ae_sig_r = (uint16_t)ENC_U(used ? sqrt_pos(mo->r[0]) * as : 0.0, GRO_ICD_OBC_TLM_ARES_AE_SIG_R);
-    r.ae_n_badmeas = (uint8_t)((at->n_bad_meas + at->n_not_pd) & FIELD_MAX(GRO_ICD_OBC_TLM_ARES_AE_N_BADMEAS));
-    r.ae_n_loadrej = (uint8_t)(obc->err.att_load_rejected & FIELD_MAX(GRO_ICD_OBC_TLM_ARES_AE_N_LOADREJ));
+    r.ae_z1 = (int16_t)FSW_ENC_S(used ? mo->z[0] * as : 0.0, GRO_ICD_OBC_TLM_ARES_AE_Z1);
+    r.ae_z2 = (int16_t)FSW_ENC_S(used ? mo->z[1] * as : 0.0, GRO_ICD_OBC_TLM_ARES_AE_Z2);
+    r.ae_sig_r = (uint16_t)FSW_ENC_U(used ? sqrt_pos(mo->r[0]) * as : 0.0, GRO_ICD_OBC_TLM_ARES_AE_SIG_R);
+    r.ae_n_badmeas = (uint8_t)((at->n_bad_meas + at->n_not_pd) & FSW_FIELD_MAX(GRO_ICD_OBC_TLM_ARES_AE_N_BADMEAS));
+    r.ae_n_loadrej = (uint8_t)(obc->err.att_load_rejected & FSW_FIELD_MAX(GRO_ICD_OBC_TLM_ARES_AE_N_LOADREJ));
     gro_obc_tx_push(obc, GRO_ICD_OBC_TLM_ARES_FRAME_ID, buf, gro_icd_obc_tlm_ares_pack(buf, &r, sizeof(buf)));
 }
 
@@ -315,9 +310,9 @@ static void tlm_atterr(gro_obc_t *obc)
 {
     uint8_t buf[8];
     struct gro_icd_obc_tlm_aerr_t m;
-    m.aerr_x = ENC_S(obc->aerr.e[0], GRO_ICD_OBC_TLM_AERR_AERR_X);
-    m.aerr_y = ENC_S(obc->aerr.e[1], GRO_ICD_OBC_TLM_AERR_AERR_Y);
-    m.aerr_z = ENC_S(obc->aerr.e[2], GRO_ICD_OBC_TLM_AERR_AERR_Z);
+    m.aerr_x = FSW_ENC_S(obc->aerr.e[0], GRO_ICD_OBC_TLM_AERR_AERR_X);
+    m.aerr_y = FSW_ENC_S(obc->aerr.e[1], GRO_ICD_OBC_TLM_AERR_AERR_Y);
+    m.aerr_z = FSW_ENC_S(obc->aerr.e[2], GRO_ICD_OBC_TLM_AERR_AERR_Z);
     m.aerr_valid = obc->aerr.valid ? 1u : 0u;
     gro_obc_tx_push(obc, GRO_ICD_OBC_TLM_AERR_FRAME_ID, buf, gro_icd_obc_tlm_aerr_pack(buf, &m, sizeof(buf)));
 }
@@ -331,10 +326,10 @@ static void tlm_housekeeping(gro_obc_t *obc)
     struct gro_icd_obc_tlm_err2_t e2;
     struct gro_icd_obc_cmd_count_t cc;
     x.exec_frame = obc->frame;
-    x.exec_acadmd = (uint8_t)(obc->acadmd & FIELD_MAX(GRO_ICD_OBC_TLM_EXEC_EXEC_ACADMD));
-    x.exec_acadmdg = (uint8_t)((obc->v.acadmdg >= 0 && obc->v.acadmdg <= (int32_t)FIELD_MAX(GRO_ICD_OBC_TLM_EXEC_EXEC_ACADMDG))
+    x.exec_acadmd = (uint8_t)(obc->acadmd & FSW_FIELD_MAX(GRO_ICD_OBC_TLM_EXEC_EXEC_ACADMD));
+    x.exec_acadmdg = (uint8_t)((obc->v.acadmdg >= 0 && obc->v.acadmdg <= (int32_t)FSW_FIELD_MAX(GRO_ICD_OBC_TLM_EXEC_EXEC_ACADMDG))
                                      ? obc->v.acadmdg
-                                     : (int32_t)FIELD_MAX(GRO_ICD_OBC_TLM_EXEC_EXEC_ACADMDG));
+                                     : (int32_t)FSW_FIELD_MAX(GRO_ICD_OBC_TLM_EXEC_EXEC_ACADMDG));
     x.exec_sclk_valid = obc->sclk_valid ? 1u : 0u;
     x.exec_ephem_valid = obc->ephem.valid ? 1u : 0u;
     x.exec_rates_valid = obc->gyro.rates_valid ? 1u : 0u;
@@ -369,11 +364,11 @@ static void tlm_housekeeping(gro_obc_t *obc)
                           obc->staravg.u[1].n_bad_input + obc->stardat.n_bad_input + obc->stardat.n_range);
     gro_obc_tx_push(obc, GRO_ICD_OBC_TLM_ERR2_FRAME_ID, buf, gro_icd_obc_tlm_err2_pack(buf, &e2, sizeof(buf)));
 
-    cc.cnt_accepted = (uint16_t)(obc->cmd.accepted & FIELD_MAX(GRO_ICD_OBC_CMD_COUNT_CNT_ACCEPTED));
-    cc.cnt_rejected = (uint16_t)(obc->cmd.rejected_total & FIELD_MAX(GRO_ICD_OBC_CMD_COUNT_CNT_REJECTED));
+    cc.cnt_accepted = (uint16_t)(obc->cmd.accepted & FSW_FIELD_MAX(GRO_ICD_OBC_CMD_COUNT_CNT_ACCEPTED));
+    cc.cnt_rejected = (uint16_t)(obc->cmd.rejected_total & FSW_FIELD_MAX(GRO_ICD_OBC_CMD_COUNT_CNT_REJECTED));
     cc.cnt_last_reject_opcode = obc->cmd.last_reject_opcode;
     cc.cnt_last_reject_status = obc->cmd.last_reject_status;
-    cc.cnt_r8_aborted = (uint8_t)(obc->cmd.r8_aborted & FIELD_MAX(GRO_ICD_OBC_CMD_COUNT_CNT_R8_ABORTED));
+    cc.cnt_r8_aborted = (uint8_t)(obc->cmd.r8_aborted & FSW_FIELD_MAX(GRO_ICD_OBC_CMD_COUNT_CNT_R8_ABORTED));
     gro_obc_tx_push(obc, GRO_ICD_OBC_CMD_COUNT_FRAME_ID, buf, gro_icd_obc_cmd_count_pack(buf, &cc, sizeof(buf)));
 }
 
