@@ -14,7 +14,7 @@ namespace sim {
 
 using gro_sim_detail::AddElapsed;
 
-// FHST command decoding (declared in devices/gro_fhst.hpp; defined here, with the generated ICD)
+// FHST command decoding (declared in gro/gro_fhst_frames.hpp; defined here, with the generated ICD)
 
 namespace fhst {
 

@@ -18,7 +18,7 @@ namespace sim {
 
 using gro_sim_detail::AddElapsed;
 
-// FHST frame encoding (declared in devices/gro_fhst.hpp; defined here, with the generated ICD)
+// FHST frame encoding (declared in gro/gro_fhst_frames.hpp; defined here, with the generated ICD)
 
 namespace fhst {
 
