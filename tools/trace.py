@@ -3,7 +3,8 @@
 
 Usage: tools/trace.py [--req ../shared/spec/requirements.tsv] [-o docs/traceability.md]
 Scans unit_tests/ (GoogleTest), hil/scenarios/ (scenario criteria) and tools/tests/ for requirement
-IDs (e.g. HESSI-4.1.2-R3, GRO-5.2.1.1.1-R7) and writes a Markdown matrix, one row per requirement.
+IDs (e.g. HESSI-4.1.2-R3, GRO-5.2.1.1.1-R7) and writes a Markdown matrix, one row per requirement. A scenario
+credits only the IDs of its criteria (the requirement each criterion measures), not IDs in descriptions.
 """
 import argparse
 import csv
@@ -27,6 +28,9 @@ def scan():
                     continue
                 path = os.path.join(dirpath, fn)
                 rel = os.path.relpath(path, ROOT)
+                if fn.endswith(".json"):
+                    scenario_credits(path, rel, hits)
+                    continue
                 test = None
                 pending = []  # IDs in a run of comment lines: they belong to the TEST that follows them, if any
 
@@ -54,6 +58,24 @@ def scan():
                             credit(ids, test)
                 credit(pending, test)
     return hits
+
+
+def scenario_credits(path, rel, hits):
+    """A scenario file credits the requirement a criterion's "id" names, and nothing else: the criterion
+    measures that requirement (issue 13). An ID that a description or a comment merely mentions is no
+    verification of it. Files that are not scenarios (schemas) credit nothing."""
+    import json
+    with open(path) as f:
+        try:
+            sc = json.load(f)
+        except ValueError:
+            return
+    if not isinstance(sc, dict):
+        return
+    for c in sc.get("criteria", []):
+        rid = c.get("id", "") if isinstance(c, dict) else ""
+        if ID_RE.fullmatch(rid):
+            hits.setdefault(rid, set()).add(rel)
 
 
 def main():

@@ -32,7 +32,13 @@ def load_context(run_dir, scenario=None):
     truth = icd.read_csv_columns(os.path.join(run_dir, "truth.csv"))
     telem = icd.read_csv_columns(os.path.join(run_dir, "telemetry.csv"))
     truncated = runrec["sim_seconds"] + 1e-6 < scenario.get("duration_s", 0)
-    return crit.context(truth, telem, runrec, scenario, truncated), scenario.get("criteria", [])
+    criteria = scenario.get("criteria", [])
+    hpath = os.path.join(run_dir, "harness.json")
+    if os.path.exists(hpath):  # what the run was started with: the harness's own checks (run.with_harness_criteria)
+        from .run import with_harness_criteria
+        with open(hpath) as f:
+            criteria = with_harness_criteria(criteria, json.load(f), runrec)
+    return crit.context(truth, telem, runrec, scenario, truncated), criteria
 
 
 def _plain(x):

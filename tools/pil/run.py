@@ -138,7 +138,7 @@ def run(args):
                          f"(a hang, or a much slower machine: see {out_dir}; --wall-limit raises it)")
     if rc != 0:
         raise SystemExit(f"pil: lockstep run failed (exit {rc}); see output above")
-    return post_process(out_dir, sc, args, time.time() - t0, candump_log)
+    return post_process(out_dir, sc, args, time.time() - t0, candump_log, bus)
 
 
 def run_logged(args, log_path):
@@ -200,7 +200,7 @@ def run_limited(cmd, limit_s=None):
         raise
 
 
-def post_process(out_dir, sc, args, wall_total, candump_log=None):
+def post_process(out_dir, sc, args, wall_total, candump_log=None, bus=None):
     name = sc.get("name", args.scenario)
     with open(os.path.join(out_dir, "run.json")) as f:
         runrec = json.load(f)
@@ -213,12 +213,10 @@ def post_process(out_dir, sc, args, wall_total, candump_log=None):
         runrec["fsw_cycle"] = parse_fsw_cycle(fsw_log)
     truncated = runrec["sim_seconds"] + 1e-6 < sc.get("duration_s", 0)
     ctx = crit.context(truth, telem, runrec, sc, truncated)
-    criteria_list = sc.get("criteria", [])
-    if args.kill_fsw_at is not None:
-        criteria_list = [c for c in criteria_list if c["metric"] != "dead_nodes"] + [{
-            "id": "DESIGN-4-DEAD", "description": "flight node killed: declared dead after dead_ticks missed ticks",
-            "metric": "node_dead_at", "node": runrec["nodes"][0]["name"] if runrec.get("nodes") else "ACS", "op": "in",
-            "limit": [args.kill_fsw_at, args.kill_fsw_at + (runrec["dead_ticks"] + 1) * runrec["tick_us"] / 1e6]}]
+    harness = {"transport": bus, "kill_fsw_at": args.kill_fsw_at}
+    with open(os.path.join(out_dir, "harness.json"), "w") as f:
+        json.dump(harness, f, indent=2)
+    criteria_list = with_harness_criteria(sc.get("criteria", []), harness, runrec)
     results = crit.evaluate(criteria_list, ctx)
     evaluated = [c for c in results if c["pass"] is not None]
     summary = {
@@ -249,6 +247,35 @@ def post_process(out_dir, sc, args, wall_total, candump_log=None):
     print_summary(summary, out_dir)
     summary["out_dir"] = out_dir  # for callers; not in summary.json
     return summary
+
+
+def with_harness_criteria(criteria_list, harness, runrec):
+    """The scenario's criteria plus the checks the harness makes of every run (harness.json in the run folder:
+    what the run was started with), so that no run passes on a bus it was not meant to use or with a node
+    that stopped answering:
+      DESIGN-4-TRANSPORT  run.json's transport is the one the run was started on (no silent in-process run
+                          where SocketCAN was asked for)
+      DESIGN-4-LOCKSTEP   no flight node declared dead (added when the scenario has no dead-node criterion of
+                          its own)
+      DESIGN-4-DEAD       with kill_fsw_at (the node is killed on purpose): declared dead within dead_ticks + 1
+                          ticks of the kill; replaces the scenario's own dead-node criteria"""
+    out = list(criteria_list)
+    node = runrec["nodes"][0]["name"] if runrec.get("nodes") else "ACS"
+    if harness.get("kill_fsw_at") is not None:
+        k = harness["kill_fsw_at"]
+        out = [c for c in out if c["metric"] != "dead_nodes"] + [{
+            "id": "DESIGN-4-DEAD", "description": "flight node killed: declared dead after dead_ticks missed ticks",
+            "metric": "node_dead_at", "node": node, "op": "in",
+            "limit": [k, k + (runrec["dead_ticks"] + 1) * runrec["tick_us"] / 1e6]}]
+    elif not any(c["metric"] in ("dead_nodes", "node_dead_at") for c in out):
+        out.append({"id": "DESIGN-4-LOCKSTEP", "description": "no flight node declared dead (harness check)",
+                    "metric": "dead_nodes", "op": "==", "limit": 0, "units": "nodes"})
+    if harness.get("transport"):
+        out.append({"id": "DESIGN-4-TRANSPORT",
+                    "description": f"the run used the transport it was started on, {harness['transport']} "
+                                   "(harness check)",
+                    "metric": "run_transport", "op": "==", "limit": harness["transport"], "units": ""})
+    return out
 
 
 def parse_fsw_cycle(path):

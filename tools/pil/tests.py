@@ -66,6 +66,7 @@ VM_GRO_DURATION_S = 40.96  # 320 ticks: the GRO OBC node over socketcan in the V
 VM_ATTDET_DURATION_S = 819.2  # 6400 ticks, 25 ATTEST cycles: gro-attdet-hold over socketcan in the VM
 VM_ATTDET_SETTLED_S = 300.0   # from here the VM run's estimate must hold the hold scenario's 10 arcsec per axis
 VM_SEED = 11
+VM_BUS = "socketcan:vcan0"  # every VM run must report this transport (run.json), never a silent in-process run
 
 
 def log(msg):
@@ -190,20 +191,34 @@ def tier_scenarios(t):
     t.check("cantools decode fsw/icd/hessi.dbc < bus.log prints decoded telemetry",
             r.returncode == 0 and "TLM_A(" in r.stdout and "SPIN_RATE_EST:" in r.stdout and "rad/s" in r.stdout,
             f"{r.stdout.count('::')} frames decoded")
-    # determinism: same seed, same build -> the same bus log, byte for byte (3000 s of hessi-acquisition,
-    # every frame logged); the repeat runs in parallel with the other seed, as the first did with the tier
-    out_a = os.path.join(TEST_RUNS, "determinism-a")
-    out_b = os.path.join(TEST_RUNS, "determinism-repeat")
-    out_c = os.path.join(TEST_RUNS, "determinism-other-seed")
-    done = run_cases(t, [(f"determinism run {os.path.basename(out)} (hessi-acquisition seed {seed}, 3000 s)",
-                          _ns("hessi-acquisition", out, no_plots=True, seed=seed, duration=3000.0))
-                         for out, seed in ((out_a, 1), (out_b, 1), (out_c, 2))], require_pass=False)
-    a, b = os.path.join(out_a, "bus.log"), os.path.join(out_b, "bus.log")
-    have = len(done) == 3 and all(os.path.exists(p) for p in (a, b, os.path.join(out_c, "bus.log")))
-    t.check("determinism: hessi-acquisition seed 1 twice gives a byte-identical bus.log",
-            have and filecmp.cmp(a, b, shallow=False), f"{os.path.getsize(a)} bytes" if have else "a run is missing")
-    t.check("determinism: a different seed gives a different bus.log",
-            have and not filecmp.cmp(a, os.path.join(out_c, "bus.log"), shallow=False))
+    # determinism: same seed, same build -> the same bus log and truth, byte for byte. HESSI: 3000 s of
+    # hessi-acquisition (every frame logged), twice with seed 1 and once with seed 2. GRO: gro-obc-sensing seed 1
+    # again (its first run is the tier's own above) and once with seed 2. The repeats run two at a time.
+    det = {"hessi": ("hessi-acquisition", 3000.0, os.path.join(TEST_RUNS, "determinism-a")),
+           "gro": ("gro-obc-sensing", None, os.path.join(TEST_RUNS, "gro-obc-sensing"))}
+    cases = [("determinism run determinism-a (hessi-acquisition seed 1, 3000 s)",
+              _ns("hessi-acquisition", det["hessi"][2], no_plots=True, seed=1, duration=3000.0))]
+    for sc_name, (scen, dur, _) in det.items():
+        for tag, seed in (("repeat", 1), ("other-seed", 2)):
+            out = os.path.join(TEST_RUNS, f"determinism-{sc_name}-{tag}")
+            cases.append((f"determinism run {os.path.basename(out)} ({scen} seed {seed}"
+                          + (f", {dur:.0f} s)" if dur else ")"),
+                          _ns(scen, out, no_plots=True, seed=seed, duration=dur)))
+    run_cases(t, cases, require_pass=False)
+    for sc_name, (scen, _, first) in det.items():
+        rep, other = (os.path.join(TEST_RUNS, f"determinism-{sc_name}-{tag}") for tag in ("repeat", "other-seed"))
+        files = [os.path.join(d, f) for d in (first, rep, other) for f in ("bus.log", "truth.csv")]
+        missing = [p for p in files if not os.path.exists(p)]
+        same = {f: not missing and filecmp.cmp(os.path.join(first, f), os.path.join(rep, f), shallow=False)
+                for f in ("bus.log", "truth.csv")}
+        t.check(f"determinism: {scen} seed 1 twice gives a byte-identical bus.log and truth.csv",
+                not missing and all(same.values()),
+                f"missing {missing}" if missing else
+                ", ".join(f"{f} {os.path.getsize(os.path.join(first, f))} bytes {'identical' if ok else 'DIFFERENT'}"
+                          for f, ok in same.items()))
+        t.check(f"determinism: {scen} with a different seed gives a different bus.log",
+                not missing and not filecmp.cmp(os.path.join(first, "bus.log"), os.path.join(other, "bus.log"),
+                                                shallow=False))
 
 
 def _frames(path, skip_ids=(0x012, 0x013)):
@@ -226,12 +241,14 @@ def _twin_check(t, label, vm_run, twin_out, scenario, duration):
     bus logs hold the same frames, in the same order, with the same simulation time stamps. Returns the VM
     run's frames."""
     runmod.run(_ns(scenario, twin_out, no_plots=True, seed=VM_SEED, duration=duration))
+    with open(os.path.join(vm_run, "run.json")) as f:
+        vm_transport = json.load(f).get("transport")  # the VM run must really have been a SocketCAN run
     fa = _frames(os.path.join(vm_run, "bus.log"))
     fb = _frames(os.path.join(twin_out, "bus.log"))
     d = next((i for i, (x, y) in enumerate(zip(fa, fb)) if x != y), None)
     n_obc = sum(1 for i, _, _ in fa if 0x300 <= i <= 0x3FF) if scenario.startswith("gro-") else None
-    t.check(label, len(fa) == len(fb) and d is None and len(fa) > 0 and n_obc != 0,
-            f"{len(fa)} vs {len(fb)} frames" + (f", {n_obc} OBC telemetry frames" if n_obc is not None else "") +
+    t.check(label, len(fa) == len(fb) and d is None and len(fa) > 0 and n_obc != 0 and vm_transport == VM_BUS,
+            f"VM run transport {vm_transport}, {len(fa)} vs {len(fb)} frames" + (f", {n_obc} OBC telemetry frames" if n_obc is not None else "") +
             (f", first difference at frame {d}: {fa[d]} vs {fb[d]}" if d is not None else ""))
     return fa
 
@@ -258,8 +275,9 @@ def tier_vm(t):
                      sc_out, os.path.join(out, "inproc-twin"), "hessi-acquisition", VM_DURATION_S)
     # the GRO OBC node as its own process on vcan0 in the VM against its in-process twin (issue 5)
     gro_sc = os.path.join(out, "gro-socketcan")
+    fa_gro = fa_ad = None
     if os.path.exists(os.path.join(gro_sc, "bus.log")):
-        _twin_check(t, "vm: gro-obc-sensing socketcan:vcan0 bus.log == inproc bus.log (OBC node as its own process)",
+        fa_gro = _twin_check(t, "vm: gro-obc-sensing socketcan:vcan0 bus.log == inproc bus.log (OBC node as its own process)",
                     gro_sc, os.path.join(out, "gro-inproc-twin"), "gro-obc-sensing", VM_GRO_DURATION_S)
     # ATTEST closing the loop over SocketCAN (issue 6): the VM run's own telemetry against its own truth, and
     # frame for frame against the in-process twin
@@ -280,19 +298,30 @@ def tier_vm(t):
                 f"early on the filter is conservative: PG0 is 2.5x the AIDR)",
                 err <= 10.0 and n_upd >= 15 and n_bad == 0 and nees <= 3.0,
                 f"max error {err:.2f} arcsec, {n_upd} updates, {n_bad} wrong identifications, NEES {nees:.2f}")
-        _twin_check(t, "vm: gro-attdet-hold socketcan:vcan0 bus.log == inproc bus.log (OBC node as its own process)",
+        fa_ad = _twin_check(t, "vm: gro-attdet-hold socketcan:vcan0 bus.log == inproc bus.log (OBC node as its own process)",
                     ad_sc, os.path.join(out, "attdet-inproc-twin"), "gro-attdet-hold", VM_ATTDET_DURATION_S)
     else:
         t.check("vm: gro-attdet-hold over socketcan:vcan0 left its telemetry", False)
-    cd = os.path.join(sc_out, "candump.log")
-    if os.path.exists(cd):
-        # the real recorder (wall-clock stamps) and the runner's simulation-time log saw one bus
-        fc = [(i, d) for i, d, _ in _frames(cd)]
-        fd = [(i, d) for i, d, _ in fa]
-        t.check("vm: the real candump -l recording holds the same frames, in the same order, as bus.log",
-                fc == fd and len(fc) > 0, f"{len(fc)} vs {len(fd)} frames")
-    else:
-        t.check("vm: the real candump -l recording exists", False)
+    _candump_check(t, "hessi-acquisition", sc_out, fa)
+    if fa_gro is not None:
+        _candump_check(t, "gro-obc-sensing", gro_sc, fa_gro)
+    if fa_ad is not None:
+        _candump_check(t, "gro-attdet-hold", ad_sc, fa_ad)
+
+
+def _candump_check(t, scenario, run_dir, frames):
+    """The real can-utils recorder (wall-clock stamps) and the runner's simulation-time log saw one bus: the
+    VM run's candump.log holds the frames of its bus.log (`frames`, from _frames), in the same order."""
+    cd = os.path.join(run_dir, "candump.log")
+    if not os.path.exists(cd):
+        t.check(f"vm: {scenario}: the real candump -l recording exists", False, f"no {cd}")
+        return
+    fc = [(i, d) for i, d, _ in _frames(cd)]
+    fd = [(i, d) for i, d, _ in frames]
+    first = next((k for k, (x, y) in enumerate(zip(fc, fd)) if x != y), None)
+    t.check(f"vm: {scenario}: the real candump -l recording holds the same frames, in the same order, as bus.log",
+            fc == fd and len(fc) > 0, f"{len(fc)} vs {len(fd)} frames"
+            + (f", first difference at frame {first}: {fc[first]} vs {fd[first]}" if first is not None else ""))
 
 
 def inside_vm(out):
@@ -307,10 +336,11 @@ def inside_vm(out):
     check("vcan0 exists in the VM", have)
     if have:
         # 1. scenario over real SocketCAN, flight node as its own process, real candump -l
-        s = runmod.run(_ns("hessi-acquisition", os.path.join(out, "socketcan"), bus="socketcan:vcan0",
+        s = runmod.run(_ns("hessi-acquisition", os.path.join(out, "socketcan"), bus=VM_BUS,
                            seed=VM_SEED, duration=VM_DURATION_S, no_plots=True))
-        check("hessi-acquisition over socketcan:vcan0 (truncated run: health criteria)", s["pass"],
-              f"{s['sim_seconds']:.0f} sim s in {s['wall_seconds']:.1f} s wall")
+        check("hessi-acquisition over socketcan:vcan0 (truncated run: health criteria; transport socketcan:vcan0)",
+              s["pass"] and s["transport"] == VM_BUS,
+              f"transport {s['transport']}, {s['sim_seconds']:.0f} sim s in {s['wall_seconds']:.1f} s wall")
         # 2. live commanding and monitoring during a running PIL (paced so that it lasts)
         live_out = os.path.join(out, "live")
         env = dict(os.environ)
@@ -340,23 +370,25 @@ def inside_vm(out):
             rc = p.wait(timeout=600)
         check("live run finished and passed its health criteria", rc == 0, f"exit {rc}")
         # 3. dead node: kill the flight process mid-run; the simulator declares it dead and finishes
-        s = runmod.run(_ns("hessi-acquisition", os.path.join(out, "dead"), bus="socketcan:vcan0", seed=5,
+        s = runmod.run(_ns("hessi-acquisition", os.path.join(out, "dead"), bus=VM_BUS, seed=5,
                            duration=40.0, kill_fsw_at=20.0, dead_ticks=8, tick_timeout_ms=500, no_plots=True))
-        check("flight process killed at 20 s: declared dead after 8 missed ticks, run finished",
-              s["pass"] and s["dead_nodes"] == ["ACS"] and s["sim_seconds"] >= 40.0 - 1e-6,
-              f"dead nodes {s['dead_nodes']}, sim {s['sim_seconds']:.1f} s")
+        check("flight process killed at 20 s: declared dead after 8 missed ticks, run finished (socketcan:vcan0)",
+              s["pass"] and s["dead_nodes"] == ["ACS"] and s["sim_seconds"] >= 40.0 - 1e-6 and s["transport"] == VM_BUS,
+              f"dead nodes {s['dead_nodes']}, transport {s['transport']}, sim {s['sim_seconds']:.1f} s")
         # 4. the GRO OBC flight node as its own process (gro_obc_fsw) on vcan0 (issue 5)
-        s = runmod.run(_ns("gro-obc-sensing", os.path.join(out, "gro-socketcan"), bus="socketcan:vcan0",
+        s = runmod.run(_ns("gro-obc-sensing", os.path.join(out, "gro-socketcan"), bus=VM_BUS,
                            seed=VM_SEED, duration=VM_GRO_DURATION_S, no_plots=True))
-        check("gro-obc-sensing over socketcan:vcan0: the OBC process answered every tick",
-              s["dead_nodes"] == [] and s["sim_seconds"] >= VM_GRO_DURATION_S - 1e-6,
-              f"dead nodes {s['dead_nodes']}, sim {s['sim_seconds']:.1f} s in {s['wall_seconds']:.1f} s wall")
+        check("gro-obc-sensing over socketcan:vcan0: the OBC process answered every tick, on socketcan:vcan0",
+              s["dead_nodes"] == [] and s["sim_seconds"] >= VM_GRO_DURATION_S - 1e-6 and s["transport"] == VM_BUS,
+              f"dead nodes {s['dead_nodes']}, transport {s['transport']}, sim {s['sim_seconds']:.1f} s in "
+              f"{s['wall_seconds']:.1f} s wall")
         # 5. attitude determination closing the loop over SocketCAN (issue 6); judged on the host (tier_vm)
-        s = runmod.run(_ns("gro-attdet-hold", os.path.join(out, "attdet-socketcan"), bus="socketcan:vcan0",
+        s = runmod.run(_ns("gro-attdet-hold", os.path.join(out, "attdet-socketcan"), bus=VM_BUS,
                            seed=VM_SEED, duration=VM_ATTDET_DURATION_S, no_plots=True))
-        check("gro-attdet-hold over socketcan:vcan0: the OBC process answered every tick",
-              s["dead_nodes"] == [] and s["sim_seconds"] >= VM_ATTDET_DURATION_S - 1e-6,
-              f"dead nodes {s['dead_nodes']}, sim {s['sim_seconds']:.1f} s in {s['wall_seconds']:.1f} s wall")
+        check("gro-attdet-hold over socketcan:vcan0: the OBC process answered every tick, on socketcan:vcan0",
+              s["dead_nodes"] == [] and s["sim_seconds"] >= VM_ATTDET_DURATION_S - 1e-6 and s["transport"] == VM_BUS,
+              f"dead nodes {s['dead_nodes']}, transport {s['transport']}, sim {s['sim_seconds']:.1f} s in "
+              f"{s['wall_seconds']:.1f} s wall")
     with open(os.path.join(out, "vmtests.json"), "w") as f:
         json.dump({"checks": checks}, f, indent=2)
     return 0 if all(ok for _, ok, _ in checks) else 1
