@@ -31,7 +31,9 @@ def test_metric_acks_expected():
     bad = _exp(acks)
     bad[1]["value_bits"] = 8
     assert gro_obc.gro_obc_acks_expected(ctx, {"expect": bad}) == 1
-    assert gro_obc.gro_obc_acks_expected(ctx, {"expect": bad, "only": "R5"}) == 0
+    assert gro_obc.gro_obc_acks_expected(ctx, {"expect": bad, "only": "R1"}) == 1   # all three tagged R1
+    with pytest.raises(ValueError, match="tagged R5"):  # no ack tagged R5: nothing judged, not 0 mismatches
+        gro_obc.gro_obc_acks_expected(ctx, {"expect": bad, "only": "R5"})
     late = _exp(acks)
     late[2]["t_s"] = 0.512  # acknowledged in another tick: missing
     assert gro_obc.gro_obc_acks_expected(ctx, {"expect": late}) == 1
@@ -114,9 +116,9 @@ def test_los_error_against_the_star_held_over_the_average():
     ctx = {"telemetry": tl, "truth": truth}
     # judged: rows 10, 20, 40 (36 spans rows 30..36: the other star at 30)
     assert gro_obc.gro_obc_los_error(ctx, {"aberration": False, "min_samples": 3}) == pytest.approx(10.0, abs=1e-6)
-    with pytest.raises(ValueError, match="only 3 judged"):
+    with pytest.raises(ValueError, match="3 samples, fewer than min_samples 5"):
         gro_obc.gro_obc_los_error(ctx, {"aberration": False})
     # the same rows said to come from FHST 2, whose truth tracks no star (HR 0): none judged
     tl["OBC_TLM_LOS.LOS_FHST"] = np.where(np.isnan(valid), np.nan, 1.0)
-    with pytest.raises(ValueError, match="only 0 judged"):
+    with pytest.raises(ValueError, match="OBC LOS judged samples: 0 samples"):
         gro_obc.gro_obc_los_error(ctx, {"aberration": False})

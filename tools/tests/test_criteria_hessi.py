@@ -6,6 +6,7 @@ import os
 import sys
 
 import numpy as np
+import pytest
 
 sys.path.insert(0, os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__)))))
 from tools.pil.criteria import hessi  # noqa: E402
@@ -32,12 +33,14 @@ def test_acks_expected_and_params_equal():
     assert hessi.telemetry_params_equal(c, {"expect": {"P.ACQ_GAIN": 1e11}, "rel_tol": 1e-6}) == 0.0
     assert hessi.telemetry_params_equal(c, {"expect": {"P.POINT_LOW": 0.0008725, "P.SAS_DELAY": 2.5},
                                             "rel_tol": 1e-6}) == 2.0
-    # ACQ_GAIN (id 22) acknowledged twice: OUT_OF_RANGE (2), then ACCEPTED (0); MODE_COMMAND (1) once; -1 = never
+    # ACQ_GAIN (id 22) acknowledged twice: OUT_OF_RANGE (2), then ACCEPTED (0); MODE_COMMAND (1) once
     assert hessi.telemetry_ack_status(c, {"cmd": "ACQ_GAIN"}) == 2.0
     assert hessi.telemetry_ack_status(c, {"cmd": "ACQ_GAIN", "nth": 1}) == 0.0
-    assert hessi.telemetry_ack_status(c, {"cmd": "ACQ_GAIN", "nth": 2}) == -1.0
+    with pytest.raises(ValueError, match="no #2"):  # never acknowledged a third time: fails whatever the op
+        hessi.telemetry_ack_status(c, {"cmd": "ACQ_GAIN", "nth": 2})
     assert hessi.telemetry_ack_status(c, {"cmd": "MODE_COMMAND"}) == 3.0
-    assert hessi.telemetry_ack_status(c, {"cmd": "TIME_ACQ2PREC"}) == -1.0
+    with pytest.raises(ValueError, match="TIME_ACQ2PREC: 0 acknowledgements"):  # never acknowledged
+        hessi.telemetry_ack_status(c, {"cmd": "TIME_ACQ2PREC"})
 
 
 def test_spin_phase_drift_closed_form():
@@ -110,7 +113,8 @@ def test_mode_sequence_skips_missing_rows_and_prefers_the_mode_log():
     ctx["telemetry"]["TLM_A.MODE"] = [nan, 1, nan, 1, 2, nan, 1]
     assert hessi.telemetry_mode_sequence(ctx, {}) == [1, 2, 1]
     ctx["telemetry"]["TLM_A.MODE"] = [nan]
-    assert hessi.telemetry_mode_sequence(ctx, {}) == []
+    with pytest.raises(ValueError, match="TLM_A.MODE: 0 samples"):  # no mode at all: no sequence to judge
+        hessi.telemetry_mode_sequence(ctx, {})
     ctx["run"]["mode_log"] = [{"t_s": 0.0, "mode": 4}, {"t_s": 1.0, "mode": 4}, {"t_s": 2.0, "mode": 5},
                               {"t_s": 30.0, "mode": 3}]
     assert hessi.telemetry_mode_sequence(ctx, {}) == [4, 5, 3]

@@ -106,11 +106,30 @@ def held(t_src, x_src, t):
     return out
 
 
-def stat(e, c):
-    """max |e| (c["stat"] "max", the default) or the rms of e; raises on no samples."""
-    e = np.asarray(e, dtype=float)
-    if e.size == 0:
-        raise ValueError("no samples")
+def require(values, c, what, default_min=1, window=None):
+    """The samples a metric judges, checked before it judges them: raises ValueError (so evaluate() fails the
+    criterion with the message as its note) when there are none ("<what>: 0 samples in [t0, t1]", with
+    `window` = (t0, t1)), when any is NaN ("<what>: 3 NaN samples in the window") or when there are fewer
+    than the criterion's `min_samples` (default `default_min`; "<what>: 12 samples, fewer than min_samples
+    100"). Counts rows (the first axis) of a 2-D array. Returns the values as a float array. A metric that
+    counts events (errors == 0) calls it on what it counts over, so no data cannot read as no errors."""
+    v = np.asarray(values, dtype=float)
+    n = int(v.shape[0]) if v.ndim else 1
+    if n == 0:
+        raise ValueError(f"{what}: 0 samples" + (f" in [{window[0]}, {window[1]}]" if window is not None else ""))
+    bad = int(np.count_nonzero(np.isnan(v)))
+    if bad:
+        raise ValueError(f"{what}: {bad} NaN samples in the window")
+    need = c.get("min_samples", default_min)
+    if n < need:
+        raise ValueError(f"{what}: {n} samples, fewer than min_samples {need}")
+    return v
+
+
+def stat(e, c, what="samples"):
+    """max |e| (c["stat"] "max", the default) or the rms of e; raises (require) on no samples, on a NaN
+    sample and on fewer than the criterion's min_samples values."""
+    e = require(e, c, what)
     return float(np.max(np.abs(e))) if c.get("stat", "max") == "max" else float(np.sqrt(np.mean(e * e)))
 
 
@@ -141,11 +160,16 @@ def evaluate(criteria, ctx):
             continue
         try:
             measured = METRICS[c["metric"]](ctx, c)
-            ok = bool(OPS[entry["op"]](measured, c["limit"]))
-        except (KeyError, IndexError, ValueError) as e:
+            if measured is None or (isinstance(measured, (float, np.floating)) and math.isnan(measured)):
+                # a NaN compares false with every limit, but is no measurement: say so
+                measured, ok = None, False
+                entry["note"] = "could not evaluate: the metric gave no value (NaN)"
+            else:
+                ok = bool(OPS[entry["op"]](measured, c["limit"]))
+        except (KeyError, IndexError, ValueError, TypeError) as e:
             measured, ok = None, False
             entry["note"] = f"could not evaluate: {e}"
-        if isinstance(measured, list) or measured is None:
+        if isinstance(measured, (list, str)) or measured is None:
             entry["measured"] = measured
         else:
             entry["measured"] = None if math.isnan(measured) else (measured if math.isfinite(measured) else str(measured))

@@ -4,7 +4,7 @@ import math
 
 import numpy as np
 
-from .core import column, held, in_window, metric, window_end, window_start
+from .core import column, held, in_window, metric, require, window_end, window_start
 
 
 def truth_window(ctx, c):
@@ -28,7 +28,7 @@ def truth_max_abs(ctx, c):
         m &= column(tr, "sunlit") > 0.5
     if not np.any(m):
         raise ValueError(f"empty window [{t0}, {t1}]")
-    vals = [np.nanmax(np.abs(column(tr, col)[m])) for col in c["columns"]]
+    vals = [np.max(np.abs(require(column(tr, col)[m], c, col, window=(t0, t1)))) for col in c["columns"]]
     return max(vals) * c.get("scale", 1.0)
 
 
@@ -36,7 +36,7 @@ def truth_max_abs(ctx, c):
 def truth_min(ctx, c):
     """min truth[column] over [t0, t1] (defaults: whole run)."""
     tr, m = truth_window(ctx, c)
-    return min(float(np.nanmin(column(tr, col)[m])) for col in c["columns"])
+    return min(float(np.min(require(column(tr, col)[m], c, col))) for col in c["columns"])
 
 
 @metric
@@ -61,43 +61,52 @@ def truth_max_abs_while_telemetry(ctx, c):
     if np.count_nonzero(m) * dt < c.get("min_s", 1.0):
         raise ValueError(f"condition {c['while']} held for only {np.count_nonzero(m) * dt:.1f} s")
     ctx.setdefault("notes", []).append(f"{c['while']} held {np.count_nonzero(m) * dt:.0f} s")
-    return max(float(np.nanmax(np.abs(column(tr, col)[m]))) for col in c["columns"]) * c.get("scale", 1.0)
+    return max(float(np.max(np.abs(require(column(tr, col)[m], c, col)))) for col in c["columns"]) * c.get("scale", 1.0)
 
 
 @metric
 def telemetry_time_where(ctx, c):
     """Seconds of the run (telemetry sample-and-hold on the truth time grid) during which every
     telemetry column in `while` ({column: value}) has that value and every truth column in
-    `truth_while` has its value."""
+    `truth_while` has its value. Fails (require) when a `while` column reported nothing in [t0, t1], or a
+    `truth_while` column has a NaN there: a condition on absent data is not "never true"."""
     tr, tl = ctx["truth"], ctx["telemetry"]
     t = column(tr, "t_s")
     tt = column(tl, "t_s")
+    t0, t1 = window_start(ctx, c), window_end(ctx, c, t[-1] if len(t) else 0.0)
+    win = in_window(t, t0, t1)
+    require(t[win], c, "truth", window=(t0, t1))
     cond = np.ones(len(t), dtype=bool)
     for col, val in c["while"].items():
-        cond &= held(tt, column(tl, col), t) == val
+        x = column(tl, col)
+        # a column that never reported in the window holds no value: that is missing data, not "never val"
+        require(x[~np.isnan(x) & in_window(tt, t0, t1)], c, col, window=(t0, t1))
+        cond &= held(tt, x, t) == val
     for col, val in c.get("truth_while", {}).items():
-        cond &= column(tr, col) == val
+        x = column(tr, col)
+        require(x[win], c, col, window=(t0, t1))
+        cond &= x == val
     dt = float(np.median(np.diff(t))) if len(t) > 1 else 0.0
-    return float(np.count_nonzero(cond & in_window(t, window_start(ctx, c), window_end(ctx, c, t[-1]))) * dt)
+    return float(np.count_nonzero(cond & win) * dt)
 
 
 @metric
 def truth_max_abs_error(ctx, c):
     """max |truth[column] - target| over [t0, t1]."""
     tr, m = truth_window(ctx, c)
-    return float(np.nanmax(np.abs(column(tr, c["column"])[m] - c["target"]))) * c.get("scale", 1.0)
+    return float(np.max(np.abs(require(column(tr, c["column"])[m], c, c["column"]) - c["target"]))) * c.get("scale", 1.0)
 
 
 @metric
 def truth_first_time_below(ctx, c):
     """First time after which |truth[column]|*scale stays below `threshold` to the end of the
-    window; inf if it never settles."""
+    window; inf if it never settles. Fails on an empty window or a NaN sample (NaN is not "below")."""
     tr = ctx["truth"]
     t = column(tr, "t_s")
     x = np.abs(column(tr, c["column"])) * c.get("scale", 1.0)
-    t1 = window_end(ctx, c, t[-1])
+    t1 = window_end(ctx, c, t[-1] if len(t) else 0.0)
     m = t <= t1
-    t, x = t[m], x[m]
+    t, x = t[m], require(x[m], c, c["column"], window=(t[0] if len(t) else 0.0, t1))
     above = np.nonzero(x >= c["threshold"])[0]
     if len(above) == 0:
         return float(t[0])
@@ -115,12 +124,12 @@ def truth_max_abs_after(ctx, c):
 @metric
 def telemetry_transition_time(ctx, c):
     """Simulation time of the first change of telemetry `column` from value `from` to `to`
-    (inf if it never happens)."""
+    (inf if it never happens). Fails when the column reported fewer than min_samples (default 2) values."""
     tl = ctx["telemetry"]
     t = column(tl, "t_s")
     x = column(tl, c["column"])
     ok = ~np.isnan(x)
-    t, x = t[ok], x[ok]
+    t, x = t[ok], require(x[ok], c, c["column"], 2)
     hits = np.nonzero((x[:-1] == c["from"]) & (x[1:] == c["to"]))[0]
     return float(t[hits[0] + 1]) if len(hits) else math.inf
 
@@ -128,11 +137,13 @@ def telemetry_transition_time(ctx, c):
 @metric
 def telemetry_value_before(ctx, c):
     """Max |value| of telemetry `column` wherever it differs from `expected` before time t1_s
-    (0 when it always equals `expected`)."""
+    (0 when it always equals `expected`). Fails when the column reported nothing (fewer than min_samples,
+    default 1) before t1_s: a value never reported is not the expected one."""
     tl = ctx["telemetry"]
     t = column(tl, "t_s")
     x = column(tl, c["column"])
     m = (t < c["t1_s"]) & ~np.isnan(x)
+    require(x[m], c, c["column"], window=(t[0] if len(t) else 0.0, c["t1_s"]))
     bad = x[m][x[m] != c["expected"]]
     return float(np.max(np.abs(bad))) if len(bad) else 0.0
 
@@ -142,6 +153,8 @@ def telemetry_final(ctx, c):
     """Largest last-reported value among telemetry `columns` (e.g. error counters)."""
     tl = ctx["telemetry"]
     out = 0.0
+    if not c["columns"]:
+        raise ValueError("telemetry_final: no columns")
     for col in c["columns"]:
         x = column(tl, col)
         x = x[~np.isnan(x)]
@@ -153,31 +166,41 @@ def telemetry_final(ctx, c):
 
 @metric
 def telemetry_seq_gaps(ctx, c):
-    """Frames lost according to the telemetry sequence counters (8-bit, wrapping)."""
+    """Frames lost according to the telemetry sequence counters (8-bit, wrapping): the sum over consecutive
+    reports of (step mod 256) - 1. A repeated value (step 0: a stalled counter or a frame seen twice) counts
+    as one error, never as -1 (which would cancel a real loss). Fails when a counter reported fewer than
+    min_samples (default 2) values: a counter that never reports has lost everything, not nothing."""
     tl = ctx["telemetry"]
     lost = 0
+    if not c["columns"]:
+        raise ValueError("telemetry_seq_gaps: no columns")
     for col in c["columns"]:
         x = column(tl, col)
-        x = x[~np.isnan(x)].astype(int)
+        x = require(x[~np.isnan(x)], c, col, 2).astype(int)
         d = np.diff(x) % 256
-        lost += int(np.sum(d - 1))
+        lost += int(np.sum(d[d > 0] - 1)) + int(np.count_nonzero(d == 0))
     return float(lost)
 
 
 @metric
 def telemetry_count_changes(ctx, c):
-    """How many times telemetry `column` changes value within [t0, t1] (e.g. hysteresis cycles)."""
+    """How many times telemetry `column` changes value within [t0, t1] (e.g. hysteresis cycles). Fails with
+    fewer than min_samples (default 2) reports in the window."""
     tl = ctx["telemetry"]
     t, x = column(tl, "t_s"), column(tl, c["column"])
-    ok = ~np.isnan(x) & in_window(t, window_start(ctx, c), window_end(ctx, c, t[-1] if len(t) else 0.0))
-    x = x[ok]
+    t0, t1 = window_start(ctx, c), window_end(ctx, c, t[-1] if len(t) else 0.0)
+    ok = ~np.isnan(x) & in_window(t, t0, t1)
+    x = require(x[ok], c, c["column"], 2, window=(t0, t1))  # fewer than 2 reports cannot show a change
     return float(np.count_nonzero(np.diff(x) != 0)) if len(x) > 1 else 0.0
 
 
 @metric
 def dead_nodes(ctx, c):
-    """Number of flight nodes the run declared dead."""
-    return float(sum(1 for n in ctx["run"]["nodes"] if n["dead"]))
+    """Number of flight nodes the run declared dead. Fails when run.json lists no node (nothing to judge)."""
+    nodes = ctx["run"]["nodes"]
+    if not nodes:
+        raise ValueError("run.json lists no flight node")
+    return float(sum(1 for n in nodes if n["dead"]))
 
 
 @metric
@@ -203,4 +226,16 @@ def run_value(ctx, c):
         if not isinstance(v, dict) or k not in v:
             raise KeyError(f"run.json has no {c['path']}")
         v = v[k]
+    if not isinstance(v, (int, float)):
+        raise ValueError(f"run.json {c['path']} is {v!r}, not a number")
     return float(v)
+
+
+@metric
+def run_transport(ctx, c):
+    """The transport the run used (run.json "transport": "inproc", "socketcan:vcan0", ...), a string for a
+    criterion {"op": "==", "limit": "inproc"}: a run that fell back to another bus than the one meant fails."""
+    v = ctx["run"].get("transport")
+    if not isinstance(v, str) or not v:
+        raise KeyError("run.json has no transport")
+    return v

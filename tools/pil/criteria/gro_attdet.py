@@ -4,7 +4,7 @@ fraction) and ATTEST's bookkeeping (cycles by sensor and outcome, star identific
 simulated tracker really tracks)."""
 import numpy as np
 
-from .core import column, metric, stat, time_mask
+from .core import column, metric, require, stat, time_mask
 from .gro_common import ARCSEC, att_body_error
 
 GRO_IRU_AXIS_CHANNELS = {"A": (1, 3, 5), "B": (2, 4, 6)}
@@ -107,6 +107,7 @@ def gro_attdet_nees(ctx, c):
     z = zb if c.get("state", "attitude") == "drift" else za
     if len(z) == 0:
         raise ValueError("no ATTEST updates in the window")
+    z = require(z, c, "ATTEST normalised errors")
     return float(np.mean(np.sum(z * z, axis=1) / 3.0))
 
 
@@ -117,18 +118,23 @@ def gro_attdet_within_3sigma(ctx, c):
     z = zb if c.get("state", "attitude") == "drift" else za
     if len(z) == 0:
         raise ValueError("no ATTEST updates in the window")
+    z = require(z, c, "ATTEST normalised errors")  # a NaN is neither inside nor outside 3 sigma
     return float(np.mean(np.abs(z) <= 3.0))
 
 
 @metric
 def gro_attest_count(ctx, c):
     """Number of ATTEST cycles (OBC_TLM_AEST rows) in the window matching every given field condition:
-    c["where"] = {"AE_SENSOR": [0, 1], "AE_UPDATE": 1, ...} (a list = any of)."""
+    c["where"] = {"AE_SENSOR": [0, 1], "AE_UPDATE": 1, ...} (a list = any of). Fails when the window holds
+    fewer than min_samples (default 1) OBC_TLM_AEST rows, or a `where` field is NaN on one of them: a count of
+    0 is a finding only over telemetry that exists."""
     tl = ctx["telemetry"]
     t = column(tl, "t_s")
     m = ~np.isnan(column(tl, "OBC_TLM_AEST.AE_CYCLES")) & time_mask(c, t)
+    require(t[m], c, "OBC_TLM_AEST rows", window=(c.get("from_s", "start"), c.get("until_s", "end")))
     for k, v in c.get("where", {}).items():
         x = column(tl, f"OBC_TLM_AEST.{k}")
+        require(x[m], {}, f"OBC_TLM_AEST.{k}")
         vals = v if isinstance(v, list) else [v]
         m &= np.isin(np.nan_to_num(x, nan=-1), vals)
     return int(np.count_nonzero(m))
@@ -138,12 +144,14 @@ def gro_attest_count(ctx, c):
 def gro_attest_star_id_errors(ctx, c):
     """ATTEST cycles in the window whose identified star (AE_HR, the BSC HR of the catalogue entry matched)
     differs from the star the simulated tracker really tracks (truth fhst<n>_hr at that time): wrong
-    identifications. Cycles without an FHST update are not counted."""
+    identifications. Cycles without an FHST update are not counted. Fails when the window holds fewer than
+    min_samples (default 1) FHST cycles (with AE_VSD = 1): no identification is not a correct one."""
     tr = ctx["truth"]
     t, x = _attest_rows(ctx, ["OBC_TLM_AEST.AE_SENSOR", "OBC_TLM_AEST.AE_VSD", "OBC_TLM_AEST.AE_HR"])
     ok = (x[:, 1] > 0.5) & (x[:, 0] < 1.5) & time_mask(c, t)
     tt = column(tr, "t_s")
     k = np.nonzero(ok)[0]
+    require(t[k], c, "ATTEST FHST cycles", window=(c.get("from_s", "start"), c.get("until_s", "end")))
     units = np.round(x[k, 0]).astype(int) + 1
     j = np.minimum(np.searchsorted(tt, t[k] - 1e-6), len(tt) - 1)
     # the average STARAVG took spans the last 1.024 s: the tracker must have held that star all along
@@ -165,8 +173,10 @@ def gro_attest_star_id_errors(ctx, c):
 @metric
 def gro_attest_stars_identified(ctx, c):
     """Distinct stars (BSC HR in OBC_TLM_AEST.AE_HR) that gave applied ATTEST updates inside the window; stars
-    already used before `exclude_before_s` are not counted (the stars found again after a slew)."""
+    already used before `exclude_before_s` are not counted (the stars found again after a slew). Fails when
+    the window holds no OBC_TLM_AEST row."""
     t, x = _attest_rows(ctx, ["OBC_TLM_AEST.AE_UPDATE", "OBC_TLM_AEST.AE_HR"])
+    require(t[time_mask(c, t)], c, "OBC_TLM_AEST rows", window=(c.get("from_s", "start"), c.get("until_s", "end")))
     upd = (x[:, 0] > 0.5) & (x[:, 1] > 0.5)
     before = set(x[upd & (t < c.get("exclude_before_s", -np.inf)), 1].astype(int).tolist())
     now = set(x[upd & time_mask(c, t), 1].astype(int).tolist())

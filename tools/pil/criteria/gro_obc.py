@@ -7,7 +7,7 @@ import math
 import numpy as np
 
 from .. import gro_cmd
-from .core import column, metric, stat, time_mask
+from .core import column, metric, require, stat, time_mask
 from .gro_common import (ARCSEC, GRO_FHST_KST_RAD, GRO_FHST_MOUNT, GRO_FSS_MOUNT, align, att_body_error,
                          quat_rotate_inv, star_in_tracker, truth_vec)
 
@@ -43,6 +43,9 @@ def gro_obc_acks_expected(ctx, c):
         expect, n = ref["expect"], ref.get("n_expected")
     if n is not None and n != len(expect):
         raise ValueError(f"{len(expect)} expected acks listed, n_expected says {n}")
+    n_counted = sum(1 for e in expect if "only" not in c or c["only"] in e.get("req", []))
+    if n_counted == 0:  # nothing to judge: 0 mismatches would be no evidence
+        raise ValueError(f"no expected acknowledgements{' tagged ' + c['only'] if 'only' in c else ''}")
     got = _acks(ctx)
     pos, bad = 0, []
     for e in expect:
@@ -71,6 +74,8 @@ def gro_obc_ack_count_error(ctx, c):
     (every frame, whatever its length, must be acknowledged once: GRO-D-R7)."""
     sent = sum(1 for g in gro_cmd.resolve_ground(ctx["scenario"]) for f in g["frames"]
                if f["id"] == gro_cmd.GND_CMD_ID)
+    if sent == 0:
+        raise ValueError("the scenario sends no GND_CMD frame")
     return float(len(_acks(ctx)) - sent)
 
 
@@ -207,10 +212,8 @@ def gro_obc_los_error(ctx, c):
     x, y = column(tl, cols[0])[m][rows], column(tl, cols[1])[m][rows]
     zz = 1.0 - x * x - y * y
     los = np.stack([x, y, np.sqrt(np.where(zz > 0.0, zz, 0.0))], axis=1)
-    d = dot(los, sv)
+    d = require(dot(los, sv), c, "OBC LOS judged samples", 5)  # before the clamp, which would read NaN as 1
     errs = [math.acos(v) / ARCSEC for v in np.where(d < 1.0, d, 1.0).tolist()]
-    if len(errs) < c.get("min_samples", 5):
-        raise ValueError(f"OBC LOS: only {len(errs)} judged samples")
     ctx.setdefault("notes", []).append(f"OBC LOS {len(errs)} samples")
     return stat(errs, c)
 
@@ -251,7 +254,8 @@ def gro_obc_occult_errors(ctx, c):
     between its boresight (App. A.8, body) and the truth Earth centre is below asin(6500 km / |r|) + IFOV
     (IFOV 4 sqrt(2) deg, GRO-5.2.2.3-R2..R4). Samples within margin_rad (default 0.011: the 1e-2 rad accuracy
     of GRO-5.2.2.3-R1 plus the 1e-4 rad GEOAZ/GEOEL LSB) of the boundary, or outside [from_s, until_s], are not
-    judged."""
+    judged. Fails when fewer than min_samples (default 1) samples are judged for either tracker, or the truth
+    attitude or position is NaN on a sample in the window: 0 errors over no judged sample is no evidence."""
     tl, tr = ctx["telemetry"], ctx["truth"]
     cols = ["OBC_TLM_OCCULT.OCSTAT1", "OBC_TLM_OCCULT.OCSTAT2", "OBC_TLM_OCCULT.ORIENT_VALID"]
     m, j = align(ctx, cols)
@@ -259,6 +263,8 @@ def gro_obc_occult_errors(ctx, c):
     ok = time_mask(c, t) & (column(tl, cols[2])[m] > 0.5)
     q = truth_vec(tr, ["qw", "qx", "qy", "qz"], j)
     r = truth_vec(tr, ["r_x", "r_y", "r_z"], j)
+    require(np.hstack([q, r])[ok], {}, "OCCULT samples with ORIENT_VALID (truth q, r)",
+            window=(c.get("from_s", "start"), c.get("until_s", "end")))
     rb = quat_rotate_inv(q / np.linalg.norm(q, axis=1)[:, None], -r)
     rn = np.linalg.norm(r, axis=1)
     eang = np.arcsin(np.minimum(1.0, 6500e3 / rn))
@@ -271,6 +277,7 @@ def gro_obc_occult_errors(ctx, c):
         sure = np.abs(ang - lim) > c.get("margin_rad", 0.011)
         exp = ang < lim
         got = column(tl, cols[u - 1])[m] > 0.5
+        require(t[ok & sure], c, f"OCSTAT{u} judged samples")
         bad += int(np.count_nonzero(ok & sure & (exp != got)))
         ctx.setdefault("notes", []).append(f"OCSTAT{u}: {int(np.count_nonzero(ok & sure & exp))} occulted samples")
     return float(bad)

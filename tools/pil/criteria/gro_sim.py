@@ -9,7 +9,7 @@ import os
 import numpy as np
 
 from .. import icd
-from .core import column, metric
+from .core import column, metric, require, stat
 from .gro_common import (ARCSEC, GRO_FHST_COUNT_LIMIT, GRO_FHST_KST_RAD, GRO_FSS_MOUNT, GRO_IRU_AXIS,
                          GRO_IRU_GYRO, GRO_IRU_LSB_RAD, GRO_IRU_MODULUS, GRO_SCLK_EPOCH_JD, GRO_TACH_MODULUS,
                          GRO_TACH_PERIOD_S, GRO_TACH_RAD_PER_COUNT, GRO_TICK_S, align, quat_rotate, quat_rotate_inv,
@@ -59,6 +59,7 @@ def gro_iru_residual(ctx, c):
         r = dn - expect
         if len(r) == 0:
             continue
+        require(r, {}, "IRU increments")  # a NaN would vanish in max() below
         if c.get("remove_bias", True):
             r = r - np.mean(r)
         worst = max(worst, float(np.max(np.abs(r))))
@@ -74,11 +75,16 @@ def gro_iru_residual(ctx, c):
 def gro_iru_bias(ctx, c):
     """Largest |mean residual| of the IRU count increments (gro_iru_residual without bias removal) over the
     channels of `gyros`, as a rate in arcsec/s: the turn-on bias seen on the bus (the mean of the increments
-    telescopes, so quantisation adds at most one count over the whole run)."""
+    telescopes, so quantisation adds at most one count over the whole run). Fails when a channel has fewer
+    than min_samples (default 1) increments or a NaN one (the mean of none is no bias of 0)."""
     worst = 0.0
+    n = 0
     for dn, expect, lsb, dt in _iru_increments(ctx, c):
-        r = (dn - expect) * lsb / dt
+        r = require((dn - expect) * lsb / dt, c, "IRU increments of a channel")
         worst = max(worst, abs(float(np.mean(r))) / ARCSEC)
+        n += 1
+    if n == 0:
+        raise ValueError("no IRU channel judged")
     return worst
 
 
@@ -99,7 +105,7 @@ def gro_fss_error(ctx, c):
     a_m, b_m = np.arctan(column(tl, cols[0])[m][prs]), np.arctan(column(tl, cols[1])[m][prs])
     e = np.degrees(np.concatenate([a_m - a_t, b_m - b_t]))
     ctx.setdefault("notes", []).append(f"FSS{h} {np.count_nonzero(prs)} samples")
-    return float(np.max(np.abs(e))) if c.get("stat", "max") == "max" else float(np.sqrt(np.mean(e * e)))
+    return stat(e, c, f"FSS head {h} errors")
 
 
 @metric
@@ -107,7 +113,7 @@ def gro_fss_presence_errors(ctx, c):
     """Samples where FSS head `head` reports presence differently from truth: expected present when the
     spacecraft is lit and both truth angles are within half_fov_deg (32) of the boresight; samples within
     margin_deg (default 0.2) of the FOV edge or within guard_s (default 0.3 s) of a truth shadow transition
-    are not judged."""
+    are not judged. Fails with fewer than min_samples (default 1) judged samples or a NaN truth sample."""
     tl, tr = ctx["telemetry"], ctx["truth"]
     h = int(c["head"])
     m, j = align(ctx, [f"FSS.FSS_H{h}_PRS"])
@@ -129,6 +135,9 @@ def gro_fss_presence_errors(ctx, c):
     lit = shadow[j] < 0.5
     expect_on = inside & lit & ~near
     expect_off = (outside | ~lit) & ~near
+    # a NaN truth Sun or shadow is neither inside nor outside: fail rather than leave it unjudged
+    require(np.hstack([s, shadow[j][:, None]]), {}, f"FSS head {h} truth Sun and shadow")
+    require(t[expect_on | expect_off], c, f"FSS head {h} judged samples")
     return float(np.count_nonzero(expect_on & ~prs) + np.count_nonzero(expect_off & prs))
 
 
@@ -147,7 +156,7 @@ def gro_tam_error(ctx, c):
         raise ValueError(f"no TAM{u} sample with zero torquer dipoles")
     meas = np.stack([column(tl, cc)[m] for cc in cols[:3]], axis=1)[use]
     e = (meas - truth_vec(tr, ["bx", "by", "bz"], j)[use]) * 1e9
-    return float(np.max(np.abs(e))) if c.get("stat", "max") == "max" else float(np.sqrt(np.mean(e * e)))
+    return stat(e.ravel(), c, f"TAM{u} errors")
 
 
 @metric
@@ -175,7 +184,7 @@ def gro_fhst_error(ctx, c):
     h_t, v_t = np.arctan2(s[:, 1], s[:, 2]), np.arctan2(-s[:, 0], s[:, 2])
     e = np.concatenate([column(tl, cols[0])[m][track] - h_t, column(tl, cols[1])[m][track] - v_t]) / ARCSEC
     ctx.setdefault("notes", []).append(f"FHST{u} {np.count_nonzero(track)} samples, {len(set(hr[track]))} stars")
-    return float(np.max(np.abs(e))) if c.get("stat", "max") == "max" else float(np.sqrt(np.mean(e * e)))
+    return stat(e, c, f"FHST{u} errors")
 
 
 @metric
@@ -184,7 +193,7 @@ def gro_fhst_stars(ctx, c):
     tl, tr = ctx["telemetry"], ctx["truth"]
     u = int(c["unit"])
     m, j = align(ctx, [f"FHST{u}.FHST{u}_TRACK"])
-    hr = column(tr, f"fhst{u}_hr")[j]
+    hr = require(column(tr, f"fhst{u}_hr")[j], {}, f"truth fhst{u}_hr")  # NaN > 0 is false: no silent skip
     track = (column(tl, f"FHST{u}.FHST{u}_TRACK")[m] > 0.5) & (hr > 0)
     return float(len(set(hr[track].astype(int))))
 
@@ -194,7 +203,8 @@ def gro_tach_residual(ctx, c):
     """Wheel tach count increments (mod 4096 -> -2048..2047, the 12-bit counter of gro.dbc) minus truth: the wheel
     angle relative to the body over the sample interval (trapezoid on the truth speeds at every tick), in counts
     of 2 pi / 60 rad (60 counts per revolution, gro.dbc TACH); max over the four wheels and all consecutive
-    samples (256 ms apart, the TACH period)."""
+    samples (256 ms apart, the TACH period). Fails with fewer than min_samples (default 1) increments of a
+    wheel or a NaN one (max() would skip it)."""
     tl, tr = ctx["telemetry"], ctx["truth"]
     cols = [f"TACH.TACH{i}_COUNT" for i in range(1, 5)]
     m, j = align(ctx, cols)
@@ -209,7 +219,7 @@ def gro_tach_residual(ctx, c):
         N = column(tl, cols[i])[m]
         half, mod = float(GRO_TACH_MODULUS // 2), float(GRO_TACH_MODULUS)
         dn = (N[1:] - N[:-1] + half) % mod - half
-        r = (dn - np.diff(ang) / GRO_TACH_RAD_PER_COUNT)[ok]
+        r = require((dn - np.diff(ang) / GRO_TACH_RAD_PER_COUNT)[ok], c, f"TACH{i + 1} increments")
         worst = max(worst, float(np.max(np.abs(r))))
     return worst
 
@@ -244,7 +254,7 @@ def gro_eclipse_timing(ctx, c):
         lit = np.any(np.stack([column(tl, cc)[m] for cc in cols], axis=1) > 0, axis=1)
     t = column(tl, "t_s")[m]
     tt = column(tr, "t_s")
-    sh = column(tr, "shadow")
+    sh = require(column(tr, "shadow"), {}, "truth shadow")  # a NaN would read as two transitions
     tr_edges = [(tt[i + 1], sh[i + 1] > 0.5) for i in np.nonzero(np.diff(sh) != 0)[0]]
     bus_edges = [(t[i + 1], not lit[i + 1]) for i in np.nonzero(np.diff(lit.astype(int)) != 0)[0]]
     if len(tr_edges) < c.get("min_transitions", 2):

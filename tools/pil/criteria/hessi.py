@@ -6,20 +6,23 @@ import math
 import numpy as np
 
 from .. import icd
-from .core import column, metric, mode_entry_time, window_end, window_start
+from .core import column, metric, mode_entry_time, require, window_end, window_start
 
 
 @metric
 def telemetry_ack_status(ctx, c):
     """CMD_ACK status of the n-th (default first) acknowledgement of command `cmd` (a DBC name);
-    -1 if it was never acknowledged. 0 = ACCEPTED, 2 = OUT_OF_RANGE, ... (hessi.dbc VAL_)."""
+    0 = ACCEPTED, 2 = OUT_OF_RANGE, ... (hessi.dbc VAL_). Fails when the n-th acknowledgement never came
+    (it used to read -1, which a "<=" limit would pass) or its status is NaN."""
     cid = icd.resolve_command(icd.load(ctx.get("spacecraft", "hessi")), c["cmd"])
     tl = ctx["telemetry"]
     ids = column(tl, "ACK.ID")
     st = column(tl, "ACK.STATUS")
     hits = st[ids == cid]
     n = c.get("nth", 0)
-    return float(hits[n]) if len(hits) > n else -1.0
+    if len(hits) <= n:
+        raise ValueError(f"{c['cmd']}: {len(hits)} acknowledgements, no #{n}")
+    return float(require(hits[n:n + 1], {}, f"{c['cmd']} acknowledgement status")[0])
 
 
 @metric
@@ -28,6 +31,8 @@ def telemetry_acks_expected(ctx, c):
     carry another status; each expected command is matched by its CMD_SEQ and command id."""
     db = icd.load(ctx.get("spacecraft", "hessi"))
     tl = ctx["telemetry"]
+    if not c["expect"]:
+        raise ValueError("telemetry_acks_expected: no expected acknowledgements listed")
     seqs, ids, st = column(tl, "ACK.SEQ"), column(tl, "ACK.ID"), column(tl, "ACK.STATUS")
     ok = ~np.isnan(seqs)
     got = {}
@@ -51,6 +56,8 @@ def telemetry_params_equal(ctx, c):
     ({column: value}) by more than rel_tol * |value| + abs_tol (or was never reported)."""
     tl = ctx["telemetry"]
     rel, ab = c.get("rel_tol", 1e-6), c.get("abs_tol", 0.0)
+    if not c["expect"]:
+        raise ValueError("telemetry_params_equal: no parameters listed")
     bad = []
     for col, want in c["expect"].items():
         x = column(tl, col) if col in tl else np.zeros(0)
@@ -64,7 +71,8 @@ def telemetry_params_equal(ctx, c):
 
 @metric
 def telemetry_mode_sequence(ctx, c):
-    """The modes in the order telemetry shows them (consecutive repeats merged), as a list."""
+    """The modes in the order telemetry shows them (consecutive repeats merged), as a list. Fails when
+    neither the run record's mode_log nor TLM_A.MODE holds a mode."""
     ml = ctx.get("run", {}).get("mode_log")
     if ml:
         seq = []
@@ -73,14 +81,18 @@ def telemetry_mode_sequence(ctx, c):
                 seq.append(int(e["mode"]))
         return seq
     x = column(ctx["telemetry"], "TLM_A.MODE")
-    x = x[~np.isnan(x)].astype(int)
+    x = require(x[~np.isnan(x)], c, "TLM_A.MODE").astype(int)
     first = np.concatenate([[True], x[1:] != x[:-1]]) if len(x) else np.zeros(0, dtype=bool)
     return [int(v) for v in x[first]]
 
 
 @metric
 def telemetry_mode_entry(ctx, c):
-    """Simulation time of the first entry into mode `mode` (inf if never)."""
+    """Simulation time of the first entry into mode `mode` (inf if never). Fails when neither the run
+    record's mode_log nor TLM_A.MODE holds a mode (inf would then mean "no data", not "never entered")."""
+    if not ctx.get("run", {}).get("mode_log"):
+        x = column(ctx["telemetry"], "TLM_A.MODE")
+        require(x[~np.isnan(x)], c, "TLM_A.MODE")
     return mode_entry_time(ctx, c["mode"], c.get("nth", 0))
 
 
@@ -100,8 +112,10 @@ def telemetry_value_at_mode_entry(ctx, c):
 @metric
 def time_in_final_mode(ctx, c):
     """Seconds spent in `mode` from its last entry to the end of the run (0 if the run does not end
-    in it)."""
+    in it). Fails without a mode_log in the run record."""
     seq_t = ctx.get("run", {}).get("mode_log") or []
+    if not seq_t:
+        raise ValueError("run.json has no mode_log")
     if not seq_t or seq_t[-1]["mode"] != c["mode"]:
         return 0.0
     i = len(seq_t) - 1
@@ -131,5 +145,5 @@ def truth_spin_phase_drift(ctx, c):
     if len(i) == 0:
         raise ValueError("no 10-revolution window wholly in sunlight")
     drift = np.abs((cum[j] - cum[i]) - wz[i] * (t[j] - t[i]))
-    worst = float(np.max(drift[~np.isnan(drift)], initial=0.0))
+    worst = float(np.max(require(drift, c, "10-revolution windows")))  # a NaN rate is no stability
     return worst * 180.0 / math.pi * 3600.0
