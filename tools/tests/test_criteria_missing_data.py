@@ -1152,3 +1152,12 @@ case("gro_momentum_budget", "pass", b_momentum, 0.0)
 case("gro_momentum_budget", "fail", lambda: b_momentum(1.1e-3), 0.1)
 case("gro_momentum_budget", "missing", mod(b_momentum, drop("truth", "tthr_x")), "tthr_x")
 case("gro_momentum_budget", "missing", mod(b_momentum, setv("truth", "h_z", 10, NAN)), "NaN")
+
+
+# a NaN in the truth star number was dropped silently (NaN > 0 is false); now it fails the criterion
+case("gro_obc_star_error", "missing", mod(b_star, setv("truth", "fhst1_hr", 100, NAN)), "truth fhst1_hr")
+case("gro_obc_los_error", "missing", mod(b_los, setv("truth", "fhst1_hr", 30, NAN)), "truth fhst1_hr")
+case("gro_fhst_error", "missing", mod(b_fhst, setv("truth", "fhst1_hr", 30, NAN)), "truth fhst1_hr")
+
+# the first condition leaves no row (no sensor 3), the second is then judged on the window's rows: 0 counted
+case("gro_attest_count", "pass", mod(b_count, crit_set(where={"AE_SENSOR": 3, "AE_UPDATE": 1}, op="==", limit=0)), 0)

@@ -132,9 +132,10 @@ def gro_attest_count(ctx, c):
     t = column(tl, "t_s")
     m = ~np.isnan(column(tl, "OBC_TLM_AEST.AE_CYCLES")) & time_mask(c, t)
     require(t[m], c, "OBC_TLM_AEST rows", window=(c.get("from_s", "start"), c.get("until_s", "end")))
+    rows = m.copy()
     for k, v in c.get("where", {}).items():
         x = column(tl, f"OBC_TLM_AEST.{k}")
-        require(x[m], {}, f"OBC_TLM_AEST.{k}")
+        require(x[rows], {}, f"OBC_TLM_AEST.{k}")  # on every row of the window, not only those still matching
         vals = v if isinstance(v, list) else [v]
         m &= np.isin(np.nan_to_num(x, nan=-1), vals)
     return int(np.count_nonzero(m))

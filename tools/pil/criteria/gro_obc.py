@@ -165,6 +165,8 @@ def gro_obc_star_error(ctx, c):
     ok &= j >= 6
     jj = j[ok]
     hr = column(tr, f"fhst{u}_hr")
+    if len(jj):  # (none: the min_samples check below says so)
+        require(hr[jj], {}, f"truth fhst{u}_hr at the STAR{u} averages")  # NaN > 0 is false: no silent skip
     lag = [0, 2, 4, 6]  # ticks of 128 ms back to the four samples
     same = np.all([hr[jj - k] == hr[jj] for k in lag], axis=0) & (hr[jj] > 0)
     jj = jj[same]
@@ -198,7 +200,7 @@ def gro_obc_los_error(ctx, c):
     judged = np.zeros(len(rows), dtype=bool)
     for u in np.unique(units[rows]):
         sel = units[rows] == u
-        hr = column(tr, f"fhst{u}_hr")[ks[sel]]
+        hr = require(column(tr, f"fhst{u}_hr")[ks[sel]], {}, f"truth fhst{u}_hr at the LOS samples")
         keep = ~(hr[:, 0] <= 0) & ~np.any(hr != hr[:, :1], axis=1)  # one star tracked at all four samples
         sel[sel] = keep
         sv = star_in_tracker(ctx, int(u), hr[keep].ravel(), ks[sel].ravel(), c.get("aberration", True))

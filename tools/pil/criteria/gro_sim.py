@@ -172,7 +172,7 @@ def gro_fhst_error(ctx, c):
     u = int(c["unit"])
     cols = [f"FHST{u}.FHST{u}_H", f"FHST{u}.FHST{u}_V", f"FHST{u}.FHST{u}_TRACK"]
     m, j = align(ctx, cols)
-    hr = column(tr, f"fhst{u}_hr")[j]
+    hr = require(column(tr, f"fhst{u}_hr")[j], {}, f"truth fhst{u}_hr")  # NaN > 0 is false: no silent skip
     # a star in the outer rim of the +-4 deg TFOV reads the clamped +-2047-count register (+-3.98 deg): not judged
     clamp = GRO_FHST_COUNT_LIMIT * GRO_FHST_KST_RAD * (1.0 - 1e-9)
     unclamped = (np.abs(column(tl, cols[0])[m]) < clamp) & (np.abs(column(tl, cols[1])[m]) < clamp)
