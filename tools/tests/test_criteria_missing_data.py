@@ -1161,3 +1161,5 @@ case("gro_fhst_error", "missing", mod(b_fhst, setv("truth", "fhst1_hr", 30, NAN)
 
 # the first condition leaves no row (no sensor 3), the second is then judged on the window's rows: 0 counted
 case("gro_attest_count", "pass", mod(b_count, crit_set(where={"AE_SENSOR": 3, "AE_UPDATE": 1}, op="==", limit=0)), 0)
+# without the sunlit column the metric took the whole run as lit; now the missing column fails it
+case("truth_spin_phase_drift", "missing", mod(b_spin, drop("truth", "sunlit")), "column sunlit")

@@ -132,7 +132,7 @@ def truth_spin_phase_drift(ctx, c):
     tr = ctx["truth"]
     t = column(tr, "t_s")
     wz = column(tr, "wz")
-    lit = column(tr, "sunlit") if "sunlit" in tr else np.ones_like(t)
+    lit = column(tr, "sunlit")  # no sunlit column is missing data, not "lit throughout"
     T = c.get("revs", 10) * 2 * math.pi / c.get("omega_s", 1.57)
     t0, t1 = window_start(ctx, c), window_end(ctx, c, t[-1])
     cum = np.concatenate([[0.0], np.cumsum(0.5 * (wz[1:] + wz[:-1]) * np.diff(t))])
