@@ -94,7 +94,8 @@ def telemetry_time_where(ctx, c):
 def truth_max_abs_error(ctx, c):
     """max |truth[column] - target| over [t0, t1]."""
     tr, m = truth_window(ctx, c)
-    return float(np.max(np.abs(require(column(tr, c["column"])[m], c, c["column"]) - c["target"]))) * c.get("scale", 1.0)
+    x = require(column(tr, c["column"])[m], c, c["column"])
+    return float(np.max(np.abs(x - c["target"]))) * c.get("scale", 1.0)
 
 
 @metric
