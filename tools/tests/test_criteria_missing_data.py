@@ -1163,3 +1163,6 @@ case("gro_fhst_error", "missing", mod(b_fhst, setv("truth", "fhst1_hr", 30, NAN)
 case("gro_attest_count", "pass", mod(b_count, crit_set(where={"AE_SENSOR": 3, "AE_UPDATE": 1}, op="==", limit=0)), 0)
 # without the sunlit column the metric took the whole run as lit; now the missing column fails it
 case("truth_spin_phase_drift", "missing", mod(b_spin, drop("truth", "sunlit")), "column sunlit")
+# all torques zero: the ratio had no scale (a ZeroDivisionError that escaped evaluate())
+case("gro_momentum_budget", "missing", mod(b_momentum, lambda ctx, c: ctx["truth"].update(tgg_z=np.zeros(11))),
+     "no external torque")

@@ -360,4 +360,6 @@ def gro_momentum_budget(ctx, c):
     dH = H[-1] - H[0]
     norm = float(np.sum(0.5 * (np.linalg.norm(T_i[1:], axis=1) + np.linalg.norm(T_i[:-1], axis=1)) * dt[:, 0]))
     ctx.setdefault("notes", []).append(f"momentum: dH {np.linalg.norm(dH):.4g}, int T {np.linalg.norm(integral):.4g}")
+    if not norm > 0.0:  # no external torque at all: nothing to budget (and a ZeroDivisionError evaluate() missed)
+        raise ValueError("no external torque in truth: the budget has no scale")
     return float(np.linalg.norm(dH - integral)) / norm
