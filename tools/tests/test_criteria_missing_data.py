@@ -1166,3 +1166,5 @@ case("truth_spin_phase_drift", "missing", mod(b_spin, drop("truth", "sunlit")), 
 # all torques zero: the ratio had no scale (a ZeroDivisionError that escaped evaluate())
 case("gro_momentum_budget", "missing", mod(b_momentum, lambda ctx, c: ctx["truth"].update(tgg_z=np.zeros(11))),
      "no external torque")
+case("gro_fhst_error", "missing", mod(b_fhst, crit_set(min_samples=121)), "tracked in only 120")
+case("gro_eclipse_timing", "missing", mod(b_eclipse, crit_set(min_transitions=3)), "truth has 2 shadow transitions")
