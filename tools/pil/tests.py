@@ -37,7 +37,7 @@ JOBS = 2  # scenarios at a time (this machine class has two cores)
 INPROC_SCENARIOS = ["hessi-acquisition", "hessi-acquisition-4dps", "hessi-commands", "hessi-fss-failure",
                     "hessi-reboot", "hessi-reboot-spec", "hessi-launch", "hessi-spin-up", "hessi-idle-trip-beta",
                     "hessi-idle-trip-rate", "hessi-eclipse", "hessi-bad-commands", "hessi-balance", "hessi-spin-hold",
-                    "hessi-prec-albedo-045", "gro-sim-openloop", "gro-sim-orbit", "gro-obc-sensing",
+                    "hessi-prec-albedo-045", "hessi-mag-coupling", "gro-sim-openloop", "gro-sim-orbit", "gro-obc-sensing",
                     "gro-obc-commands", "gro-attdet-hold", "gro-attdet-slew", "gro-attdet-faults",
                     "gro-attdet-fss"]
 # The sanitizer tier runs the unit tests and a short representative scenario per area on the ASan+UBSan
