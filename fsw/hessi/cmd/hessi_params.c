@@ -77,16 +77,36 @@ const hessi_param_def_t HESSI_PARAM_DEFS[HESSI_PARAM_COUNT] = {
     HESSI_PDEF(ACQ_REBOOT_RATE,          0.5,         0.0,       2.0,      0u, "rad/s"),
 };
 
-/* Single-value check against row `id` of Table 7-1: finite, then inclusive range, then integrality.
- * Seed Sec 7.1; HESSI-7.1-R2. `id` must be 1..HESSI_PARAM_COUNT-1 (checked by the callers). */
+/* Range bounds of row `id` as uploaded: the value travels as float32 (hessi.dbc PARAM_SET PARAM_VALUE),
+ * and the ground encodes a decimal limit such as 0.1 as the nearest float32, which lies above the
+ * double 0.1 for eight Table 7-1 maxima (CSS_THRESH, ACQ_SPIN_COM, POINT_HIGH, POINT_LOW,
+ * DELTA_SPIN_HIGH, DELTA_SPIN_LOW, POINT_ACQ2NORM, RATE_ACQ2NORM). Each end is therefore widened to the
+ * limit rounded to float32 where that lies outside the decimal limit: every value whose float32
+ * rounding is the limit is accepted, the next float32 beyond it is not (D-090). Seed Sec 7.1, Table 7-1;
+ * HESSI-7.1-R2. */
+static void hessi_param_bounds(const hessi_param_def_t *d, double *lo, double *hi)
+{
+    const double lo32 = (double)(float)d->min; /* every Table 7-1 limit is inside the float32 range */
+    const double hi32 = (double)(float)d->max;
+
+    *lo = (lo32 < d->min) ? lo32 : d->min;
+    *hi = (hi32 > d->max) ? hi32 : d->max;
+}
+
+/* Single-value check against row `id` of Table 7-1: finite, then inclusive range (the float32-widened
+ * bounds above), then integrality. Seed Sec 7.1; HESSI-7.1-R2. `id` must be 1..HESSI_PARAM_COUNT-1
+ * (checked by the callers). */
 static hessi_param_status_t hessi_param_check_value(uint16_t id, double value)
 {
     const hessi_param_def_t *d = &HESSI_PARAM_DEFS[id];
     hessi_param_status_t st = HESSI_PARAM_OK;
+    double lo;
+    double hi;
 
+    hessi_param_bounds(d, &lo, &hi);
     if (!isfinite(value)) {
         st = HESSI_PARAM_NOT_FINITE;
-    } else if ((value < d->min) || (value > d->max)) {
+    } else if ((value < lo) || (value > hi)) {
         st = HESSI_PARAM_OUT_OF_RANGE;
     } else if ((d->is_int != 0u) && ((value < floor(value)) || (value > floor(value)))) {
         st = HESSI_PARAM_NOT_INTEGER;

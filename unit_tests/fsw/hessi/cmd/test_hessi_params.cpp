@@ -4,6 +4,7 @@
 // Expected values are typed in from the seed Table 7-1 / digest H Sec 3, not taken from the code.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <limits>
@@ -163,14 +164,24 @@ TEST(HessiParams, DefaultsPassCheck_HESSI_7_1_R1)
 }
 
 // HESSI-7.1-R2: min and max accepted (inclusive), one ulp outside rejected with OUT_OF_RANGE and
-// the table unchanged; for every parameter.
+// the table unchanged; for every parameter. The value is uploaded as float32 (PARAM_SET), so each
+// end is the decimal limit or its float32 rounding, whichever lies further out (D-090): both are
+// accepted, one double ulp beyond the outer one is not.
 TEST(HessiParams, EveryParamBoundsInclusive_HESSI_7_1_R2)
 {
     const double inf = std::numeric_limits<double>::infinity();
     for (const ExpectedRow &r : kRows) {
         SCOPED_TRACE(r.name);
         const uint16_t id = static_cast<uint16_t>(r.id);
-        for (double v : {r.min, r.max}) {
+        // through a volatile float: GCC 12 at -O2 folded static_cast<double>(static_cast<float>(x)) of these
+        // constant rows back to x (no cvtsd2ss in the object), which would make lo32 == min, hi32 == max
+        volatile float f_lo = static_cast<float>(r.min);
+        volatile float f_hi = static_cast<float>(r.max);
+        const double lo32 = f_lo;
+        const double hi32 = f_hi;
+        const double lo = std::min(r.min, lo32);
+        const double hi = std::max(r.max, hi32);
+        for (double v : {r.min, r.max, lo32, hi32}) {
             hessi_params_t p;
             hessi_params_init(&p);
             MakeRoomFor(&p, r.id, v);
@@ -179,7 +190,7 @@ TEST(HessiParams, EveryParamBoundsInclusive_HESSI_7_1_R2)
             EXPECT_DOUBLE_EQ(p.v[r.id], v);
             EXPECT_EQ(hessi_params_check(&p), HESSI_PARAM_OK);
         }
-        const double outside[] = {std::nextafter(r.min, -inf), std::nextafter(r.max, inf),
+        const double outside[] = {std::nextafter(lo, -inf), std::nextafter(hi, inf),
                                   r.min - 1.0, r.max + 1.0};
         for (double v : outside) {
             hessi_params_t p;

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdlib>
 #include <cstring>
 #include <fstream>
 #include <map>
@@ -375,6 +376,90 @@ TEST(HessiNode, WholeTableLoadRejectedWhole_HESSI_7_1_R1) {
     EXPECT_EQ(a.back().ack_status, HESSI_ACK_ACCEPTED);
     EXPECT_EQ(n.acs->params.v[HESSI_P_TQR_SAT_HIGH], 50.0);
     EXPECT_DOUBLE_EQ(n.acs->params.v[HESSI_P_POINT_LOW], double(0.001f));
+}
+
+// Seed Table 7-1 ranges as printed (rows 1..42, HESSI-7.1-P01..P42), the digest H Sec 3 additions
+// (43..55) and the deviation parameter 56 (D-041), as decimal text: the ground encodes the text, not a
+// double.
+struct RangeText {
+    int id;
+    const char* lo;
+    const char* hi;
+};
+const RangeText kTable71Ranges[] = {
+    {1, "1", "5"},          {2, "0", "0.001"},      {3, "-1", "1"},          {4, "-1", "1"},
+    {5, "-0.0001", "0.0001"}, {6, "-0.0001", "0.0001"}, {7, "0", "5.0"},     {8, "-20", "20"},
+    {9, "-20", "20"},       {10, "-20", "20"},      {11, "-20", "20"},       {12, "-20", "20"},
+    {13, "-20", "20"},      {14, "-20", "20"},      {15, "-20", "20"},       {16, "-20", "20"},
+    {17, "0", "100"},       {18, "0", "100"},       {19, "0", "100"},        {20, "0", "0.1"},
+    {21, "0", "2"},         {22, "0", "1.0e+11"},   {23, "0", "1.0e+06"},    {24, "0", "5"},
+    {25, "0", "20"},        {26, "0", "10"},        {27, "0", "0.004"},      {28, "0", "0.002"},
+    {29, "0", "1"},         {30, "0", "0.4"},       {31, "0", "0.2"},        {32, "0", "1"},
+    {33, "0", "0.2"},       {34, "0", "0.01"},      {35, "0", "0.01"},       {36, "0", "0.01"},
+    {37, "0", "0.1"},       {38, "0", "0.5"},       {39, "0", "0.5"},        {40, "0", "0.5"},
+    {41, "0", "1800"},      {42, "0", "11000"},
+    // digest H Sec 3 additions
+    {43, "0", "25"},        {44, "0", "10"},        {45, "0", "50"},         {46, "0.5e-3", "2e-3"},
+    {47, "0", "0.01"},      {48, "-1e-4", "1e-4"},  {49, "0", "0.2"},        {50, "0", "5e-6"},
+    {51, "0", "2e-5"},      {52, "-0.01", "0.01"},  {53, "-0.01", "0.01"},   {54, "0", "1"},
+    {55, "0", "0.25"},      {56, "0", "2.0"},
+};
+
+// The consistency partner that must move first for `id` = `v` to be consistent (seed Sec 6.4.1/6.4.2
+// hysteresis pairs, POINT_LOW <= POINT_HIGH, DELTA_SPIN_LOW <= DELTA_SPIN_HIGH): the partner's own
+// Table 7-1 end (0.004, 0.4 at the top; 0 at the bottom). Returns false if none is needed.
+bool partner_for(int id, bool at_max, uint16_t* pid, const char** pval) {
+    if (id == HESSI_P_POINT_LOW && at_max) { *pid = HESSI_P_POINT_HIGH; *pval = "0.004"; return true; }
+    if (id == HESSI_P_POINT_HIGH && !at_max) { *pid = HESSI_P_POINT_LOW; *pval = "0"; return true; }
+    if (id == HESSI_P_DELTA_SPIN_LOW && at_max) { *pid = HESSI_P_DELTA_SPIN_HIGH; *pval = "0.4"; return true; }
+    if (id == HESSI_P_DELTA_SPIN_HIGH && !at_max) { *pid = HESSI_P_DELTA_SPIN_LOW; *pval = "0"; return true; }
+    return false;
+}
+
+// HESSI-7.1-R1, HESSI-7.1-R2 (rows HESSI-7.1-P01..P42, the Sec 3 additions and 56), D-090: each range's both
+// ends over the bus. The ground encodes the printed decimal limit as float32 (strtof, round to nearest);
+// the node answers ACCEPTED and puts that float32 in effect; the next float32 beyond the end is
+// OUT_OF_RANGE and changes nothing. Eight maxima (0.001, 0.1 twice, 0.004, 0.002, 0.4, 0.2 twice) have a
+// float32 above the decimal limit and were rejected before D-090.
+TEST(HessiNode, EveryTable71RangeBothEndsOverTheBus_HESSI_7_1_R2) {
+    int widened = 0;
+    for (const RangeText& r : kTable71Ranges) {
+        for (int end = 0; end < 2; ++end) {
+            const bool at_max = (end == 1);
+            const char* text = at_max ? r.hi : r.lo;
+            const float f = std::strtof(text, nullptr);
+            const float beyond = std::nextafter(f, at_max ? INFINITY : -INFINITY);
+            SCOPED_TRACE(std::string("param ") + std::to_string(r.id) + (at_max ? " max " : " min ") + text);
+            if (r.id <= 42 && at_max && double(f) > std::strtod(text, nullptr)) ++widened;
+            for (int k = 0; k < 2; ++k) {
+                Node n;
+                tick(n, 0);
+                uint16_t pid = 0;
+                const char* pval = nullptr;
+                uint8_t seq = 1;
+                const bool partner = partner_for(r.id, at_max, &pid, &pval);
+                if (partner) n.rx(param(pid, std::strtof(pval, nullptr), seq++));
+                const double before = n.acs->params.v[r.id];
+                n.rx(param(uint16_t(r.id), k == 0 ? f : beyond, seq));
+                const auto a = acks(tick(n, 1));
+                ASSERT_EQ(a.size(), partner ? 2u : 1u);
+                if (partner) {
+                    EXPECT_EQ(a.front().ack_status, HESSI_ACK_ACCEPTED) << "partner " << pid;
+                }
+                const auto& last = a.back();
+                EXPECT_EQ(last.ack_param_id, r.id);
+                if (k == 0) {
+                    EXPECT_EQ(last.ack_status, HESSI_ACK_ACCEPTED) << "the float32 of the printed limit";
+                    EXPECT_EQ(n.acs->params.v[r.id], double(f));
+                    EXPECT_EQ(last.ack_value, f);
+                } else {
+                    EXPECT_EQ(last.ack_status, HESSI_ACK_OUT_OF_RANGE) << "the next float32 beyond: " << beyond;
+                    EXPECT_EQ(n.acs->params.v[r.id], before);
+                }
+            }
+        }
+    }
+    EXPECT_EQ(widened, 8) << "Table 7-1 maxima whose float32 lies above the printed limit (hand count, D-090)";
 }
 
 // DESIGN.md sec 7: more commands in one tick than the queue holds are counted, not crashed on.
