@@ -77,6 +77,52 @@ static hessi_ack_status_t check_int(double v, double lo, double hi)
     return HESSI_ACK_ACCEPTED;
 }
 
+/* MODE_COMMAND (Table 7-1 row 1) uplinked alone: range and integrality as every parameter, then the
+ * Table 6-1 ground paths exactly as GROUND_MODE (any mode -> Idle, Idle -> any mode, the current mode;
+ * sec 5.3: Spin only from Idle) and not while a ground hold is active; a command off those paths is
+ * answered NOT_ALLOWED and changes neither the parameter nor the mode (D-091). An accepted one sets the
+ * mode once with the mode-entry actions (HESSI-7.2-R2). Seed Sec 5.3, 6.6, 7.1, 7.2; HESSI-5.3-R1,
+ * HESSI-6.6-R8, HESSI-7.2-R2. */
+static void mode_command(hessi_acs_t *acs, const hessi_cmd_t *c, double v)
+{
+    hessi_params_t cand = acs->params;
+    hessi_ack_status_t st = from_param_status(hessi_params_set(&cand, c->id, v));
+
+    if (st == HESSI_ACK_ACCEPTED) {
+        if (hessi_ctrl_mode_command(&acs->ctrl, &cand, (uint8_t)cand.v[HESSI_P_MODE_COMMAND]) != HESSI_CTRL_ACCEPTED) {
+            st = HESSI_ACK_NOT_ALLOWED;
+        } else {
+            acs->params.v[HESSI_P_MODE_COMMAND] = cand.v[HESSI_P_MODE_COMMAND];
+        }
+    }
+    send_ack(acs, c->id, c->seq, st, hessi_acs_cmd_value(acs, c->id));
+}
+
+/* TABLE_COMMIT of a staged whole table: validated whole (hessi_params_load); a table that changes
+ * MODE_COMMAND must also pass the MODE_COMMAND Table 6-1 check above, before anything is applied,
+ * and then sets the mode as a single MODE_COMMAND does (D-091). Seed Sec 6.6, 7.1, 7.2; HESSI-7.1-R1,
+ * HESSI-7.2-R2, HESSI-6.6-R8. */
+static hessi_ack_status_t table_commit(hessi_acs_t *acs)
+{
+    hessi_ack_status_t st = from_param_status(hessi_params_check(&acs->candidate));
+    const double mc_now = acs->params.v[HESSI_P_MODE_COMMAND];
+    const double mc_new = acs->candidate.v[HESSI_P_MODE_COMMAND];
+    const bool mc_changed = (mc_new < mc_now) || (mc_new > mc_now);
+
+    if ((st == HESSI_ACK_ACCEPTED) && mc_changed &&
+        (hessi_ctrl_mode_command_allowed(&acs->ctrl, (uint8_t)mc_new) != HESSI_CTRL_ACCEPTED)) {
+        acs->ctrl.n_mode_cmd_ignored++;
+        st = HESSI_ACK_NOT_ALLOWED;
+    }
+    if (st == HESSI_ACK_ACCEPTED) {
+        st = from_param_status(hessi_params_load(&acs->params, &acs->candidate));
+    }
+    if ((st == HESSI_ACK_ACCEPTED) && mc_changed) {
+        (void)hessi_ctrl_mode_command(&acs->ctrl, &acs->params, (uint8_t)mc_new); /* allowed: checked above */
+    }
+    return st;
+}
+
 /* HESSI-7.1-R1, HESSI-6.6-R10, HESSI-7.2-R2: uplink of one parameter, of a whole table (stage +
  * commit), of ground_mode and sun_sensor_toggle. A rejected command changes nothing. Seed Sec 7.1, 7.2. */
 void hessi_acs_cmd_handle(hessi_acs_t *acs, const hessi_cmd_t *c)
@@ -108,11 +154,11 @@ void hessi_acs_cmd_handle(hessi_acs_t *acs, const hessi_cmd_t *c)
             send_ack(acs, c->id, c->seq, st, v);
             return;
         }
-        st = from_param_status(hessi_params_set(&acs->params, c->id, v));
-        if (st == HESSI_ACK_ACCEPTED && c->id == (uint16_t)HESSI_P_MODE_COMMAND) {
-            /* HESSI-7.2-R2: MODE_COMMAND initialises the mode (once) */
-            hessi_ctrl_mode_command(&acs->ctrl, &acs->params, (uint8_t)acs->params.v[HESSI_P_MODE_COMMAND]);
+        if (c->id == (uint16_t)HESSI_P_MODE_COMMAND) {
+            mode_command(acs, c, v);
+            return;
         }
+        st = from_param_status(hessi_params_set(&acs->params, c->id, v));
         send_ack(acs, c->id, c->seq, st, hessi_acs_cmd_value(acs, c->id));
         return;
     }
@@ -137,7 +183,7 @@ void hessi_acs_cmd_handle(hessi_acs_t *acs, const hessi_cmd_t *c)
             if (!acs->staging || (uint8_t)v != acs->staged_count) {
                 st = HESSI_ACK_COUNT_MISMATCH;
             } else {
-                st = from_param_status(hessi_params_load(&acs->params, &acs->candidate));
+                st = table_commit(acs);
             }
             acs->staging = false;
             acs->staged_count = 0u;

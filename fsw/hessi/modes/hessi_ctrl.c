@@ -71,6 +71,16 @@ static uint8_t ctrl_enter_mode(hessi_ctrl_state_t *c, const hessi_params_t *p, u
     return 1u;
 }
 
+/* 1 if `to` is reachable from `from` by ground command in Table 6-1: any mode -> Idle ("Ground
+ * Command" in the Idle column), Idle -> any mode (the Idle row), or `to` = `from` (no mode change).
+ * Every other cell is "None" or an autonomous condition only; in particular Spin is entered by ground
+ * only from Idle (sec 5.3). Shared by GROUND_MODE and MODE_COMMAND so that both obey the same table.
+ * Seed Sec 5.2-5.5, 6.6 (Table 6-1); HESSI-5.3-R1, HESSI-5.5-R1, HESSI-6.6-R8; P-20. */
+static uint8_t ctrl_ground_path_ok(uint8_t from, uint8_t to)
+{
+    return ((to == from) || (to == HESSI_CTRL_MODE_IDLE) || (from == HESSI_CTRL_MODE_IDLE)) ? 1u : 0u;
+}
+
 /* ------------------------------------------------------------------ public API */
 
 /* Seed Sec 5.1 (wake-up mode), Sec 7.1 (MODE_COMMAND, POINT_CHECK, SPIN_CHECK defaults), Sec 7.2;
@@ -114,7 +124,7 @@ int hessi_ctrl_ground_mode(hessi_ctrl_state_t *c, const hessi_params_t *p, uint8
         c->ground_mode = ground_mode; /* hold the current mode; no re-entry, flag kept */
         return HESSI_CTRL_ACCEPTED;
     }
-    if ((ground_mode == HESSI_CTRL_MODE_IDLE) || (c->mode == HESSI_CTRL_MODE_IDLE)) {
+    if (ctrl_ground_path_ok(c->mode, ground_mode) != 0u) {
         (void)ctrl_enter_mode(c, p, ground_mode);
         if (ground_mode == HESSI_CTRL_MODE_IDLE) {
             c->to_idle_flag = 0u; /* ground-commanded Idle entry (Table 7-4) */
@@ -126,22 +136,37 @@ int hessi_ctrl_ground_mode(hessi_ctrl_state_t *c, const hessi_params_t *p, uint8
     return HESSI_CTRL_NOT_ALLOWED;
 }
 
-/* Seed Sec 7.1 (MODE_COMMAND*), Sec 7.2 ("mode_command simply initializes the mode");
- * HESSI-7.2-R2, HESSI-7.3-R1. */
-void hessi_ctrl_mode_command(hessi_ctrl_state_t *c, const hessi_params_t *p, uint8_t mode)
+/* Seed Sec 7.1 (MODE_COMMAND*), Sec 7.2 ("mode_command simply initializes the mode"), Sec 5.3, 6.6
+ * (Table 6-1 ground paths, as for ground_mode; D-091); HESSI-7.2-R2, HESSI-5.3-R1, HESSI-6.6-R8,
+ * HESSI-7.3-R1. */
+int hessi_ctrl_mode_command_allowed(const hessi_ctrl_state_t *c, uint8_t mode)
 {
-    if ((c == NULL) || (p == NULL)) {
-        return;
+    if (c == NULL) {
+        return HESSI_CTRL_NOT_ALLOWED;
     }
     if ((mode < HESSI_CTRL_MODE_ACQ) || (mode > HESSI_CTRL_MODE_IDLE) || (c->ground_mode != 0u)) {
+        return HESSI_CTRL_NOT_ALLOWED; /* not a mode, or ground_mode holds the mode (sec 7.2) */
+    }
+    return (ctrl_ground_path_ok(c->mode, mode) != 0u) ? HESSI_CTRL_ACCEPTED : HESSI_CTRL_NOT_ALLOWED;
+}
+
+/* Seed Sec 7.1 (MODE_COMMAND*), Sec 7.2, Sec 5.3, 6.6 (Table 6-1); HESSI-7.2-R2, HESSI-5.3-R1,
+ * HESSI-6.6-R8, HESSI-7.3-R1; D-091. */
+int hessi_ctrl_mode_command(hessi_ctrl_state_t *c, const hessi_params_t *p, uint8_t mode)
+{
+    if ((c == NULL) || (p == NULL)) {
+        return HESSI_CTRL_NOT_ALLOWED;
+    }
+    if (hessi_ctrl_mode_command_allowed(c, mode) != HESSI_CTRL_ACCEPTED) {
         c->n_mode_cmd_ignored++;
-        return;
+        return HESSI_CTRL_NOT_ALLOWED;
     }
     if (ctrl_enter_mode(c, p, mode) != 0u) {
         if (mode == HESSI_CTRL_MODE_IDLE) {
-            c->to_idle_flag = 0u; /* commanded, not autonomous */
+            c->to_idle_flag = 0u; /* commanded, not autonomous (Table 7-4) */
         }
     }
+    return HESSI_CTRL_ACCEPTED;
 }
 
 /* ------------------------------------------------------------------ cycle */

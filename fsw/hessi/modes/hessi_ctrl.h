@@ -85,10 +85,17 @@ void hessi_ctrl_init(hessi_ctrl_state_t *c, const hessi_params_t *p);
 int hessi_ctrl_ground_mode(hessi_ctrl_state_t *c, const hessi_params_t *p, uint8_t ground_mode);
 
 /* MODE_COMMAND uplink (Table 7-1 row 1, already range-checked 1-5): sets the mode once
- * (HESSI-7.2-R2), with the mode-entry resets when the mode changes. Ignored (counted) while a
- * ground hold is active ("ground_mode holds the mode until it is reset to zero") or if not 1-5.
- * Seed Sec 7.1, 7.2; HESSI-7.2-R2, HESSI-7.3-R1. */
-void hessi_ctrl_mode_command(hessi_ctrl_state_t *c, const hessi_params_t *p, uint8_t mode);
+ * (HESSI-7.2-R2), with the mode-entry resets when the mode changes, on the same Table 6-1 ground
+ * paths as hessi_ctrl_ground_mode (any mode -> Idle, Idle -> any mode, the current mode; sec 5.3:
+ * Spin only from Idle). Not allowed while a ground hold is active ("ground_mode holds the mode until
+ * it is reset to zero"), off the Table 6-1 paths, or if not 1-5: returns HESSI_CTRL_NOT_ALLOWED,
+ * nothing changed, n_mode_cmd_ignored counted; else HESSI_CTRL_ACCEPTED. D-091.
+ * Seed Sec 5.3, 6.6, 7.1, 7.2; HESSI-5.3-R1, HESSI-6.6-R8, HESSI-7.2-R2, HESSI-7.3-R1. */
+int hessi_ctrl_mode_command(hessi_ctrl_state_t *c, const hessi_params_t *p, uint8_t mode);
+
+/* The check of hessi_ctrl_mode_command without its effect (for a whole-table load that changes
+ * MODE_COMMAND, validated before anything is applied). HESSI_CTRL_ACCEPTED or HESSI_CTRL_NOT_ALLOWED. */
+int hessi_ctrl_mode_command_allowed(const hessi_ctrl_state_t *c, uint8_t mode);
 
 /* One 8 Hz cycle, P-19 steps 4-6 (see the file comment). s = this cycle's processed sensors,
  * sun_sensor_toggle (Table 7-2: 0 = FSS, 1 = SAS), h = cycle period [s]. Outputs m_out [A*m^2]

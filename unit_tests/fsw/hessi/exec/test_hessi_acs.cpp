@@ -462,6 +462,101 @@ TEST(HessiNode, EveryTable71RangeBothEndsOverTheBus_HESSI_7_1_R2) {
     EXPECT_EQ(widened, 8) << "Table 7-1 maxima whose float32 lies above the printed limit (hand count, D-090)";
 }
 
+// Seed Table 6-1, transcribed: may the ground take the mode from row `from` to column `to`? Mode
+// numbers P-01 (1 Acq, 2 Prec, 3 Spin, 4 Normal, 5 Idle). "Ground Command" cells: the whole Idle column
+// and the whole Idle row. Cells with only an autonomous condition (Acq->Prec, Acq->Normal, Prec->Normal,
+// Spin->Normal) or "None" are not ground paths; sec 5.3 in particular: Spin only from Idle. The blank
+// diagonal is "no transition": commanding the current mode is accepted and changes nothing (as
+// GROUND_MODE's hold, D-037).
+//                              to:  Acq    Prec   Spin   Normal Idle
+const bool kTable61Ground[5][5] = {{true,  false, false, false, true},   // from Acq
+                                   {false, true,  false, false, true},   // from Prec
+                                   {false, false, true,  false, true},   // from Spin
+                                   {false, false, false, true,  true},   // from Normal
+                                   {true,  true,  true,  true,  true}};  // from Idle
+
+// HESSI-6.6-R8, HESSI-5.3-R1, HESSI-7.2-R2 (D-091): MODE_COMMAND over the bus, every cell of Table 6-1.
+// The node is put in `from` by the ground paths GROUND_MODE 5, GROUND_MODE from, GROUND_MODE 0 (release);
+// the next tick's MODE_COMMAND = to is ACCEPTED and enters `to` with the entry actions (one transition,
+// time in mode restarted: one cycle = 0.125 s after the tick) where Table 6-1 has a ground path, and is
+// NOT_ALLOWED, changing neither the mode nor the parameter, where it has none.
+TEST(HessiNode, ModeCommandObeysTable61_HESSI_6_6_R8) {
+    for (int from = 1; from <= 5; ++from) {
+        for (int to = 1; to <= 5; ++to) {
+            SCOPED_TRACE("MODE_COMMAND from " + std::to_string(from) + " to " + std::to_string(to));
+            Node n;
+            tick(n, 0);
+            n.rx(param(HESSI_CMD_GROUND_MODE, 5.f, 1));
+            n.rx(param(HESSI_CMD_GROUND_MODE, float(from), 2));
+            n.rx(param(HESSI_CMD_GROUND_MODE, 0.f, 3));
+            auto a = acks(tick(n, 1));
+            ASSERT_EQ(a.size(), 3u);
+            for (const auto& x : a) ASSERT_EQ(x.ack_status, HESSI_ACK_ACCEPTED);
+            ASSERT_EQ(n.acs->ctrl.mode, from);
+            ASSERT_EQ(n.acs->ctrl.ground_mode, 0u);
+            const uint32_t transitions = n.acs->ctrl.n_transitions;
+            const double mc_before = n.acs->params.v[HESSI_P_MODE_COMMAND];
+            const double t_before = n.acs->ctrl.t_in_mode;
+            n.rx(param(HESSI_P_MODE_COMMAND, float(to), 4));
+            a = acks(tick(n, 2));
+            ASSERT_EQ(a.size(), 1u);
+            const bool allowed = kTable61Ground[from - 1][to - 1];
+            if (!allowed) {
+                EXPECT_EQ(a[0].ack_status, HESSI_ACK_NOT_ALLOWED);
+                EXPECT_EQ(n.acs->ctrl.mode, from);
+                EXPECT_EQ(n.acs->params.v[HESSI_P_MODE_COMMAND], mc_before);
+                EXPECT_EQ(a[0].ack_value, float(mc_before)) << "ACK carries the value still in effect";
+                EXPECT_EQ(n.acs->ctrl.n_transitions, transitions);
+                EXPECT_EQ(n.acs->ctrl.t_in_mode, t_before + 0.125);
+            } else {
+                EXPECT_EQ(a[0].ack_status, HESSI_ACK_ACCEPTED);
+                EXPECT_EQ(n.acs->ctrl.mode, to);
+                EXPECT_EQ(n.acs->params.v[HESSI_P_MODE_COMMAND], double(to));
+                EXPECT_EQ(n.acs->ctrl.ground_mode, 0u) << "MODE_COMMAND does not hold the mode (sec 7.2)";
+                EXPECT_EQ(n.acs->ctrl.n_transitions, transitions + (to != from ? 1u : 0u));
+                EXPECT_EQ(n.acs->ctrl.t_in_mode, to != from ? 0.125 : t_before + 0.125);
+                EXPECT_EQ(n.acs->ctrl.to_idle_flag, 0u);
+            }
+        }
+    }
+}
+
+// HESSI-7.2-R2 (D-091): while GROUND_MODE holds a mode, MODE_COMMAND is NOT_ALLOWED even on a Table 6-1
+// path ("ground_mode holds the mode until it is reset to zero"); a staged whole table that changes
+// MODE_COMMAND obeys Table 6-1 too: off a ground path the whole load is NOT_ALLOWED and nothing is applied.
+TEST(HessiNode, ModeCommandHoldAndWholeTable_HESSI_7_2_R2) {
+    Node n;
+    tick(n, 0);
+    n.rx(param(HESSI_CMD_GROUND_MODE, 1.f, 1));   // hold Acquisition
+    n.rx(param(HESSI_P_MODE_COMMAND, 5.f, 2));    // Acq -> Idle is a ground path, but the hold wins
+    auto a = acks(tick(n, 1));
+    ASSERT_EQ(a.size(), 2u);
+    EXPECT_EQ(a[0].ack_status, HESSI_ACK_ACCEPTED);
+    EXPECT_EQ(a[1].ack_status, HESSI_ACK_NOT_ALLOWED);
+    EXPECT_EQ(n.acs->ctrl.mode, 1);
+    EXPECT_EQ(n.acs->params.v[HESSI_P_MODE_COMMAND], 1.0);
+    n.rx(param(HESSI_CMD_GROUND_MODE, 0.f, 3));
+    // whole table: TQR_SAT_HIGH 50 and MODE_COMMAND 3 (Acq -> Spin: "None" in Table 6-1)
+    n.rx(param(HESSI_P_TQR_SAT_HIGH, 50.f, 4, 1));
+    n.rx(param(HESSI_P_MODE_COMMAND, 3.f, 5, 1));
+    n.rx(param(HESSI_CMD_TABLE_COMMIT, 2.f, 6));
+    a = acks(tick(n, 2));
+    ASSERT_EQ(a.size(), 4u);
+    EXPECT_EQ(a[3].ack_status, HESSI_ACK_NOT_ALLOWED);
+    EXPECT_EQ(n.acs->ctrl.mode, 1);
+    EXPECT_EQ(n.acs->params.v[HESSI_P_TQR_SAT_HIGH], 60.0) << "nothing of a rejected table is applied";
+    // the same table with MODE_COMMAND 5 (Acq -> Idle: ground path) is loaded and enters Idle
+    n.rx(param(HESSI_P_TQR_SAT_HIGH, 50.f, 7, 1));
+    n.rx(param(HESSI_P_MODE_COMMAND, 5.f, 8, 1));
+    n.rx(param(HESSI_CMD_TABLE_COMMIT, 2.f, 9));
+    a = acks(tick(n, 3));
+    ASSERT_EQ(a.size(), 3u);
+    EXPECT_EQ(a[2].ack_status, HESSI_ACK_ACCEPTED);
+    EXPECT_EQ(n.acs->ctrl.mode, 5);
+    EXPECT_EQ(n.acs->params.v[HESSI_P_TQR_SAT_HIGH], 50.0);
+    EXPECT_EQ(n.acs->params.v[HESSI_P_MODE_COMMAND], 5.0);
+}
+
 // DESIGN.md sec 7: more commands in one tick than the queue holds are counted, not crashed on.
 TEST(HessiNode, CommandFloodCounted) {
     Node n;

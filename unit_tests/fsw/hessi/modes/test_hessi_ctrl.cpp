@@ -420,29 +420,35 @@ TEST(HessiCtrl, T08_GroundPaths_P20_HESSI_6_6_R8_HESSI_7_2_R2)
     EXPECT_EQ(q.Step(s), HESSI_CTRL_MODE_PREC);
 }
 
-// HESSI-7.2-R2, HESSI-7.3-R1: MODE_COMMAND initialises the mode once (any 1-5 mode, with the entry
-// resets) and does not hold it; ignored while a ground hold is active or outside 1-5.
+// HESSI-7.2-R2, HESSI-7.3-R1, HESSI-6.6-R8 (D-091): MODE_COMMAND initialises the mode once (with the
+// entry resets) on a Table 6-1 ground path and does not hold it; not allowed off those paths, while a
+// ground hold is active, or outside 1-5.
 TEST(HessiCtrl, ModeCommandInitialisesOnce_HESSI_7_2_R2)
 {
     Ctl k;
-    hessi_ctrl_mode_command(&k.c, &k.p, HESSI_CTRL_MODE_NORMAL);
+    const uint32_t ign0 = k.c.n_mode_cmd_ignored;
+    EXPECT_EQ(hessi_ctrl_mode_command(&k.c, &k.p, HESSI_CTRL_MODE_NORMAL), HESSI_CTRL_NOT_ALLOWED);  // Acq -> Normal: not ground
+    EXPECT_EQ(k.c.mode, HESSI_CTRL_MODE_ACQ);
+    EXPECT_EQ(k.c.n_mode_cmd_ignored, ign0 + 1u);
+    ASSERT_EQ(hessi_ctrl_mode_command(&k.c, &k.p, HESSI_CTRL_MODE_IDLE), HESSI_CTRL_ACCEPTED);
+    ASSERT_EQ(hessi_ctrl_mode_command(&k.c, &k.p, HESSI_CTRL_MODE_NORMAL), HESSI_CTRL_ACCEPTED);  // Idle -> Normal
     EXPECT_EQ(k.c.mode, HESSI_CTRL_MODE_NORMAL);
     EXPECT_EQ(k.c.ground_mode, 0u);
     EXPECT_EQ(k.Step(Sense(1.0 * kDeg, 1.5708)), HESSI_CTRL_MODE_IDLE);  // not held
     EXPECT_EQ(k.c.to_idle_flag, 3u);
-    hessi_ctrl_mode_command(&k.c, &k.p, HESSI_CTRL_MODE_PREC);  // exit from Idle clears the flag
+    EXPECT_EQ(hessi_ctrl_mode_command(&k.c, &k.p, HESSI_CTRL_MODE_PREC), HESSI_CTRL_ACCEPTED);  // exit from Idle clears the flag
     EXPECT_EQ(k.c.mode, HESSI_CTRL_MODE_PREC);
     EXPECT_EQ(k.c.to_idle_flag, 0u);
-    hessi_ctrl_mode_command(&k.c, &k.p, HESSI_CTRL_MODE_IDLE);
+    EXPECT_EQ(hessi_ctrl_mode_command(&k.c, &k.p, HESSI_CTRL_MODE_IDLE), HESSI_CTRL_ACCEPTED);
     EXPECT_EQ(k.c.mode, HESSI_CTRL_MODE_IDLE);
     EXPECT_EQ(k.c.to_idle_flag, 0u);
     const uint32_t ign = k.c.n_mode_cmd_ignored;
-    hessi_ctrl_mode_command(&k.c, &k.p, 0u);
-    hessi_ctrl_mode_command(&k.c, &k.p, 6u);
+    EXPECT_EQ(hessi_ctrl_mode_command(&k.c, &k.p, 0u), HESSI_CTRL_NOT_ALLOWED);
+    EXPECT_EQ(hessi_ctrl_mode_command(&k.c, &k.p, 6u), HESSI_CTRL_NOT_ALLOWED);
     EXPECT_EQ(k.c.n_mode_cmd_ignored, ign + 2u);
     EXPECT_EQ(k.c.mode, HESSI_CTRL_MODE_IDLE);
     ASSERT_EQ(k.Ground(HESSI_CTRL_MODE_IDLE), HESSI_CTRL_ACCEPTED);  // hold
-    hessi_ctrl_mode_command(&k.c, &k.p, HESSI_CTRL_MODE_ACQ);
+    EXPECT_EQ(hessi_ctrl_mode_command(&k.c, &k.p, HESSI_CTRL_MODE_ACQ), HESSI_CTRL_NOT_ALLOWED);
     EXPECT_EQ(k.c.mode, HESSI_CTRL_MODE_IDLE);
     EXPECT_EQ(k.c.n_mode_cmd_ignored, ign + 3u);
 }
