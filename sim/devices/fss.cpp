@@ -5,7 +5,7 @@
 #include <cmath>
 #include <stdexcept>
 
-#include "devices/magnetometer.hpp"  // adc_signed16: the project's one ADC rounding rule (D-025)
+#include "devices/magnetometer.hpp"  // adc_signed16, adc_unsigned16: the project's one ADC rounding rule (D-025)
 
 namespace sim {
 
@@ -42,7 +42,7 @@ FineSunSensor::FineSunSensor(const FssConfig& config) : config_(config) {
   if (!(config.refractive_index > 0.0) || !(config.thickness_sq > 0.0) || !(config.pitch > 0.0) ||
       !(config.half_range > 0.0) || !(config.lsb_V > 0.0) || !(config.full_scale_V > 0.0) ||
       !(config.amplitude_V >= 0.0) || !(config.noise_sigma_inner_rad >= 0.0) ||
-      !(config.noise_sigma_outer_rad >= 0.0)) {
+      !(config.noise_sigma_outer_rad >= 0.0) || !(config.soh_lsb_V > 0.0)) {
     throw std::invalid_argument("FineSunSensor: optical constants, pitch, range, LSB, full scale must be positive");
   }
 }
@@ -68,6 +68,7 @@ FssSample FineSunSensor::produce(const Eigen::Vector3d& S_b, double sunlit, doub
   const double lit = std::clamp(sunlit, 0.0, 1.0);
   const bool in_fov = front && std::abs(out.image_x) < config_.half_range && std::abs(out.image_y) < config_.half_range;
   out.spi = (in_fov && lit >= config_.spi_min_sunlit) ? 1 : 0;
+  out.soh_counts = adc_unsigned16(config_.soh_V, config_.soh_lsb_V);
   if (out.spi == 0) {
     return out;  // no light on the reticle: codes 0, voltages 0
   }
@@ -90,6 +91,7 @@ FssSample FineSunSensor::sample(const Eigen::Vector3d& S_b, double sunlit, Rng& 
   if (failed_) {
     FssSample frozen = last_;
     frozen.spi = 0;
+    frozen.soh_counts = adc_unsigned16(config_.soh_failed_V, config_.soh_lsb_V);
     return frozen;
   }
   last_ = produce(S_b, sunlit, na, nb);
@@ -100,6 +102,7 @@ FssSample FineSunSensor::sample_noiseless(const Eigen::Vector3d& S_b, double sun
   if (failed_) {
     FssSample frozen = last_;
     frozen.spi = 0;
+    frozen.soh_counts = adc_unsigned16(config_.soh_failed_V, config_.soh_lsb_V);
     return frozen;
   }
   last_ = produce(S_b, sunlit, 0.0, 0.0);

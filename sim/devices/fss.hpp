@@ -26,6 +26,9 @@
 // does not depend on geometry, configuration or failure.
 // Failure: set_failed(true) makes every later sample return SPI 0 with the coarse codes and voltages frozen at the
 // last sample produced before the failure (all zero if there was none) -- digest S-09. set_failed(false) restores.
+// State of health (seed §7.3 FSS_SOH, 0-5 V, nominal 3.5 V): constant soh_V while working, soh_failed_V (0 V: the
+// seed gives no failure value; a dead sensor's line reads 0 V [decision D-092]) while failed;
+// counts = round(V / (5/65536 V)) saturated to [0, 65535], whatever the Sun geometry.
 // Units: rad, V; the image-plane coordinates X, Y are in the sensor's own normalised units (E-FSS).
 #pragma once
 
@@ -50,6 +53,8 @@ constexpr double kFssFullScaleV = 5.0;           ///< Table 7-2: +-5 V
 constexpr double kFssNoiseInnerSigmaRad = 0.0167 * 0.017453292519943295;  ///< P-09: 1 sigma inside the cone
 constexpr double kFssNoiseOuterSigmaRad = 0.033 * 0.017453292519943295;   ///< P-09: 1 sigma outside
 constexpr double kFssInnerConeRad = 10.0 * 0.017453292519943295;          ///< HESSI-3.3-R2: 10 deg cone
+constexpr double kFssSohLsbV = HESSI_ICD_FSS_DIG_FSS_SOH_SCALE;  ///< V per count, FSS_SOH (uint16), 5/65536
+constexpr double kFssSohNominalV = 3.5;                          ///< seed §7.3: FSS_SOH nominal 3.5 V
 
 /// Inverse E-FSS (closed form): sensor aspect angles alpha', beta' (rad, |.| < 90 deg) -> image-plane (X, Y).
 Eigen::Vector2d fss_image_plane(double alpha_rad, double beta_rad, double refractive_index = kFssRefractiveIndex,
@@ -81,6 +86,9 @@ struct FssConfig {
   double coarse_misregistration_x_cycles = 0.0;  ///< P-09 robustness tests: |delta| <= 0.2
   double coarse_misregistration_y_cycles = 0.0;
   double spi_min_sunlit = 0.5;                   ///< SPI threshold on the sunlit fraction
+  double soh_V = kFssSohNominalV;                ///< FSS_SOH while working (§7.3 nominal)
+  double soh_failed_V = 0.0;                     ///< FSS_SOH while failed [decision D-092]
+  double soh_lsb_V = kFssSohLsbV;
 };
 
 struct FssSample {
@@ -92,6 +100,7 @@ struct FssSample {
   std::int16_t sin_y = 0;
   std::int16_t cos_y = 0;
   std::uint8_t spi = 0;       ///< FSS_SPI
+  std::uint16_t soh_counts = 0;  ///< FSS_SOH (seed §7.3)
   // Truth (for logs and tests), computed even when SPI = 0.
   double alpha_rad = 0.0;     ///< true aspect angle plus noise (what the FSW should decode, offsets included)
   double beta_rad = 0.0;

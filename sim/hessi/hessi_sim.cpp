@@ -137,6 +137,7 @@ void HessiSim::sensor_frames(uint64_t t_us, std::vector<CanFrame>& out) {
         d.coarsey = s.coarse_y;
         d.fss_spi = s.spi;
         d.fss_seq = fss_seq_++;
+        d.fss_soh = s.soh_counts;
         CanFrame fd;
         fd.id = HESSI_ICD_FSS_DIG_FRAME_ID;
         fd.dlc = uint8_t(hessi_icd_fss_dig_pack(fd.data, &d, sizeof(fd.data)));

@@ -143,6 +143,9 @@ static void run_cycle(hessi_acs_t *acs, uint32_t tick)
         hessi_mag_step(&acs->mag, &acs->params, volts, acs->i_prev, t_c, HESSI_TICK_S);
     }
     sun_processing(acs, t_c);
+    /* sec 7.3: the MAG temperature and FSS state-of-health voltages, telemetered only (HESSI-4.1.1-R6) */
+    acs->mag_temp_v = (double)acs->in.mag_temp_counts * HESSI_ICD_MAG_MAG_TEMP_SCALE;
+    acs->fss_soh_v = (double)acs->in.fss_soh_counts * HESSI_ICD_FSS_DIG_FSS_SOH_SCALE;
 
     /* 4. ground commands, in arrival order */
     for (i = 0u; i < acs->cmdq_n; ++i) {

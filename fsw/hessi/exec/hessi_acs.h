@@ -97,6 +97,7 @@ typedef struct {
     int16_t fss_ana_counts[4]; /* sinx, cosx, siny, cosy */
     uint8_t coarse_gray[2];
     uint8_t fss_spi;
+    uint16_t fss_soh_counts; /* FSS state of health (sec 7.3), raw */
     int8_t sas_x[8];
     int8_t sas_y[8];
     uint32_t sas_time_ticks;
@@ -131,6 +132,11 @@ typedef struct {
     /* mode control and laws (sec 5-6): mode, to_idle_flag, ground_mode, timers, commands */
     hessi_ctrl_state_t ctrl;
     uint8_t sun_sensor_toggle; /* Table 7-2: 0 = FSS, 1 = SAS */
+
+    /* sec 7.3 telemetry additions, as processed this cycle (counts x DBC scale; no further processing is
+     * specified, HESSI-4.1.1-R6): MAG temperature and FSS state-of-health voltages [V] */
+    double mag_temp_v;
+    double fss_soh_v;
 
     /* actuator commands */
     double m_cmd[3];  /* A.m2, commanded dipole this cycle */

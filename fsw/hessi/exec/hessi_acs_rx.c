@@ -118,6 +118,7 @@ static void rx_sensor(hessi_acs_t *acs, const fsw_can_frame_t *frame)
         in->coarse_gray[0] = m.coarsex;
         in->coarse_gray[1] = m.coarsey;
         in->fss_spi = m.fss_spi;
+        in->fss_soh_counts = m.fss_soh; /* uint16 covers exactly 0..5 V: every raw value is in range */
         in->fss_dig_fresh = true;
         break;
     }

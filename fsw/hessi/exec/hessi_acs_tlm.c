@@ -37,6 +37,10 @@ enum {
  * which maps +inf to 0 where to_u16 gives 65535). */
 #define ENC_S16(value, sig) ((int16_t)FSW_ENC_S((value), sig))
 #define ENC_U16(value, sig) to_u16((value), sig##_SCALE)
+/* ENC_UF: a non-negative value into an unsigned field narrower than 16 bits, clamped first to the physical
+ * range the DBC states for the signal (sig##_MIN..sig##_MAX), then rounded to the DBC's scale and width by
+ * fsw_counts_u (NaN -> 0). */
+#define ENC_UF(value, sig) fsw_counts_u(fsw_clamp((value), sig##_MIN, sig##_MAX), sig##_SCALE, sig##_BITS)
 /* The widths these encoders assume, checked at compile time against hessi.dbc (fsw_counts.h). */
 FSW_FIELD_BITS_ARE(HESSI_ICD_TQR_CMD_IX, 16);
 FSW_FIELD_BITS_ARE(HESSI_ICD_TQR_CMD_IY, 16);
@@ -143,7 +147,9 @@ static void tlm_a(hessi_acs_t *acs, uint32_t tick)
     hessi_acs_tx_push(acs, HESSI_ICD_TLM_A_FRAME_ID, buf, hessi_icd_tlm_a_pack(buf, &m, sizeof(buf)));
 }
 
-/* TLM_MAG: filtered field B_f. Seed Table 7-3 (MAGx/y/z); HESSI-7.3-R1. */
+/* TLM_MAG: filtered field B_f, and the MAG temperature as processed (seed sec 7.3, 0-5 V, in the frame's
+ * spare byte at the DBC's 0.02 V per count, clamped to the DBC's 0-5 V). Seed Table 7-3 (MAGx/y/z);
+ * HESSI-7.3-R1, HESSI-4.1.1-R6; D-092. */
 static void tlm_mag(hessi_acs_t *acs, uint32_t tick)
 {
     uint8_t buf[8];
@@ -152,6 +158,7 @@ static void tlm_mag(hessi_acs_t *acs, uint32_t tick)
     m.magx = ENC_S16(acs->mag.bf[0], HESSI_ICD_TLM_MAG_MAGX);
     m.magy = ENC_S16(acs->mag.bf[1], HESSI_ICD_TLM_MAG_MAGY);
     m.magz = ENC_S16(acs->mag.bf[2], HESSI_ICD_TLM_MAG_MAGZ);
+    m.mag_temp_tlm = (uint8_t)ENC_UF(acs->mag_temp_v, HESSI_ICD_TLM_MAG_MAG_TEMP_TLM);
     m.tlm_mag_seq = next_seq(acs, SEQ_TLM_MAG);
     hessi_acs_tx_push(acs, HESSI_ICD_TLM_MAG_FRAME_ID, buf, hessi_icd_tlm_mag_pack(buf, &m, sizeof(buf)));
 }
@@ -171,7 +178,9 @@ static void tlm_css(hessi_acs_t *acs, uint32_t tick)
     hessi_acs_tx_push(acs, HESSI_ICD_TLM_CSS_FRAME_ID, buf, hessi_icd_tlm_css_pack(buf, &m, sizeof(buf)));
 }
 
-/* TLM_FSS: S_FSS and SPI_FSS. Seed Table 7-3 (sec 4.3 outputs); HESSI-7.3-R1. */
+/* TLM_FSS: S_FSS and SPI_FSS, and the FSS state of health as processed (seed sec 7.3 FSS_SOH, 0-5 V, in
+ * the frame's 7 spare bits at the DBC's 0.04 V per count, clamped to 0-5 V). Seed Table 7-3 (sec 4.3
+ * outputs); HESSI-7.3-R1; D-092. */
 static void tlm_fss(hessi_acs_t *acs, uint32_t tick)
 {
     uint8_t buf[8];
@@ -181,6 +190,7 @@ static void tlm_fss(hessi_acs_t *acs, uint32_t tick)
     m.fssy = ENC_S16(acs->sense.s_fss[1], HESSI_ICD_TLM_FSS_FSSY);
     m.fssz = ENC_S16(acs->sense.s_fss[2], HESSI_ICD_TLM_FSS_FSSZ);
     m.fss_spi_tlm = acs->sense.spi_fss;
+    m.fss_soh_tlm = (uint8_t)ENC_UF(acs->fss_soh_v, HESSI_ICD_TLM_FSS_FSS_SOH_TLM);
     m.tlm_fss_seq = next_seq(acs, SEQ_TLM_FSS);
     hessi_acs_tx_push(acs, HESSI_ICD_TLM_FSS_FRAME_ID, buf, hessi_icd_tlm_fss_pack(buf, &m, sizeof(buf)));
 }

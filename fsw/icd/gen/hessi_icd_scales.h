@@ -180,7 +180,7 @@
 #define HESSI_ICD_FSS_ANA_COSY_MIN (-5.0) /* V */
 #define HESSI_ICD_FSS_ANA_COSY_MAX (5.0) /* V */
 
-/* FSS_DIG (0x114, 4 bytes, sent by SIM) */
+/* FSS_DIG (0x114, 6 bytes, sent by SIM) */
 #define HESSI_ICD_FSS_DIG_COARSEX_SCALE (1.0) /* gray per count */
 #define HESSI_ICD_FSS_DIG_COARSEX_OFFSET (0.0) /* gray */
 #define HESSI_ICD_FSS_DIG_COARSEX_BITS (8u)
@@ -205,6 +205,12 @@
 #define HESSI_ICD_FSS_DIG_FSS_SEQ_SIGNED (0)
 #define HESSI_ICD_FSS_DIG_FSS_SEQ_MIN (0.0) /* - */
 #define HESSI_ICD_FSS_DIG_FSS_SEQ_MAX (255.0) /* - */
+#define HESSI_ICD_FSS_DIG_FSS_SOH_SCALE (7.62939453125e-05) /* V per count */
+#define HESSI_ICD_FSS_DIG_FSS_SOH_OFFSET (0.0) /* V */
+#define HESSI_ICD_FSS_DIG_FSS_SOH_BITS (16u)
+#define HESSI_ICD_FSS_DIG_FSS_SOH_SIGNED (0)
+#define HESSI_ICD_FSS_DIG_FSS_SOH_MIN (0.0) /* V */
+#define HESSI_ICD_FSS_DIG_FSS_SOH_MAX (5.0) /* V */
 
 /* SAS_X (0x115, 8 bytes, sent by SIM) */
 #define HESSI_ICD_SAS_X_SASX1_SCALE (0.0078125) /* deg per count */
@@ -435,6 +441,12 @@
 #define HESSI_ICD_TLM_MAG_MAGZ_SIGNED (1)
 #define HESSI_ICD_TLM_MAG_MAGZ_MIN (-0.0001) /* T */
 #define HESSI_ICD_TLM_MAG_MAGZ_MAX (0.0001) /* T */
+#define HESSI_ICD_TLM_MAG_MAG_TEMP_TLM_SCALE (0.02) /* V per count */
+#define HESSI_ICD_TLM_MAG_MAG_TEMP_TLM_OFFSET (0.0) /* V */
+#define HESSI_ICD_TLM_MAG_MAG_TEMP_TLM_BITS (8u)
+#define HESSI_ICD_TLM_MAG_MAG_TEMP_TLM_SIGNED (0)
+#define HESSI_ICD_TLM_MAG_MAG_TEMP_TLM_MIN (0.0) /* V */
+#define HESSI_ICD_TLM_MAG_MAG_TEMP_TLM_MAX (5.0) /* V */
 #define HESSI_ICD_TLM_MAG_TLM_MAG_SEQ_SCALE (1.0) /* - per count */
 #define HESSI_ICD_TLM_MAG_TLM_MAG_SEQ_OFFSET (0.0) /* - */
 #define HESSI_ICD_TLM_MAG_TLM_MAG_SEQ_BITS (8u)
@@ -505,6 +517,12 @@
 #define HESSI_ICD_TLM_FSS_FSS_SPI_TLM_SIGNED (0)
 #define HESSI_ICD_TLM_FSS_FSS_SPI_TLM_MIN (0.0) /* - */
 #define HESSI_ICD_TLM_FSS_FSS_SPI_TLM_MAX (1.0) /* - */
+#define HESSI_ICD_TLM_FSS_FSS_SOH_TLM_SCALE (0.04) /* V per count */
+#define HESSI_ICD_TLM_FSS_FSS_SOH_TLM_OFFSET (0.0) /* V */
+#define HESSI_ICD_TLM_FSS_FSS_SOH_TLM_BITS (7u)
+#define HESSI_ICD_TLM_FSS_FSS_SOH_TLM_SIGNED (0)
+#define HESSI_ICD_TLM_FSS_FSS_SOH_TLM_MIN (0.0) /* V */
+#define HESSI_ICD_TLM_FSS_FSS_SOH_TLM_MAX (5.0) /* V */
 #define HESSI_ICD_TLM_FSS_TLM_FSS_SEQ_SCALE (1.0) /* - per count */
 #define HESSI_ICD_TLM_FSS_TLM_FSS_SEQ_OFFSET (0.0) /* - */
 #define HESSI_ICD_TLM_FSS_TLM_FSS_SEQ_BITS (8u)

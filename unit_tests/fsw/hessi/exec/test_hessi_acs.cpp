@@ -557,6 +557,49 @@ TEST(HessiNode, ModeCommandHoldAndWholeTable_HESSI_7_2_R2) {
     EXPECT_EQ(n.acs->params.v[HESSI_P_MODE_COMMAND], 5.0);
 }
 
+// HESSI-7.3-R1, HESSI-7.3-R2, HESSI-4.1.1-R6 (seed sec 7.3, D-092): the MAG temperature and the FSS state of
+// health, as processed (input counts x 5/65536 V), are telemetered in the spare bits of TLM_MAG (byte 6, 0.02 V
+// per count) and TLM_FSS (byte 6 bits 1-7, 0.04 V per count). Decoded here by hand from the frame bytes, not
+// with the generated unpack. Hand arithmetic:
+//   MAG_TEMP 13107 counts = 13107 * 5 / 65536 = 0.999985 V -> 0.999985 / 0.02 = 49.9992 -> 50
+//   MAG_TEMP 32768 counts = 2.5 V (sec 7.3 nominal) -> 125
+//   MAG_TEMP 65535 counts = 4.999924 V -> 249.996 -> 250 (5.00 V; the field's 255 is never reached)
+//   FSS_SOH  45875 counts = 45875 * 5 / 65536 = 3.499985 V (sec 7.3 nominal 3.5 V) -> 87.4996 -> 87
+//   FSS_SOH  26214 counts = 1.999969 V -> 49.9992 -> 50
+//   FSS_SOH  65535 counts = 4.999924 V -> 124.998 -> 125 (5.00 V; the 7-bit field's 127 is never reached)
+TEST(HessiNode, MagTemperatureAndFssHealthInTelemetry_HESSI_7_3_R2) {
+    struct Case {
+        uint16_t mag_temp, fss_soh;
+        unsigned mag_temp_tlm, fss_soh_tlm;
+    };
+    const Case cases[] = {{13107, 45875, 50, 87}, {32768, 26214, 125, 50}, {65535, 65535, 250, 125}};
+    Node n;
+    uint32_t k = 0;
+    for (const Case& c : cases) {
+        n.rx(sc_time(k));
+        uint8_t b[8] = {0};
+        // MAG: MAG1..3 = 0, MAG_TEMP in bytes 6-7, little-endian (hessi.dbc 48|16@1+)
+        b[6] = uint8_t(c.mag_temp & 0xFF);
+        b[7] = uint8_t(c.mag_temp >> 8);
+        n.rx(frame(HESSI_ICD_MAG_FRAME_ID, b, 8));
+        dark_sun_sensors(n);
+        // FSS_DIG: coarse 0, 0, SPI 0, seq 0, FSS_SOH in bytes 4-5 (32|16@1+), 6 bytes
+        uint8_t d[8] = {0, 0, 0, 0, uint8_t(c.fss_soh & 0xFF), uint8_t(c.fss_soh >> 8), 0, 0};
+        n.rx(frame(HESSI_ICD_FSS_DIG_FRAME_ID, d, 6));
+        const auto out = n.rx(step(k++));
+        const auto* tm = find(out, HESSI_ICD_TLM_MAG_FRAME_ID);
+        const auto* tf = find(out, HESSI_ICD_TLM_FSS_FRAME_ID);
+        ASSERT_NE(tm, nullptr);
+        ASSERT_NE(tf, nullptr);
+        EXPECT_EQ(n.acs->err.bad_dlc, 0u) << "FSS_DIG is 6 bytes";
+        EXPECT_EQ(unsigned(tm->data[6]), c.mag_temp_tlm) << c.mag_temp;
+        EXPECT_EQ(unsigned(tf->data[6] >> 1), c.fss_soh_tlm) << c.fss_soh;
+        EXPECT_EQ(tf->data[6] & 1u, 0u) << "bit 0 stays FSS_SPI (0 here)";
+        EXPECT_NEAR((tm->data[6]) * 0.02, c.mag_temp * 5.0 / 65536.0, 0.01) << "within half a telemetry LSB";
+        EXPECT_NEAR((tf->data[6] >> 1) * 0.04, c.fss_soh * 5.0 / 65536.0, 0.02);
+    }
+}
+
 // DESIGN.md sec 7: more commands in one tick than the queue holds are counted, not crashed on.
 TEST(HessiNode, CommandFloodCounted) {
     Node n;
