@@ -75,6 +75,8 @@ const hessi_param_def_t HESSI_PARAM_DEFS[HESSI_PARAM_COUNT] = {
     HESSI_PDEF(SPIN_CTRL_ECLIPSE_ONLY,   0.0,         0.0,       1.0,      1u, "-"),
     HESSI_PDEF(TQR_I_MAX,                0.25,        0.0,       0.25,     0u, "A"),
     HESSI_PDEF(ACQ_REBOOT_RATE,          0.5,         0.0,       2.0,      0u, "rad/s"),
+    /* D-042: 1.0 deg, the gate's value before it became a parameter; 0 = the spec's law; range to 10 deg */
+    HESSI_PDEF(SPIN_SUN_GATE_BETA,       0.0175,      0.0,       0.1745,   0u, "rad"),
 };
 
 /* Range bounds of row `id` as uploaded: the value travels as float32 (hessi.dbc PARAM_SET PARAM_VALUE),

@@ -23,7 +23,7 @@
 extern "C" {
 #endif
 
-#define HESSI_PARAM_COUNT 57 /* ids 1..56; index 0 unused */
+#define HESSI_PARAM_COUNT 58 /* ids 1..57; index 0 unused */
 
 /* One enumerator per parameter; value = Table 7-1 row number (1..42) or project addition (43..55). */
 enum hessi_param_id {
@@ -83,9 +83,13 @@ enum hessi_param_id {
     HESSI_P_FSS_BETA0 = 53,              /* FSS beta offset (P-09)                          [rad]    */
     HESSI_P_SPIN_CTRL_ECLIPSE_ONLY = 54, /* int 0/1 (P-18)                                  [-]      */
     HESSI_P_TQR_I_MAX = 55,              /* per-rod current clip (Table 7-3)                [A]      */
-    HESSI_P_ACQ_REBOOT_RATE = 56         /* DEVIATION D-041: in Acquisition, no dipole while a valid
+    HESSI_P_ACQ_REBOOT_RATE = 56,        /* DEVIATION D-041: in Acquisition, no dipole while a valid
                                             Omega_hat exceeds this (a reboot at science spin);
                                             0 = the spec (law always on)                  [rad/s]  */
+    HESSI_P_SPIN_SUN_GATE_BETA = 57      /* DEVIATION D-042: Spin-mode Sun-hold gate on (Mx, My), the
+                                            sunlit beta above which the spin dipole may not push
+                                            the axis away from the Sun; 0 = the spec (E-SPINM,
+                                            no gate at all)                               [rad]    */
 };
 
 typedef enum {

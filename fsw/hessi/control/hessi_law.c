@@ -220,13 +220,16 @@ uint8_t hessi_law_spin_gate(const hessi_params_t *p, double d_omega, double omeg
     if ((p == NULL) || (bf == NULL) || (s == NULL)) {
         return 0u;
     }
+    if (!(p->v[HESSI_P_SPIN_SUN_GATE_BETA] > 0.0)) {
+        return 0u; /* SPIN_SUN_GATE_BETA = 0: no gate, the spec's E-SPINM law (D-042) */
+    }
     near_dom = 2.0 * p->v[HESSI_P_DRATE_SPIN2NORM];
     in_near = (fabs(d_omega) < near_dom) ? 1u : 0u;
     if (sun_valid == 0u) {
         /* eclipse: nothing can hold the Sun; no spin torque while slow or near the band */
         return ((in_near != 0u) || (omega_hat < HESSI_LAW_SPIN_GATE_OMEGA_ECL)) ? 1u : 0u;
     }
-    gate = (in_near != 0u) ? 0.5 * p->v[HESSI_P_POINT_SPIN2NORM] : HESSI_LAW_SPIN_GATE_BETA;
+    gate = (in_near != 0u) ? 0.5 * p->v[HESSI_P_POINT_SPIN2NORM] : p->v[HESSI_P_SPIN_SUN_GATE_BETA];
     /* > 0: the transverse torque -k_S*dOmega*B_zf*B_perp/b2 points away from S_perp */
     away = d_omega * bf[2] * (bf[0] * s[0] + bf[1] * s[1]);
     return ((away > 0.0) && (beta >= gate)) ? 1u : 0u;

@@ -54,8 +54,8 @@ extern "C" {
 #define HESSI_LAW_B2_MIN 1.0e-14  /* T^2: B_xf^2 + B_yf^2 below this -> no Mz, no (Mx, My) (P-17) */
 #define HESSI_LAW_S2_MIN 1.0e-18  /* -: S_xf^2 + S_yf^2 below this -> theta = pi/2, w = 1 (P-17) */
 
-/* Spin-mode Sun-hold gate (D-042, deviation from E-SPINM; see hessi_law_spin_gate). */
-#define HESSI_LAW_SPIN_GATE_BETA 0.0175    /* rad (1.0 deg): beta above which (Mx, My) may not push away */
+/* Spin-mode Sun-hold gate (D-042, deviation from E-SPINM; see hessi_law_spin_gate). The sunlit beta
+ * threshold is parameter 57 SPIN_SUN_GATE_BETA (default 0.0175 rad = 1.0 deg; 0 = no gate, the spec). */
 #define HESSI_LAW_SPIN_GATE_OMEGA_ECL 0.3  /* rad/s: below this Omega_hat no spin torque in eclipse */
 
 /* One cycle's inputs after validation (seed Sec 4 outputs as used by Sec 6), built by hessi_ctrl. */
@@ -172,9 +172,10 @@ void hessi_law_spin_mxy(double k_s, double d_omega, const double bf[3], double m
  * -T_z*B_zf*B_perp/b2 (the digest's "side effect"), which the Z rod (torque along z x B_perp) cannot
  * oppose. Withheld when (a) the Sun is measured (sun_valid), beta >= the gate and that torque has a
  * component away from the Sun, d_omega*B_zf*(B_perp . S_perp) > 0; the gate is
- * HESSI_LAW_SPIN_GATE_BETA, or POINT_SPIN2NORM/2 within 2*DRATE_SPIN2NORM of Omega_S (the band is
+ * SPIN_SUN_GATE_BETA, or POINT_SPIN2NORM/2 within 2*DRATE_SPIN2NORM of Omega_S (the band is
  * entered with beta < POINT_SPIN2NORM); (b) the Sun is not measured and Omega_hat <
- * HESSI_LAW_SPIN_GATE_OMEGA_ECL or |d_omega| < 2*DRATE_SPIN2NORM. d_omega = Omega_S - Omega_hat
+ * HESSI_LAW_SPIN_GATE_OMEGA_ECL or |d_omega| < 2*DRATE_SPIN2NORM. SPIN_SUN_GATE_BETA = 0 switches the
+ * whole gate off (returns 0 always: the spec's E-SPINM law). d_omega = Omega_S - Omega_hat
  * [rad/s], omega_hat [rad/s], B [T], S [-], beta [rad]. HESSI-5.3-R1, HESSI-6.3-R1. */
 uint8_t hessi_law_spin_gate(const hessi_params_t *p, double d_omega, double omega_hat, const double bf[3],
                             uint8_t sun_valid, const double s[3], double beta);

@@ -83,6 +83,7 @@ const ExpectedRow kRows[] = {
     {54, "SPIN_CTRL_ECLIPSE_ONLY", 0, 0, 1, 1},
     {55, "TQR_I_MAX", 0.25, 0, 0.25, 0},
     {56, "ACQ_REBOOT_RATE", 0.5, 0, 2.0, 0},  // project deviation D-041
+    {57, "SPIN_SUN_GATE_BETA", 0.0175, 0, 0.1745, 0},  // project deviation D-042 (1.0 deg; 0 = the spec)
 };
 
 bool SameTable(const hessi_params_t &a, const hessi_params_t &b)
@@ -113,8 +114,8 @@ void MakeRoomFor(hessi_params_t *p, int id, double value)
 // HESSI-7.1-R1, HESSI-7.1-R2: ids, names, defaults, ranges and types match Table 7-1 + additions.
 TEST(HessiParams, TableMatchesTable71_HESSI_7_1_R1_R2)
 {
-    ASSERT_EQ(HESSI_PARAM_COUNT, 57);
-    ASSERT_EQ(sizeof(kRows) / sizeof(kRows[0]), 56u);
+    ASSERT_EQ(HESSI_PARAM_COUNT, 58);
+    ASSERT_EQ(sizeof(kRows) / sizeof(kRows[0]), 57u);
     EXPECT_EQ(HESSI_PARAM_DEFS[0].name, nullptr);
     for (const ExpectedRow &r : kRows) {
         const hessi_param_def_t &d = HESSI_PARAM_DEFS[r.id];
@@ -281,7 +282,7 @@ TEST(HessiParams, UnknownIdRejected_HESSI_7_1_R2)
     hessi_params_init(&p);
     const hessi_params_t before = p;
     EXPECT_EQ(hessi_params_set(&p, 0, 1.0), HESSI_PARAM_UNKNOWN_ID);
-    EXPECT_EQ(hessi_params_set(&p, 57, 1.0), HESSI_PARAM_UNKNOWN_ID);
+    EXPECT_EQ(hessi_params_set(&p, 58, 1.0), HESSI_PARAM_UNKNOWN_ID);
     EXPECT_EQ(hessi_params_set(&p, 0xFFFF, 1.0), HESSI_PARAM_UNKNOWN_ID);
     EXPECT_TRUE(SameTable(p, before));
     EXPECT_EQ(hessi_params_set(nullptr, 1, 1.0), HESSI_PARAM_UNKNOWN_ID);

@@ -332,3 +332,57 @@ TEST(HessiLaw, SpinSunHoldGate_D042)
         EXPECT_NEAR(std::hypot(k.m[0], k.m[1]), 60.0, 1e-9);
     }
 }
+
+// D-042, HESSI-6.3-R1 (E-SPINM): SPIN_SUN_GATE_BETA = 0 restores the spec's Spin-mode law exactly - no gate in
+// any of the cases the default gates. Expected (Mx, My) from the seed's formula by hand, with the test field
+// B_f = (20, -15, 25) uT (B_xf^2 + B_yf^2 = 6.25e-10 T^2, |B_perp| = 25 uT), k_S = SPIN_GAIN = 1, M_high = 60:
+//   Mx = k_S dOmega B_yf / b2,  My = -k_S dOmega B_xf / b2, joint limit |M_xy| <= 60
+//   dOmega = 1.57 - 0.035 = 1.535 rad/s: unsaturated |M| = 1.535 / 25e-6 = 61400 -> scaled to 60 along
+//     (B_yf, -B_xf)/|B_perp| = (-0.6, -0.8): (Mx, My) = (-36, -48) A.m2
+//   dOmega = 1e-5 rad/s (near the band, where the default gates at POINT_SPIN2NORM/2 = 0.1 deg):
+//     Mx = 1e-5 * -15e-6 / 6.25e-10 = -0.24, My = -1e-5 * 20e-6 / 6.25e-10 = -0.32 A.m2
+TEST(HessiLaw, SpinSunHoldGateZeroIsTheSpec_D042_HESSI_6_3_R1)
+{
+    hessi_params_t p;
+    hessi_params_init(&p);
+    EXPECT_EQ(p.v[HESSI_P_SPIN_SUN_GATE_BETA], 0.0175) << "default = the gate before it was a parameter (1.0 deg)";
+    ASSERT_EQ(hessi_params_set(&p, HESSI_P_SPIN_SUN_GATE_BETA, 0.0), HESSI_PARAM_OK);
+    EXPECT_EQ(hessi_params_set(&p, HESSI_P_SPIN_SUN_GATE_BETA, -0.001), HESSI_PARAM_OUT_OF_RANGE);
+    EXPECT_EQ(hessi_params_set(&p, HESSI_P_SPIN_SUN_GATE_BETA, 0.2), HESSI_PARAM_OUT_OF_RANGE);
+    const double b[3] = {20e-6, -15e-6, 25e-6};
+    double s[3];
+    SunAt(2.0 * kDeg, 0.3, s);
+    // every case SpinSunHoldGate_D042 gates (sunlit away, near the band, eclipse slow / near): none at 0
+    EXPECT_EQ(hessi_law_spin_gate(&p, kOmegaS - 0.5, 0.5, b, 1u, s, 2.0 * kDeg), 0u);
+    EXPECT_EQ(hessi_law_spin_gate(&p, 0.08, 1.49, b, 1u, s, 0.15 * kDeg), 0u);
+    EXPECT_EQ(hessi_law_spin_gate(&p, kOmegaS - 0.2, 0.2, b, 0u, s, 0.0), 0u);
+    EXPECT_EQ(hessi_law_spin_gate(&p, 0.08, 1.49, b, 0u, s, 0.0), 0u);
+    for (double gate : {0.0175, 0.0}) {
+        Ctl k;
+        ASSERT_EQ(hessi_params_set(&k.p, HESSI_P_SPIN_SUN_GATE_BETA, gate), HESSI_PARAM_OK);
+        k.GoTo(HESSI_CTRL_MODE_SPIN, true);
+        k.Step(Sense(2.0 * kDeg, 0.035));  // Omega_A, beta 2 deg, side torque away from the Sun
+        if (gate > 0.0) {
+            EXPECT_EQ(k.m[0], 0.0);
+            EXPECT_EQ(k.m[1], 0.0);
+        } else {
+            EXPECT_NEAR(k.m[0], -36.0, 1e-9);
+            EXPECT_NEAR(k.m[1], -48.0, 1e-9);
+            EXPECT_EQ(k.c.law.spin_on, 1u);
+        }
+        k.Step(Sense(2.0 * kDeg, kOmegaS - 1e-5));  // near the band
+        if (gate > 0.0) {
+            EXPECT_EQ(k.m[0], 0.0);
+        } else {
+            EXPECT_NEAR(k.m[0], -0.24, 1e-9);
+            EXPECT_NEAR(k.m[1], -0.32, 1e-9);
+        }
+        k.Step(Sense(2.0 * kDeg, 0.035, 1u, 0u));  // eclipse at Omega_A
+        if (gate > 0.0) {
+            EXPECT_EQ(std::hypot(k.m[0], k.m[1]), 0.0);
+        } else {
+            EXPECT_NEAR(k.m[0], -36.0, 1e-9);
+            EXPECT_NEAR(k.m[1], -48.0, 1e-9);
+        }
+    }
+}

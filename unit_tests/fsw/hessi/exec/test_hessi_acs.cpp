@@ -379,8 +379,8 @@ TEST(HessiNode, WholeTableLoadRejectedWhole_HESSI_7_1_R1) {
 }
 
 // Seed Table 7-1 ranges as printed (rows 1..42, HESSI-7.1-P01..P42), the digest H Sec 3 additions
-// (43..55) and the deviation parameter 56 (D-041), as decimal text: the ground encodes the text, not a
-// double.
+// (43..55) and the deviation parameters 56 (D-041) and 57 (D-042), as decimal text: the ground encodes the
+// text, not a double.
 struct RangeText {
     int id;
     const char* lo;
@@ -402,7 +402,7 @@ const RangeText kTable71Ranges[] = {
     {43, "0", "25"},        {44, "0", "10"},        {45, "0", "50"},         {46, "0.5e-3", "2e-3"},
     {47, "0", "0.01"},      {48, "-1e-4", "1e-4"},  {49, "0", "0.2"},        {50, "0", "5e-6"},
     {51, "0", "2e-5"},      {52, "-0.01", "0.01"},  {53, "-0.01", "0.01"},   {54, "0", "1"},
-    {55, "0", "0.25"},      {56, "0", "2.0"},
+    {55, "0", "0.25"},      {56, "0", "2.0"},           {57, "0", "0.1745"},
 };
 
 // The consistency partner that must move first for `id` = `v` to be consistent (seed Sec 6.4.1/6.4.2
@@ -416,7 +416,7 @@ bool partner_for(int id, bool at_max, uint16_t* pid, const char** pval) {
     return false;
 }
 
-// HESSI-7.1-R1, HESSI-7.1-R2 (rows HESSI-7.1-P01..P42, the Sec 3 additions and 56), D-090: each range's both
+// HESSI-7.1-R1, HESSI-7.1-R2 (rows HESSI-7.1-P01..P42, the Sec 3 additions and 56, 57), D-090: each range's both
 // ends over the bus. The ground encodes the printed decimal limit as float32 (strtof, round to nearest);
 // the node answers ACCEPTED and puts that float32 in effect; the next float32 beyond the end is
 // OUT_OF_RANGE and changes nothing. Eight maxima (0.001, 0.1 twice, 0.004, 0.002, 0.4, 0.2 twice) have a
