@@ -459,7 +459,7 @@ TEST(HessiNode, EveryTable71RangeBothEndsOverTheBus_HESSI_7_1_R2) {
             }
         }
     }
-    EXPECT_EQ(widened, 8) << "Table 7-1 maxima whose float32 lies above the printed limit (hand count, D-090)";
+    EXPECT_EQ(widened, 8) << "Table 7-1 maxima whose float32 lies above the printed limit (counted beforehand with numpy.float32, D-090)";
 }
 
 // Seed Table 6-1, transcribed: may the ground take the mode from row `from` to column `to`? Mode
