@@ -222,3 +222,17 @@ TEST(SimSunSensorsFss, DeadFailureFreezesOutputs) {  // digest S-09 (FSS failure
 }
 
 }  // namespace
+
+// Seed §7.3 (FSS_SOH 0-5 V, nominal 3.5 V), D-092: the state-of-health counts are the nominal voltage whatever
+// the Sun (lit, behind the sensor, eclipse), and 0 V while failed. Hand arithmetic: 3.5 V / (5/65536 V) =
+// 45875.2 -> 45875 counts; 0 V -> 0.
+TEST(SimSunSensorsFss, StateOfHealthNominalAndFailed) {
+  sim::FineSunSensor fss;
+  EXPECT_EQ(fss.sample_noiseless(sun_from_angles_deg(1.0, -2.0), 1.0).soh_counts, 45875);
+  EXPECT_EQ(fss.sample_noiseless(Eigen::Vector3d(0.0, 0.0, -1.0), 1.0).soh_counts, 45875);  // Sun behind
+  EXPECT_EQ(fss.sample_noiseless(sun_from_angles_deg(1.0, -2.0), 0.0).soh_counts, 45875);   // eclipse
+  fss.set_failed(true);
+  EXPECT_EQ(fss.sample_noiseless(sun_from_angles_deg(1.0, -2.0), 1.0).soh_counts, 0);
+  fss.set_failed(false);
+  EXPECT_EQ(fss.sample_noiseless(sun_from_angles_deg(1.0, -2.0), 1.0).soh_counts, 45875);
+}
