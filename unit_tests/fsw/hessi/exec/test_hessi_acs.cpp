@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdlib>
 #include <cstring>
 #include <fstream>
 #include <map>
@@ -375,6 +376,228 @@ TEST(HessiNode, WholeTableLoadRejectedWhole_HESSI_7_1_R1) {
     EXPECT_EQ(a.back().ack_status, HESSI_ACK_ACCEPTED);
     EXPECT_EQ(n.acs->params.v[HESSI_P_TQR_SAT_HIGH], 50.0);
     EXPECT_DOUBLE_EQ(n.acs->params.v[HESSI_P_POINT_LOW], double(0.001f));
+}
+
+// Seed Table 7-1 ranges as printed (rows 1..42, HESSI-7.1-P01..P42), the digest H Sec 3 additions
+// (43..55) and the deviation parameters 56 (D-041) and 57 (D-042), as decimal text: the ground encodes the
+// text, not a double.
+struct RangeText {
+    int id;
+    const char* lo;
+    const char* hi;
+};
+const RangeText kTable71Ranges[] = {
+    {1, "1", "5"},          {2, "0", "0.001"},      {3, "-1", "1"},          {4, "-1", "1"},
+    {5, "-0.0001", "0.0001"}, {6, "-0.0001", "0.0001"}, {7, "0", "5.0"},     {8, "-20", "20"},
+    {9, "-20", "20"},       {10, "-20", "20"},      {11, "-20", "20"},       {12, "-20", "20"},
+    {13, "-20", "20"},      {14, "-20", "20"},      {15, "-20", "20"},       {16, "-20", "20"},
+    {17, "0", "100"},       {18, "0", "100"},       {19, "0", "100"},        {20, "0", "0.1"},
+    {21, "0", "2"},         {22, "0", "1.0e+11"},   {23, "0", "1.0e+06"},    {24, "0", "5"},
+    {25, "0", "20"},        {26, "0", "10"},        {27, "0", "0.004"},      {28, "0", "0.002"},
+    {29, "0", "1"},         {30, "0", "0.4"},       {31, "0", "0.2"},        {32, "0", "1"},
+    {33, "0", "0.2"},       {34, "0", "0.01"},      {35, "0", "0.01"},       {36, "0", "0.01"},
+    {37, "0", "0.1"},       {38, "0", "0.5"},       {39, "0", "0.5"},        {40, "0", "0.5"},
+    {41, "0", "1800"},      {42, "0", "11000"},
+    // digest H Sec 3 additions
+    {43, "0", "25"},        {44, "0", "10"},        {45, "0", "50"},         {46, "0.5e-3", "2e-3"},
+    {47, "0", "0.01"},      {48, "-1e-4", "1e-4"},  {49, "0", "0.2"},        {50, "0", "5e-6"},
+    {51, "0", "2e-5"},      {52, "-0.01", "0.01"},  {53, "-0.01", "0.01"},   {54, "0", "1"},
+    {55, "0", "0.25"},      {56, "0", "2.0"},           {57, "0", "0.1745"},
+};
+
+// The consistency partner that must move first for `id` = `v` to be consistent (seed Sec 6.4.1/6.4.2
+// hysteresis pairs, POINT_LOW <= POINT_HIGH, DELTA_SPIN_LOW <= DELTA_SPIN_HIGH): the partner's own
+// Table 7-1 end (0.004, 0.4 at the top; 0 at the bottom). Returns false if none is needed.
+bool partner_for(int id, bool at_max, uint16_t* pid, const char** pval) {
+    if (id == HESSI_P_POINT_LOW && at_max) { *pid = HESSI_P_POINT_HIGH; *pval = "0.004"; return true; }
+    if (id == HESSI_P_POINT_HIGH && !at_max) { *pid = HESSI_P_POINT_LOW; *pval = "0"; return true; }
+    if (id == HESSI_P_DELTA_SPIN_LOW && at_max) { *pid = HESSI_P_DELTA_SPIN_HIGH; *pval = "0.4"; return true; }
+    if (id == HESSI_P_DELTA_SPIN_HIGH && !at_max) { *pid = HESSI_P_DELTA_SPIN_LOW; *pval = "0"; return true; }
+    return false;
+}
+
+// HESSI-7.1-R1, HESSI-7.1-R2 (rows HESSI-7.1-P01..P42, the Sec 3 additions and 56, 57), D-090: each range's both
+// ends over the bus. The ground encodes the printed decimal limit as float32 (strtof, round to nearest);
+// the node answers ACCEPTED and puts that float32 in effect; the next float32 beyond the end is
+// OUT_OF_RANGE and changes nothing. Eight maxima (0.001, 0.1 twice, 0.004, 0.002, 0.4, 0.2 twice) have a
+// float32 above the decimal limit and were rejected before D-090.
+TEST(HessiNode, EveryTable71RangeBothEndsOverTheBus_HESSI_7_1_R2) {
+    int widened = 0;
+    for (const RangeText& r : kTable71Ranges) {
+        for (int end = 0; end < 2; ++end) {
+            const bool at_max = (end == 1);
+            const char* text = at_max ? r.hi : r.lo;
+            const float f = std::strtof(text, nullptr);
+            const float beyond = std::nextafter(f, at_max ? INFINITY : -INFINITY);
+            SCOPED_TRACE(std::string("param ") + std::to_string(r.id) + (at_max ? " max " : " min ") + text);
+            if (r.id <= 42 && at_max && double(f) > std::strtod(text, nullptr)) ++widened;
+            for (int k = 0; k < 2; ++k) {
+                Node n;
+                tick(n, 0);
+                uint16_t pid = 0;
+                const char* pval = nullptr;
+                uint8_t seq = 1;
+                const bool partner = partner_for(r.id, at_max, &pid, &pval);
+                if (partner) n.rx(param(pid, std::strtof(pval, nullptr), seq++));
+                const double before = n.acs->params.v[r.id];
+                n.rx(param(uint16_t(r.id), k == 0 ? f : beyond, seq));
+                const auto a = acks(tick(n, 1));
+                ASSERT_EQ(a.size(), partner ? 2u : 1u);
+                if (partner) {
+                    EXPECT_EQ(a.front().ack_status, HESSI_ACK_ACCEPTED) << "partner " << pid;
+                }
+                const auto& last = a.back();
+                EXPECT_EQ(last.ack_param_id, r.id);
+                if (k == 0) {
+                    EXPECT_EQ(last.ack_status, HESSI_ACK_ACCEPTED) << "the float32 of the printed limit";
+                    EXPECT_EQ(n.acs->params.v[r.id], double(f));
+                    EXPECT_EQ(last.ack_value, f);
+                } else {
+                    EXPECT_EQ(last.ack_status, HESSI_ACK_OUT_OF_RANGE) << "the next float32 beyond: " << beyond;
+                    EXPECT_EQ(n.acs->params.v[r.id], before);
+                }
+            }
+        }
+    }
+    EXPECT_EQ(widened, 8) << "Table 7-1 maxima whose float32 lies above the printed limit (counted beforehand with numpy.float32, D-090)";
+}
+
+// Seed Table 6-1, transcribed: may the ground take the mode from row `from` to column `to`? Mode
+// numbers P-01 (1 Acq, 2 Prec, 3 Spin, 4 Normal, 5 Idle). "Ground Command" cells: the whole Idle column
+// and the whole Idle row. Cells with only an autonomous condition (Acq->Prec, Acq->Normal, Prec->Normal,
+// Spin->Normal) or "None" are not ground paths; sec 5.3 in particular: Spin only from Idle. The blank
+// diagonal is "no transition": commanding the current mode is accepted and changes nothing (as
+// GROUND_MODE's hold, D-037).
+//                              to:  Acq    Prec   Spin   Normal Idle
+const bool kTable61Ground[5][5] = {{true,  false, false, false, true},   // from Acq
+                                   {false, true,  false, false, true},   // from Prec
+                                   {false, false, true,  false, true},   // from Spin
+                                   {false, false, false, true,  true},   // from Normal
+                                   {true,  true,  true,  true,  true}};  // from Idle
+
+// HESSI-6.6-R8, HESSI-5.3-R1, HESSI-7.2-R2 (D-091): MODE_COMMAND over the bus, every cell of Table 6-1.
+// The node is put in `from` by the ground paths GROUND_MODE 5, GROUND_MODE from, GROUND_MODE 0 (release);
+// the next tick's MODE_COMMAND = to is ACCEPTED and enters `to` with the entry actions (one transition,
+// time in mode restarted: one cycle = 0.125 s after the tick) where Table 6-1 has a ground path, and is
+// NOT_ALLOWED, changing neither the mode nor the parameter, where it has none.
+TEST(HessiNode, ModeCommandObeysTable61_HESSI_6_6_R8) {
+    for (int from = 1; from <= 5; ++from) {
+        for (int to = 1; to <= 5; ++to) {
+            SCOPED_TRACE("MODE_COMMAND from " + std::to_string(from) + " to " + std::to_string(to));
+            Node n;
+            tick(n, 0);
+            n.rx(param(HESSI_CMD_GROUND_MODE, 5.f, 1));
+            n.rx(param(HESSI_CMD_GROUND_MODE, float(from), 2));
+            n.rx(param(HESSI_CMD_GROUND_MODE, 0.f, 3));
+            auto a = acks(tick(n, 1));
+            ASSERT_EQ(a.size(), 3u);
+            for (const auto& x : a) ASSERT_EQ(x.ack_status, HESSI_ACK_ACCEPTED);
+            ASSERT_EQ(n.acs->ctrl.mode, from);
+            ASSERT_EQ(n.acs->ctrl.ground_mode, 0u);
+            const uint32_t transitions = n.acs->ctrl.n_transitions;
+            const double mc_before = n.acs->params.v[HESSI_P_MODE_COMMAND];
+            const double t_before = n.acs->ctrl.t_in_mode;
+            n.rx(param(HESSI_P_MODE_COMMAND, float(to), 4));
+            a = acks(tick(n, 2));
+            ASSERT_EQ(a.size(), 1u);
+            const bool allowed = kTable61Ground[from - 1][to - 1];
+            if (!allowed) {
+                EXPECT_EQ(a[0].ack_status, HESSI_ACK_NOT_ALLOWED);
+                EXPECT_EQ(n.acs->ctrl.mode, from);
+                EXPECT_EQ(n.acs->params.v[HESSI_P_MODE_COMMAND], mc_before);
+                EXPECT_EQ(a[0].ack_value, float(mc_before)) << "ACK carries the value still in effect";
+                EXPECT_EQ(n.acs->ctrl.n_transitions, transitions);
+                EXPECT_EQ(n.acs->ctrl.t_in_mode, t_before + 0.125);
+            } else {
+                EXPECT_EQ(a[0].ack_status, HESSI_ACK_ACCEPTED);
+                EXPECT_EQ(n.acs->ctrl.mode, to);
+                EXPECT_EQ(n.acs->params.v[HESSI_P_MODE_COMMAND], double(to));
+                EXPECT_EQ(n.acs->ctrl.ground_mode, 0u) << "MODE_COMMAND does not hold the mode (sec 7.2)";
+                EXPECT_EQ(n.acs->ctrl.n_transitions, transitions + (to != from ? 1u : 0u));
+                EXPECT_EQ(n.acs->ctrl.t_in_mode, to != from ? 0.125 : t_before + 0.125);
+                EXPECT_EQ(n.acs->ctrl.to_idle_flag, 0u);
+            }
+        }
+    }
+}
+
+// HESSI-7.2-R2 (D-091): while GROUND_MODE holds a mode, MODE_COMMAND is NOT_ALLOWED even on a Table 6-1
+// path ("ground_mode holds the mode until it is reset to zero"); a staged whole table that changes
+// MODE_COMMAND obeys Table 6-1 too: off a ground path the whole load is NOT_ALLOWED and nothing is applied.
+TEST(HessiNode, ModeCommandHoldAndWholeTable_HESSI_7_2_R2) {
+    Node n;
+    tick(n, 0);
+    n.rx(param(HESSI_CMD_GROUND_MODE, 1.f, 1));   // hold Acquisition
+    n.rx(param(HESSI_P_MODE_COMMAND, 5.f, 2));    // Acq -> Idle is a ground path, but the hold wins
+    auto a = acks(tick(n, 1));
+    ASSERT_EQ(a.size(), 2u);
+    EXPECT_EQ(a[0].ack_status, HESSI_ACK_ACCEPTED);
+    EXPECT_EQ(a[1].ack_status, HESSI_ACK_NOT_ALLOWED);
+    EXPECT_EQ(n.acs->ctrl.mode, 1);
+    EXPECT_EQ(n.acs->params.v[HESSI_P_MODE_COMMAND], 1.0);
+    n.rx(param(HESSI_CMD_GROUND_MODE, 0.f, 3));
+    // whole table: TQR_SAT_HIGH 50 and MODE_COMMAND 3 (Acq -> Spin: "None" in Table 6-1)
+    n.rx(param(HESSI_P_TQR_SAT_HIGH, 50.f, 4, 1));
+    n.rx(param(HESSI_P_MODE_COMMAND, 3.f, 5, 1));
+    n.rx(param(HESSI_CMD_TABLE_COMMIT, 2.f, 6));
+    a = acks(tick(n, 2));
+    ASSERT_EQ(a.size(), 4u);
+    EXPECT_EQ(a[3].ack_status, HESSI_ACK_NOT_ALLOWED);
+    EXPECT_EQ(n.acs->ctrl.mode, 1);
+    EXPECT_EQ(n.acs->params.v[HESSI_P_TQR_SAT_HIGH], 60.0) << "nothing of a rejected table is applied";
+    // the same table with MODE_COMMAND 5 (Acq -> Idle: ground path) is loaded and enters Idle
+    n.rx(param(HESSI_P_TQR_SAT_HIGH, 50.f, 7, 1));
+    n.rx(param(HESSI_P_MODE_COMMAND, 5.f, 8, 1));
+    n.rx(param(HESSI_CMD_TABLE_COMMIT, 2.f, 9));
+    a = acks(tick(n, 3));
+    ASSERT_EQ(a.size(), 3u);
+    EXPECT_EQ(a[2].ack_status, HESSI_ACK_ACCEPTED);
+    EXPECT_EQ(n.acs->ctrl.mode, 5);
+    EXPECT_EQ(n.acs->params.v[HESSI_P_TQR_SAT_HIGH], 50.0);
+    EXPECT_EQ(n.acs->params.v[HESSI_P_MODE_COMMAND], 5.0);
+}
+
+// HESSI-7.3-R1, HESSI-7.3-R2, HESSI-4.1.1-R6 (seed sec 7.3, D-092): the MAG temperature and the FSS state of
+// health, as processed (input counts x 5/65536 V), are telemetered in the spare bits of TLM_MAG (byte 6, 0.02 V
+// per count) and TLM_FSS (byte 6 bits 1-7, 0.04 V per count). Decoded here by hand from the frame bytes, not
+// with the generated unpack. Hand arithmetic:
+//   MAG_TEMP 13107 counts = 13107 * 5 / 65536 = 0.999985 V -> 0.999985 / 0.02 = 49.9992 -> 50
+//   MAG_TEMP 32768 counts = 2.5 V (sec 7.3 nominal) -> 125
+//   MAG_TEMP 65535 counts = 4.999924 V -> 249.996 -> 250 (5.00 V; the field's 255 is never reached)
+//   FSS_SOH  45875 counts = 45875 * 5 / 65536 = 3.499985 V (sec 7.3 nominal 3.5 V) -> 87.4996 -> 87
+//   FSS_SOH  26214 counts = 1.999969 V -> 49.9992 -> 50
+//   FSS_SOH  65535 counts = 4.999924 V -> 124.998 -> 125 (5.00 V; the 7-bit field's 127 is never reached)
+TEST(HessiNode, MagTemperatureAndFssHealthInTelemetry_HESSI_7_3_R2) {
+    struct Case {
+        uint16_t mag_temp, fss_soh;
+        unsigned mag_temp_tlm, fss_soh_tlm;
+    };
+    const Case cases[] = {{13107, 45875, 50, 87}, {32768, 26214, 125, 50}, {65535, 65535, 250, 125}};
+    Node n;
+    uint32_t k = 0;
+    for (const Case& c : cases) {
+        n.rx(sc_time(k));
+        uint8_t b[8] = {0};
+        // MAG: MAG1..3 = 0, MAG_TEMP in bytes 6-7, little-endian (hessi.dbc 48|16@1+)
+        b[6] = uint8_t(c.mag_temp & 0xFF);
+        b[7] = uint8_t(c.mag_temp >> 8);
+        n.rx(frame(HESSI_ICD_MAG_FRAME_ID, b, 8));
+        dark_sun_sensors(n);
+        // FSS_DIG: coarse 0, 0, SPI 0, seq 0, FSS_SOH in bytes 4-5 (32|16@1+), 6 bytes
+        uint8_t d[8] = {0, 0, 0, 0, uint8_t(c.fss_soh & 0xFF), uint8_t(c.fss_soh >> 8), 0, 0};
+        n.rx(frame(HESSI_ICD_FSS_DIG_FRAME_ID, d, 6));
+        const auto out = n.rx(step(k++));
+        const auto* tm = find(out, HESSI_ICD_TLM_MAG_FRAME_ID);
+        const auto* tf = find(out, HESSI_ICD_TLM_FSS_FRAME_ID);
+        ASSERT_NE(tm, nullptr);
+        ASSERT_NE(tf, nullptr);
+        EXPECT_EQ(n.acs->err.bad_dlc, 0u) << "FSS_DIG is 6 bytes";
+        EXPECT_EQ(unsigned(tm->data[6]), c.mag_temp_tlm) << c.mag_temp;
+        EXPECT_EQ(unsigned(tf->data[6] >> 1), c.fss_soh_tlm) << c.fss_soh;
+        EXPECT_EQ(tf->data[6] & 1u, 0u) << "bit 0 stays FSS_SPI (0 here)";
+        EXPECT_NEAR((tm->data[6]) * 0.02, c.mag_temp * 5.0 / 65536.0, 0.01) << "within half a telemetry LSB";
+        EXPECT_NEAR((tf->data[6] >> 1) * 0.04, c.fss_soh * 5.0 / 65536.0, 0.02);
+    }
 }
 
 // DESIGN.md sec 7: more commands in one tick than the queue holds are counted, not crashed on.
