@@ -221,8 +221,15 @@ def tier_scenarios(t):
                                                 shallow=False))
 
 
-def _frames(path, skip_ids=(0x012, 0x013)):
-    """(id, data hex, timestamp) of every frame, lockstep handshake excluded."""
+def handshake_ids(spacecraft):
+    """IDs of the lockstep start-up handshake (PING, HELLO_<node> of the spacecraft's DBC): on the wire, so candump
+    records them, but not in the runner's bus.log."""
+    return tuple(m.frame_id for m in icd.load(spacecraft).messages if m.name == "PING" or m.name.startswith("HELLO_"))
+
+
+def _frames(path, skip_ids=None):
+    """(id, data hex, timestamp) of every frame, the lockstep handshake (default: HESSI's) excluded."""
+    skip_ids = handshake_ids("hessi") if skip_ids is None else skip_ids
     out = []
     with open(path) as f:
         for line in f:
@@ -243,8 +250,9 @@ def _twin_check(t, label, vm_run, twin_out, scenario, duration):
     runmod.run(_ns(scenario, twin_out, no_plots=True, seed=VM_SEED, duration=duration))
     with open(os.path.join(vm_run, "run.json")) as f:
         vm_transport = json.load(f).get("transport")  # the VM run must really have been a SocketCAN run
-    fa = _frames(os.path.join(vm_run, "bus.log"))
-    fb = _frames(os.path.join(twin_out, "bus.log"))
+    skip = handshake_ids("gro" if scenario.startswith("gro-") else "hessi")
+    fa = _frames(os.path.join(vm_run, "bus.log"), skip)
+    fb = _frames(os.path.join(twin_out, "bus.log"), skip)
     d = next((i for i, (x, y) in enumerate(zip(fa, fb)) if x != y), None)
     n_obc = sum(1 for i, _, _ in fa if 0x300 <= i <= 0x3FF) if scenario.startswith("gro-") else None
     t.check(label, len(fa) == len(fb) and d is None and len(fa) > 0 and n_obc != 0 and vm_transport == VM_BUS,
@@ -309,19 +317,47 @@ def tier_vm(t):
         _candump_check(t, "gro-attdet-hold", ad_sc, fa_ad)
 
 
+def same_bus(wire, logged, spacecraft):
+    """Whether a wire recording (candump) and the runner's bus.log hold one bus: the same frames, and each
+    sender's frames (DBC transmitter: SIM, OBC, ACS, ...) in the same order. Frames of different senders may
+    interleave differently on the wire: the GRO OBC acknowledges a ground command as soon as it arrives, before the
+    STEP of that tick, which bus.log logs after the simulator's frames of the tick. (The order across senders in
+    simulation time is what the in-process twin comparison checks.) Returns (ok, first difference or "")."""
+    db = icd.load(spacecraft)
+    sender = {m.frame_id: (m.senders or ["?"])[0] for m in db.messages}
+
+    def by_sender(frames):
+        out = {}
+        for i, d in frames:
+            out.setdefault(sender.get(i, f"unknown id 0x{i:03X}"), []).append((i, d))
+        return out
+
+    a, b = by_sender(wire), by_sender(logged)
+    for who in sorted(set(a) | set(b)):
+        x, y = a.get(who, []), b.get(who, [])
+        if x != y:
+            k = next((n for n, (p, q) in enumerate(zip(x, y)) if p != q), min(len(x), len(y)))
+            return False, (f"sender {who}: {len(x)} vs {len(y)} frames, from its frame {k}: "
+                           f"{x[k:k + 2]} vs {y[k:k + 2]}")
+    return True, ""
+
+
 def _candump_check(t, scenario, run_dir, frames):
     """The real can-utils recorder (wall-clock stamps) and the runner's simulation-time log saw one bus: the
-    VM run's candump.log holds the frames of its bus.log (`frames`, from _frames), in the same order."""
+    VM run's candump.log holds the frames of its bus.log (`frames`, from _frames), each sender's in the same order
+    (same_bus); whether the whole order is identical is reported too."""
     cd = os.path.join(run_dir, "candump.log")
     if not os.path.exists(cd):
         t.check(f"vm: {scenario}: the real candump -l recording exists", False, f"no {cd}")
         return
-    fc = [(i, d) for i, d, _ in _frames(cd)]
+    sc = "gro" if scenario.startswith("gro-") else "hessi"
+    fc = [(i, d) for i, d, _ in _frames(cd, handshake_ids(sc))]
     fd = [(i, d) for i, d, _ in frames]
-    first = next((k for k, (x, y) in enumerate(zip(fc, fd)) if x != y), None)
-    t.check(f"vm: {scenario}: the real candump -l recording holds the same frames, in the same order, as bus.log",
-            fc == fd and len(fc) > 0, f"{len(fc)} vs {len(fd)} frames"
-            + (f", first difference at frame {first}: {fc[first]} vs {fd[first]}" if first is not None else ""))
+    ok, why = same_bus(fc, fd, sc)
+    t.check(f"vm: {scenario}: the real candump -l recording holds the frames of bus.log, each sender's in the "
+            "same order", ok and len(fc) > 0,
+            f"{len(fc)} vs {len(fd)} frames, " + ("whole order identical" if fc == fd else "senders interleave "
+                                                 "differently on the wire") + (f"; first difference: {why}" if why else ""))
 
 
 def inside_vm(out):
@@ -349,7 +385,12 @@ def inside_vm(out):
         p = subprocess.Popen([PIL, "run", "hessi-acquisition", "--bus", "socketcan:vcan0", "--speed", "1.25",
                               "--duration", "150", "--out", live_out, "--no-plots", "--seed", "3"], env=env)
         try:
-            time.sleep(6.0)
+            # commands only once the flight node is up: a fixed wait lost the first command on a loaded host (Python
+            # start-up under TCG took longer than the wait, and the command went out before the run existed)
+            r0 = subprocess.run([PIL, "monitor", "--bus", "socketcan:vcan0", "--until", "TLM_A.MODE=1",
+                                 "--duration", "60"], capture_output=True, text=True)
+            check("the live run's flight node is up: ./pil monitor sees TLM_A.MODE = 1 (Acquisition)", r0.returncode == 0,
+                  r0.stdout.strip().splitlines()[-1] if r0.stdout.strip() else r0.stderr.strip()[-200:])
             r1 = subprocess.run([PIL, "cmd", "ACQ_SPIN_COM", "0.05", "--bus", "socketcan:vcan0", "--timeout", "15"],
                                 capture_output=True, text=True)
             check("./pil cmd ACQ_SPIN_COM 0.05 during the run: accepted", r1.returncode == 0,

@@ -124,4 +124,16 @@ def test_vm_candump_check(tmp_path, capsys):
     pil_tests._candump_check(t, "none", none, fa)
     out = capsys.readouterr().out
     assert len(t.passed) == 1 and len(t.failed) == 2
-    assert "first difference at frame 1" in out and "no " + os.path.join(none, "candump.log") in out
+    assert "first difference: sender" in out and "no " + os.path.join(none, "candump.log") in out
+
+
+def test_same_bus_allows_other_senders_interleaving_but_not_a_senders_reordering():
+    # GRO: GND_CMD (0x050) is sent by the simulator's ground side, OBC_CMD_ACK (0x3F0) by the OBC (gro.dbc). On the
+    # wire the OBC acknowledges the first command before the second arrives; bus.log has both commands first.
+    cmd1, cmd2, ack1, ack2 = (0x050, "0901"), (0x050, "0A01"), (0x3F0, "09"), (0x3F0, "0A")
+    logged = [cmd1, cmd2, ack1, ack2]
+    assert pil_tests.same_bus([cmd1, ack1, cmd2, ack2], logged, "gro") == (True, "")
+    ok, why = pil_tests.same_bus([cmd1, cmd2, ack2, ack1], logged, "gro")    # the OBC's own order changed
+    assert not ok and "sender OBC" in why
+    ok, why = pil_tests.same_bus([cmd1, cmd2, ack1], logged, "gro")          # a frame missing on the wire
+    assert not ok and "sender OBC: 1 vs 2 frames" in why
