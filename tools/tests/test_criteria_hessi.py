@@ -115,3 +115,89 @@ def test_mode_sequence_skips_missing_rows_and_prefers_the_mode_log():
                               {"t_s": 30.0, "mode": 3}]
     assert hessi.telemetry_mode_sequence(ctx, {}) == [4, 5, 3]
     assert hessi.time_in_final_mode(ctx, {"mode": 3}) == 10.0 and hessi.time_in_final_mode(ctx, {"mode": 5}) == 0.0
+
+
+def _judge(ctx, c):
+    """The criterion as evaluate() judges it (pass, measured, note)."""
+    from tools.pil.criteria import core
+    e = core.evaluate([dict({"id": "X", "description": "x"}, **c)], ctx)[0]
+    return e["pass"], e["measured"], e.get("note", "")
+
+
+def test_spin_phase_drift_all_windows_counts_eclipse():
+    # HESSI-3.2-R4, seed Table 3-1: 180 arcsec in 10 revs with no sunlight condition. w_z = W plus a step
+    # of d on [110, 120) inside an eclipse: sunlit-only windows see no window; "sunlit_only": false sees the
+    # step, drift d * 10 s (as in test_spin_phase_drift_uses_only_wholly_lit_windows)
+    W = 1.57
+    t = np.arange(0.0, 400.0, 0.5)
+    T = 10 * 2 * math.pi / W
+    one = {"metric": "truth_spin_phase_drift", "omega_s": W, "t0_s": 100.0, "t1_s": 100.0 + T + 0.4,
+           "limit": 180.0}
+    lit = np.where((t > 105) & (t < 125), 0.0, 1.0)
+    for d, ok in ((1e-5, True), (1e-4, False)):  # d * 10 s: 1e-4 rad = 20.6 arcsec passes, 206.3 fails
+        wz = np.where((t >= 110) & (t < 120), W + d, W)
+        ctx = _ctx(t, wz=wz, sunlit=lit)
+        want = d * 10.0 * 180 / math.pi * 3600
+        assert math.isclose(hessi.truth_spin_phase_drift(ctx, dict(one, sunlit_only=False)), want, rel_tol=1e-9)
+        passed, measured, _ = _judge(ctx, dict(one, sunlit_only=False))
+        assert passed is ok and math.isclose(measured, want, rel_tol=1e-9)
+        passed, _, note = _judge(ctx, one)  # the default (sunlit windows only) has no window here
+        assert passed is False and "wholly in sunlight" in note
+    # missing data: no w_z column; a window too short for 10 revolutions
+    ctx = _ctx(t, sunlit=lit)
+    passed, _, note = _judge(ctx, dict(one, sunlit_only=False))
+    assert passed is False and "wz" in note
+    ctx = _ctx(t, wz=np.full_like(t, W), sunlit=lit)
+    passed, _, note = _judge(ctx, dict(one, sunlit_only=False, t1_s=100.0 + T - 1.0))
+    assert passed is False and "no 10-revolution window" in note
+
+
+def test_modes_after_entry_normal_never_left():
+    # issue 13: once Normal (4) is entered it is never left; judged from the run record's mode_log
+    ctx = _ctx(range(3))
+    ctx["run"]["mode_log"] = [{"t_s": 0.0, "mode": 1}, {"t_s": 9000.0, "mode": 2}, {"t_s": 20000.0, "mode": 5},
+                              {"t_s": 20060.0, "mode": 3}, {"t_s": 90000.0, "mode": 4},
+                              {"t_s": 90001.0, "mode": 4}]  # a flag-only change repeats the mode
+    c = {"metric": "telemetry_modes_after_entry", "mode": 4, "limit": [4], "op": "=="}
+    assert hessi.telemetry_modes_after_entry(ctx, c) == [4]
+    assert _judge(ctx, c)[0] is True
+    # a Normal -> Idle trip and a return to Normal: [4, 5, 4] fails
+    ctx["run"]["mode_log"] += [{"t_s": 95000.0, "mode": 5}, {"t_s": 96000.0, "mode": 2},
+                               {"t_s": 97000.0, "mode": 4}]
+    assert hessi.telemetry_modes_after_entry(ctx, c) == [4, 5, 2, 4]
+    assert _judge(ctx, c)[0] is False
+    assert hessi.telemetry_modes_after_entry(ctx, dict(c, nth=1)) == [4]  # from the second entry
+    # missing data: Normal never entered; no mode_log at all
+    ctx["run"]["mode_log"] = [{"t_s": 0.0, "mode": 1}, {"t_s": 9000.0, "mode": 2}]
+    passed, _, note = _judge(ctx, c)
+    assert passed is False and "never entered" in note
+    ctx["run"]["mode_log"] = []
+    passed, _, note = _judge(ctx, c)
+    assert passed is False and "mode_log" in note
+
+
+def test_max_abs_once_below():
+    # HESSI-3.2-R3 after a start above the bound: x = 0.3 - 0.01 t (deg) down to 0.1 at t = 20, then a bump
+    # to 0.15 (pass at 0.2) or 0.25 (fail) at t = 30; the window opens at t = 10.5 (first sample below 0.2:
+    # t = 11, x = 0.19)
+    t = np.arange(0.0, 40.0, 1.0)
+    base = np.maximum((30.0 - t) / 100.0, 0.1)  # 0.2 exactly at t = 10 (not below), 0.19 at t = 11
+    c = {"metric": "truth_max_abs_once_below", "columns": ["a"], "below": 0.2, "t0_s": 0.0, "limit": 0.2}
+    for bump, ok in ((0.15, True), (0.25, False)):
+        x = np.where(t == 30.0, bump, base)
+        ctx = _ctx(t, a=x)
+        assert math.isclose(hessi.truth_max_abs_once_below(ctx, c), max(bump, 0.19), rel_tol=1e-12)
+        assert _judge(ctx, c)[0] is ok
+    # the notes give the settling time
+    ctx = _ctx(t, a=base)
+    hessi.truth_max_abs_once_below(ctx, c)
+    assert "first below 0.2 at t = 11 s" in ctx["notes"][-1]
+    # missing data: never below; a NaN sample; an empty window; no such column
+    passed, _, note = _judge(_ctx(t, a=np.full_like(t, 0.3)), c)
+    assert passed is False and "never below" in note
+    passed, _, note = _judge(_ctx(t, a=np.where(t == 35.0, np.nan, base)), c)
+    assert passed is False and "NaN" in note
+    passed, _, note = _judge(_ctx(t, a=base), dict(c, t0_s=100.0))
+    assert passed is False and "empty window" in note
+    passed, _, note = _judge(_ctx(t, b=base), c)
+    assert passed is False and "column a" in note

@@ -114,7 +114,9 @@ def time_in_final_mode(ctx, c):
 def truth_spin_phase_drift(ctx, c):
     """HESSI-3.2-R4 spin-rate stability (digest S-05): the largest |integral over 10 revolutions of
     (w_z(t) - w_z(t0)) dt| over windows [t0, t0 + 10*2*pi/NORM_SPIN_COM] that start every truth sample
-    after the window start and lie wholly in sunlight; arcsec."""
+    after the window start and lie wholly in sunlight; arcsec. With "sunlit_only": false every window
+    counts, eclipse included (seed Table 3-1 states the 180 arcsec requirement with no sunlight
+    condition; only its 125 arcsec capability is "while in Sun")."""
     tr = ctx["truth"]
     t = column(tr, "t_s")
     wz = column(tr, "wz")
@@ -125,11 +127,56 @@ def truth_spin_phase_drift(ctx, c):
     i = np.nonzero((t >= t0) & (t + T <= t1))[0]
     j = np.searchsorted(t, t[i] + T)  # each window ends on the first sample at or after its start + T
     i, j = i[j < len(t)], j[j < len(t)]
-    dark = np.concatenate([[0], np.cumsum(~(lit > 0.5))])  # samples not lit before each index
-    lit_through = dark[j + 1] - dark[i] == 0
-    i, j = i[lit_through], j[lit_through]
+    if c.get("sunlit_only", True):
+        dark = np.concatenate([[0], np.cumsum(~(lit > 0.5))])  # samples not lit before each index
+        lit_through = dark[j + 1] - dark[i] == 0
+        i, j = i[lit_through], j[lit_through]
     if len(i) == 0:
-        raise ValueError("no 10-revolution window wholly in sunlight")
+        raise ValueError("no 10-revolution window" + (" wholly in sunlight" if c.get("sunlit_only", True) else ""))
     drift = np.abs((cum[j] - cum[i]) - wz[i] * (t[j] - t[i]))
     worst = float(np.max(drift[~np.isnan(drift)], initial=0.0))
     return worst * 180.0 / math.pi * 3600.0
+
+
+@metric
+def telemetry_modes_after_entry(ctx, c):
+    """The modes from the first (nth) entry into `mode` to the end of the run, in order (consecutive
+    repeats merged), from the run record's mode_log (every TLM_A.MODE change): e.g. [4] when Normal,
+    once entered, is never left. Fails when the run has no mode_log or `mode` is never entered."""
+    ml = ctx.get("run", {}).get("mode_log") or []
+    if not ml:
+        raise ValueError("run.json has no mode_log")
+    te = mode_entry_time(ctx, c["mode"], c.get("nth", 0))
+    if not math.isfinite(te):
+        raise ValueError(f"mode {c['mode']} never entered")
+    seq = []
+    for e in ml:
+        if e["t_s"] >= te and (not seq or seq[-1] != e["mode"]):
+            seq.append(int(e["mode"]))
+    return seq
+
+
+@metric
+def truth_max_abs_once_below(ctx, c):
+    """max |truth[columns]| * scale over [t_below, t1], where t_below is the first truth sample in [t0, t1]
+    at which every column * scale is below `below`: "once the requirement is met, it is met at all times"
+    for a window that opens on an error the scenario itself starts above the bound (e.g. a reboot 0.3 deg
+    off the Sun, HESSI-3.2-R3). The time from t0 to t_below goes to the notes. Fails on an empty window,
+    a NaN sample in it, or when the columns never come below `below`."""
+    tr = ctx["truth"]
+    t = column(tr, "t_s")
+    t0, t1 = window_start(ctx, c), window_end(ctx, c, t[-1] if len(t) else 0.0)
+    m = (t >= t0) & (t <= t1)
+    if not np.any(m):
+        raise ValueError(f"empty window [{t0}, {t1}]")
+    x = np.vstack([np.abs(column(tr, col)[m]) for col in c["columns"]]) * c.get("scale", 1.0)
+    if np.any(np.isnan(x)):
+        raise ValueError(f"{int(np.count_nonzero(np.isnan(x)))} NaN samples in [{t0}, {t1}]")
+    worst = np.max(x, axis=0)
+    under = np.nonzero(worst < c["below"])[0]
+    if len(under) == 0:
+        raise ValueError(f"never below {c['below']} in [{t0}, {t1}]")
+    tb = float(t[m][under[0]])
+    ctx.setdefault("notes", []).append(f"first below {c['below']} at t = {tb:.0f} s ({tb - t0:.0f} s after t0)")
+    print(f"  first below {c['below']} at t = {tb:.0f} s ({tb - t0:.0f} s after the window start)")
+    return float(np.max(worst[under[0]:]))
