@@ -201,3 +201,19 @@ def test_max_abs_once_below():
     assert passed is False and "empty window" in note
     passed, _, note = _judge(_ctx(t, b=base), c)
     assert passed is False and "column a" in note
+    # envelope_s: a trough (0.19 at t = 8) before a peak above the bound (0.21 at t = 9) on the descent.
+    # The single-sample window opens at t = 8 and sees 0.21: fails. With envelope_s = 2 s the window opens at
+    # the first sample whose next 2 s stay below 0.2: t = 10 ([0.18, 0.19, 0.18]); the max after is 0.19
+    x = np.full_like(t, 0.15)
+    x[:8] = 0.30
+    x[8:13] = [0.19, 0.21, 0.18, 0.19, 0.18]
+    ctx = _ctx(t, a=x)
+    assert _judge(ctx, c)[0] is False
+    assert math.isclose(hessi.truth_max_abs_once_below(ctx, c), 0.21, rel_tol=1e-12)
+    ce = dict(c, envelope_s=2.0)
+    assert _judge(ctx, ce)[0] is True
+    hessi.truth_max_abs_once_below(ctx, ce)
+    assert "first below 0.2 at t = 10 s" in ctx["notes"][-1]
+    assert math.isclose(hessi.truth_max_abs_once_below(ctx, ce), 0.19, rel_tol=1e-12)
+    passed, _, note = _judge(_ctx(t, a=x), dict(ce, envelope_s=100.0))  # no 100 s of data after any sample
+    assert passed is False and "never below" in note

@@ -159,10 +159,12 @@ def telemetry_modes_after_entry(ctx, c):
 @metric
 def truth_max_abs_once_below(ctx, c):
     """max |truth[columns]| * scale over [t_below, t1], where t_below is the first truth sample in [t0, t1]
-    at which every column * scale is below `below`: "once the requirement is met, it is met at all times"
-    for a window that opens on an error the scenario itself starts above the bound (e.g. a reboot 0.3 deg
-    off the Sun, HESSI-3.2-R3). The time from t0 to t_below goes to the notes. Fails on an empty window,
-    a NaN sample in it, or when the columns never come below `below`."""
+    from which every column * scale stays below `below` for `envelope_s` (default 0: that one sample):
+    "once the requirement is met, it is met at all times" for a window that opens on an error the scenario
+    itself starts above the bound (e.g. a reboot 0.3 deg off the Sun, HESSI-3.2-R3). envelope_s = one
+    revolution keeps a trough of the once-per-revolution coning of +Z_B from opening the window early.
+    The time from t0 to t_below goes to the notes. Fails on an empty window, a NaN sample in it, or when
+    the columns never come below `below` for envelope_s."""
     tr = ctx["truth"]
     t = column(tr, "t_s")
     t0, t1 = window_start(ctx, c), window_end(ctx, c, t[-1] if len(t) else 0.0)
@@ -173,10 +175,15 @@ def truth_max_abs_once_below(ctx, c):
     if np.any(np.isnan(x)):
         raise ValueError(f"{int(np.count_nonzero(np.isnan(x)))} NaN samples in [{t0}, {t1}]")
     worst = np.max(x, axis=0)
-    under = np.nonzero(worst < c["below"])[0]
+    tw = t[m]
+    env = c.get("envelope_s", 0.0)
+    above = np.concatenate([[0], np.cumsum(worst >= c["below"])])  # samples at or above before each index
+    jend = np.searchsorted(tw, tw + env, side="right")  # one past the last sample in [t_i, t_i + env]
+    ok = (above[jend] - above[np.arange(len(tw))] == 0) & (tw + env <= tw[-1])
+    under = np.nonzero(ok)[0]
     if len(under) == 0:
-        raise ValueError(f"never below {c['below']} in [{t0}, {t1}]")
-    tb = float(t[m][under[0]])
+        raise ValueError(f"never below {c['below']} for {env} s in [{t0}, {t1}]")
+    tb = float(tw[under[0]])
     ctx.setdefault("notes", []).append(f"first below {c['below']} at t = {tb:.0f} s ({tb - t0:.0f} s after t0)")
     print(f"  first below {c['below']} at t = {tb:.0f} s ({tb - t0:.0f} s after the window start)")
     return float(np.max(worst[under[0]:]))
