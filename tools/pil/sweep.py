@@ -422,7 +422,7 @@ def write_histograms(cases, path, title="sweep", pointing_limit=None):
         hi = max(max(pe), lim) * 1.1
         ax[1].hist(pe, bins=np.linspace(0.0, hi, _bins(len(pe)) + 1), color="C1", edgecolor="k", lw=0.5)
     ax[1].axvline(lim, color="r", ls="--", lw=1.0, label=f"{lim:g} deg requirement (HESSI-3.2-R3)")
-    ax[1].set_xlabel("final pointing error: max +Z_B to Sun in Normal, sunlit [deg]")
+    ax[1].set_xlabel("final pointing error: max +Z_B to Sun in Normal, eclipse included [deg]")
     ax[1].set_ylabel("cases")
     ax[1].set_title(f"final pointing error (n = {len(pe)})", fontsize=10)
     ax[1].legend(loc="upper right", fontsize=8)
