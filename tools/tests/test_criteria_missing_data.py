@@ -428,6 +428,34 @@ case("time_in_final_mode", "fail", mod(b_final_mode, crit_set(mode=5)), 0.0)   #
 case("time_in_final_mode", "missing", lambda: (_run(), b_final_mode()[1]), "no mode_log")
 
 
+def b_after_entry():
+    ctx = _run(mode_log=[{"t_s": 0.0, "mode": 1}, {"t_s": 10.0, "mode": 4}, {"t_s": 20.0, "mode": 4}])
+    return ctx, {"mode": 4, "op": "==", "limit": [4]}
+
+
+# Normal (4) entered at 10 s and never left: [4]; a trip to Idle (5) at 30 s and back gives [4, 5, 4]
+case("telemetry_modes_after_entry", "pass", b_after_entry, [4])
+case("telemetry_modes_after_entry", "fail",
+     lambda: (_run(mode_log=[{"t_s": 0.0, "mode": 1}, {"t_s": 10.0, "mode": 4}, {"t_s": 30.0, "mode": 5},
+                             {"t_s": 35.0, "mode": 4}]), b_after_entry()[1]), [4, 5, 4])
+case("telemetry_modes_after_entry", "missing", lambda: (_run(), b_after_entry()[1]), "no mode_log")
+case("telemetry_modes_after_entry", "missing", mod(b_after_entry, crit_set(mode=2)), "mode 2 never entered")
+
+
+def b_once_below():
+    # x = 0.5, 0.3, 0.1, 0.15, 0.12 at t = 0..4: first below 0.2 at t = 2 (envelope 0), max from there = 0.15
+    d = {"t_s": np.arange(5.0), "x": np.array([0.5, 0.3, 0.1, 0.15, 0.12])}
+    return {"truth": d, "telemetry": d, "run": {}}, {"columns": ["x"], "below": 0.2, "limit": 0.2}
+
+
+case("truth_max_abs_once_below", "pass", b_once_below, 0.15)
+case("truth_max_abs_once_below", "fail", mod(b_once_below, setv("truth", "x", 4, 0.25)), 0.25)  # back above: 0.25
+case("truth_max_abs_once_below", "missing", mod(b_once_below, crit_set(columns=["y"])), "column y")
+case("truth_max_abs_once_below", "missing", mod(b_once_below, crit_set(t0_s=10.0, t1_s=11.0)), "empty window")
+case("truth_max_abs_once_below", "missing", mod(b_once_below, setv("truth", "x", 3, NAN)), "1 NaN samples")
+case("truth_max_abs_once_below", "missing", mod(b_once_below, crit_set(below=0.05)), "never below 0.05")
+
+
 def b_spin():
     # w_z = 1.57 rad/s plus a step of d = 1e-4 rad/s on [110, 120); one 10-revolution window (T = 40.02 s) from
     # t0 = 100 holds the whole step: drift d * 10 s = 1e-3 rad = 206.265 arcsec
