@@ -255,8 +255,8 @@ def with_harness_criteria(criteria_list, harness, runrec):
     that stopped answering:
       DESIGN-4-TRANSPORT  run.json's transport is the one the run was started on (no silent in-process run
                           where SocketCAN was asked for)
-      DESIGN-4-LOCKSTEP   no flight node declared dead (added when the scenario has no dead-node criterion of
-                          its own)
+      DESIGN-4-LOCKSTEP   no flight node declared dead (added when the run has flight nodes - the simulator-only
+                          scenarios have none - and the scenario no dead-node criterion of its own)
       DESIGN-4-DEAD       with kill_fsw_at (the node is killed on purpose): declared dead within dead_ticks + 1
                           ticks of the kill; replaces the scenario's own dead-node criteria"""
     out = list(criteria_list)
@@ -267,7 +267,7 @@ def with_harness_criteria(criteria_list, harness, runrec):
             "id": "DESIGN-4-DEAD", "description": "flight node killed: declared dead after dead_ticks missed ticks",
             "metric": "node_dead_at", "node": node, "op": "in",
             "limit": [k, k + (runrec["dead_ticks"] + 1) * runrec["tick_us"] / 1e6]}]
-    elif not any(c["metric"] in ("dead_nodes", "node_dead_at") for c in out):
+    elif runrec.get("nodes") and not any(c["metric"] in ("dead_nodes", "node_dead_at") for c in out):
         out.append({"id": "DESIGN-4-LOCKSTEP", "description": "no flight node declared dead (harness check)",
                     "metric": "dead_nodes", "op": "==", "limit": 0, "units": "nodes"})
     if harness.get("transport"):

@@ -74,6 +74,11 @@ def test_silent_fallback_to_inproc_fails(tmp_path):
     assert "socketcan:vcan0" in c["description"]
 
 
+def test_a_simulator_only_run_has_no_node_check(tmp_path):
+    r = _by_id(evaluate.evaluate_run(_run_dir(tmp_path, nodes=()))[0])
+    assert set(r) == {"X-1", "DESIGN-4-TRANSPORT"}
+
+
 def test_old_run_folders_without_harness_json_are_judged_on_their_own_criteria(tmp_path):
     d = _run_dir(tmp_path)
     os.remove(os.path.join(d, "harness.json"))
