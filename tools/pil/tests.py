@@ -56,17 +56,22 @@ SCENARIO_SEEDS = {"hessi-reboot": [1, 2, 3, 4, 5], "hessi-reboot-spec": [2]}
 # Recorded findings (issue 13): scenarios whose criteria are at the seed's figures and which the flight design does
 # not meet yet, each failure explained in docs/decisions.md. The limit stays the seed's; the tier checks that such a
 # scenario fails exactly these criteria (criterion ids, with multiplicity) - no other criterion, and none of these
-# passes unnoticed: a fixed finding fails the check until its entry here is removed. Key: (scenario, seed).
+# passes unnoticed: a fixed finding fails the check until its entry here is removed. Key: (scenario, seed);
+# value: [(criterion id, why)], one pair per failing criterion.
 KNOWN_FINDINGS = {
-    ("hessi-acquisition", 1): {"HESSI-3.2-R6": "D-095: 6 deg/s tip-off not damped to 0.05 deg/s within 2.5 h"},
-    ("hessi-mag-coupling", 1): {"HESSI-3.2-R6": "D-095, D-099: as hessi-acquisition; a 3 % TQR_COMP residual "
-                                                "triples the residual rate"},
-    ("hessi-spin-hold", 1): {"HESSI-3.2-R4": "D-094: spin control breaks the 180 arcsec / 10 rev stability where "
-                                             "it acts"},
-    ("hessi-idle-trip-beta", 1): {"HESSI-3.2-R3": "D-096: Prec->Normal taken on one FSS sample, Normal entered "
-                                                  "above 0.2 deg"},
-    ("hessi-reboot", 3): {"HESSI-3.2-R3": "D-093: the reboot's pointing settles onto the 0.2 deg bound itself "
-                                          "(3 of 20 seeds 0.2001-0.2059 deg)"},
+    ("hessi-acquisition", 1): [("HESSI-3.2-R6", "D-095: 6 deg/s tip-off not damped to 0.05 deg/s within 2.5 h")],
+    ("hessi-mag-coupling", 1): [("HESSI-3.2-R6", "D-095, D-099: as hessi-acquisition; a 3 % TQR_COMP residual "
+                                                 "triples the residual rate")],
+    ("hessi-spin-hold", 1): [("HESSI-3.2-R4", "D-094: spin control breaks the 180 arcsec / 10 rev stability where "
+                                              "it acts")],
+    ("hessi-spin-hold-eclipse", 1): [
+        ("HESSI-3.2-R4", "D-094: with spin control in eclipse only (P-18) the eclipse windows carry it"),
+        ("HESSI-6.4.2-R1", "D-094: at 10 A.m2 in eclipse only the rate is not recovered against the drag: the "
+                           "hysteresis never cycles")],
+    ("hessi-idle-trip-beta", 1): [("HESSI-3.2-R3", "D-096: Prec->Normal taken on one FSS sample, Normal entered "
+                                                   "above 0.2 deg")],
+    ("hessi-reboot", 3): [("HESSI-3.2-R3", "D-093: the reboot's pointing settles onto the 0.2 deg bound itself "
+                                           "(3 of 20 seeds 0.2001-0.2059 deg)")],
 }
 # Wall-time limit of one scenario run [s]: a hang fails fast with a clear message. Generous (several times
 # what a run takes here on a loaded machine), so that a slow machine does not fail; the sanitizer build runs
@@ -136,14 +141,14 @@ def run_cases(t, cases, jobs=JOBS, require_pass=True):
             failed = [c["id"] for c in s["criteria"] if c["pass"] is False]
             known = KNOWN_FINDINGS.get((ns.scenario, ns.seed))
             if known is not None and require_pass:
-                passes = sorted(failed) == sorted(known)
-                label += f" [recorded finding: fails exactly {', '.join(sorted(known))}]"
+                passes = sorted(failed) == sorted(i for i, _ in known)
+                label += f" [recorded finding: fails exactly {', '.join(sorted(i for i, _ in known))}]"
             else:
                 passes = s["pass"] or not require_pass
             ok = passes and s["transport"] == "inproc" and not s["dead_nodes"]
             t.check(label, ok, f"{s['sim_seconds']:.0f} sim s in {s['wall_seconds']:.1f} s"
                     + (f"; failed: {', '.join(failed)}" if failed else "")
-                    + (f" ({'; '.join(f'{k}: {v}' for k, v in known.items())})" if known and require_pass else "")
+                    + (f" ({'; '.join(f'{k}: {v}' for k, v in known)})" if known and require_pass else "")
                     + (f"; dead nodes {s['dead_nodes']}" if s["dead_nodes"] else "")
                     + ("" if s["transport"] == "inproc" else f"; transport {s['transport']}, not inproc"))
             done[label] = s
