@@ -4,6 +4,7 @@ fraction) and ATTEST's bookkeeping (cycles by sensor and outcome, star identific
 simulated tracker really tracks)."""
 import numpy as np
 
+from . import chi2
 from .core import column, metric, stat, time_mask
 from .gro_common import ARCSEC, att_body_error
 
@@ -171,3 +172,69 @@ def gro_attest_stars_identified(ctx, c):
     before = set(x[upd & (t < c.get("exclude_before_s", -np.inf)), 1].astype(int).tolist())
     now = set(x[upd & time_mask(c, t), 1].astype(int).tolist())
     return len(now - before)
+
+
+# ----------------------------------------------------------------------------- consistency against chi-square
+GRO_ATTEST_PERIOD_S = 32.768  # GRO-5.2.3.4-R1: one ATTEST cycle
+GAUSS_3SIGMA_OUT = 0.0026997960632601866  # P(|z| > 3) of a standard normal: 1 - erf(3 / sqrt 2)
+
+
+def _effective_cycles(c, n):
+    """Independent samples a window of n consecutive ATTEST cycles holds: n x min(1, T / decorrelation_s).
+    Errors of consecutive cycles are correlated (the filter forgets slowly, the Earth occultations carry one
+    error through many cycles), so n cycles hold fewer independent samples; decorrelation_s (required, s) is
+    the scenario's integrated correlation time of the statistic, derived before the run (D-086)."""
+    tau = c.get("decorrelation_s")
+    if tau is None or not tau > 0:
+        raise ValueError("decorrelation_s (s, > 0) is required")
+    return n * min(1.0, GRO_ATTEST_PERIOD_S / float(tau))
+
+
+def _normalised_checked(ctx, c):
+    """The normalised errors of the window (_attest_normalised) of `state` attitude (default) or drift,
+    N x 3, refused when fewer than min_samples cycles (default 10) or any value is not finite."""
+    _, za, zb = _attest_normalised(ctx, c)
+    z = zb if c.get("state", "attitude") == "drift" else za
+    need = int(c.get("min_samples", 10))
+    if len(z) < need:
+        raise ValueError(f"{len(z)} ATTEST cycles in the window, fewer than min_samples {need}")
+    if not np.all(np.isfinite(z)):
+        raise ValueError("non-finite normalised error in the window")
+    return z
+
+
+@metric
+def gro_attdet_nees_chi2(ctx, c):
+    """Chi-square consistency of ATTEST's covariance: the mean NEES per degree of freedom (as gro_attdet_nees)
+    over the N cycles of the window, placed in its distribution for a consistent filter. With N_eff
+    independent samples (_effective_cycles) of 3 dof the mean is chi-square(3 N_eff) / (3 N_eff); the metric
+    returns the cumulative probability F = chi2_cdf(3 N_eff x mean, 3 N_eff), so a two-sided 95 % test is
+    op "in" [0.025, 0.975] (F < 0.025: the covariance is too pessimistic; F > 0.975: overconfident). The mean,
+    N, N_eff and the interval of the mean go to the notes."""
+    z = _normalised_checked(ctx, c)
+    mean = float(np.mean(np.sum(z * z, axis=1) / 3.0))
+    neff = _effective_cycles(c, len(z))
+    k = 3.0 * neff
+    lo, hi = chi2.nees_interval(neff, 3)
+    ctx.setdefault("notes", []).append(
+        f"ATTEST {c.get('state', 'attitude')} NEES {mean:.3f} over {len(z)} cycles (N_eff {neff:.1f}): "
+        f"95 % interval [{lo:.3f}, {hi:.3f}]")
+    return chi2.chi2_cdf(k * mean, k)
+
+
+@metric
+def gro_attdet_3sigma_binom(ctx, c):
+    """Per-axis errors outside the filter's 3 sigma (|e_i| > 3 sigma_i, `state` attitude or drift) against the
+    Gaussian figure: of n = round(3 N_eff) independent (cycle, axis) samples (_effective_cycles) a consistent
+    filter has X ~ binomial(n, 0.0027) outside. The observed fraction outside f counts as k = round(f n)
+    independent samples; the metric returns P(X >= k), the probability of at least that many for a
+    consistent filter (1 when none is outside): op ">=" 0.025 is a one-sided 97.5 % test."""
+    z = _normalised_checked(ctx, c)
+    f_out = float(np.mean(np.abs(z) > 3.0))
+    n = max(1, int(round(3.0 * _effective_cycles(c, len(z)))))
+    k = int(round(f_out * n))
+    p = 1.0 - chi2.binom_cdf(k - 1, n, GAUSS_3SIGMA_OUT)
+    ctx.setdefault("notes", []).append(
+        f"ATTEST {c.get('state', 'attitude')} {100 * (1 - f_out):.2f} % inside 3 sigma over {len(z)} cycles "
+        f"(n = {n} independent samples, {k} outside)")
+    return p
