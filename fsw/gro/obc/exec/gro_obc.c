@@ -40,9 +40,10 @@ void gro_obc_init(gro_obc_t *obc)
     gro_attmeas_init(&obc->attm);
     {
         /* The FHST variances the filter uses are those of STARAVG's four-sample average: 10 arcsec
-         * 1 sigma per sample (Sec 1.2.1.1) / sqrt(4) = 5 arcsec near the centre, and 7.5 arcsec for
-         * the digest's 15 arcsec outer zone (D-069; the module defaults are the digest's per-sample
-         * values). */
+         * 1 sigma per sample, calibrated over the whole 8 deg FOV (Sec 1.2.1.1), / sqrt(4) = 5 arcsec,
+         * near the centre and in the outer zone alike (D-069, D-087: the 7.5 arcsec outer zone made the
+         * covariance pessimistic for the two thirds of the updates there; the module defaults are the
+         * digest's per-sample values). */
         gro_attmeas_cfg_t cm = obc->attm.cfg;
         cm.rl = GRO_OBC_ATT_RL;
         cm.ru = GRO_OBC_ATT_RU;

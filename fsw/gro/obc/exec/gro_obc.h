@@ -55,7 +55,7 @@ extern "C" {
 
 #define GRO_OBC_TXQ_LEN 64u
 #define GRO_OBC_ATT_RL 5.876107630e-10 /* (5 arcsec)^2 [rad^2], FHST average near the FOV centre (D-069) */
-#define GRO_OBC_ATT_RU 1.322124217e-9  /* (7.5 arcsec)^2 [rad^2], outer zone (D-069) */
+#define GRO_OBC_ATT_RU 5.876107630e-10 /* (5 arcsec)^2 [rad^2], outer zone = RL: 10" 1 sigma over the whole FOV (D-087) */
 
 /* Generic DBC patch item ids (DBCSEL) owned by ATTEST (D-070); DBCPATCH carries the value in the item's unit. */
 #define GRO_OBC_PATCH_CI 601      /* CI = 1/c [s/km] */

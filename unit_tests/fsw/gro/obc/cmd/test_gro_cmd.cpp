@@ -337,7 +337,7 @@ const AddRow kAdd[] = {
     {"A086", "ATTTPD", "ATT_DBC", 4, kR8, false, 0, 86400, 0.1},
     {"A087", "ATTTPMAX", "ATT_DBC", 5, kR8, false, 0.001, 86400, 655.36},
     {"A088", "ATTRL", "ATT_DBC", 6, kR8, false, 1e-20, 1, 5.87610763e-10},   // (5")^2
-    {"A089", "ATTRU", "ATT_DBC", 7, kR8, false, 1e-20, 1, 1.322124217e-9},  // (7.5")^2
+    {"A089", "ATTRU", "ATT_DBC", 7, kR8, false, 1e-20, 1, 5.87610763e-10},   // (5")^2 = RL (D-087)
     {"A090", "ATTRLM", "ATT_DBC", 8, kR8, false, 0, 1, 0.00122},
     {"A091", "ATTKS", "ATT_DBC", 9, kR8, false, 1e-9, 1, 1.5e-4},
     {"A092", "ATTVLOW", "ATT_DBC", 10, kR8, false, 1e-9, 1, 1.5e-4},

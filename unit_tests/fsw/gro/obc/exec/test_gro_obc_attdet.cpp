@@ -466,11 +466,11 @@ TEST(GroObcAttdetNode, StagedAttestLoad) {  // GRO-D-R1, GRO-D-R7, GRO-5.2.3.4-R
   n.run(0, 2);
   gro_attmeas_cfg_t dm;
   gro_attmeas_cfg_default(&dm);
-  // the node's FHST variances (D-069): STARAVG's 4-sample average, 10" / sqrt(4) = 5" near the centre,
-  // 7.5" outside: RL = (5 * 4.8481368e-6)^2 = 5.8761076e-10, RU = (7.5 * 4.8481368e-6)^2 = 1.3221242e-9 rad^2
-  // (= the dictionary defaults of A088 / A089)
+  // the node's FHST variances (D-069, D-087): STARAVG's 4-sample average, 10" / sqrt(4) = 5" over the whole
+  // FOV (Sec 1.2.1.1: 10" 1 sigma calibrated over the 8 deg FOV): RL = RU = (5 * 4.8481368e-6)^2 = 5.8761076e-10
+  // rad^2 (= the dictionary defaults of A088 / A089)
   EXPECT_NEAR(n.obc->attm.cfg.rl, std::pow(5.0 * kArcsec, 2), 1e-18);
-  EXPECT_NEAR(n.obc->attm.cfg.ru, std::pow(7.5 * kArcsec, 2), 1e-18);
+  EXPECT_NEAR(n.obc->attm.cfg.ru, std::pow(5.0 * kArcsec, 2), 1e-18);
   dm.rl = n.obc->attm.cfg.rl;
   dm.ru = n.obc->attm.cfg.ru;
   gro_attest_cfg_t da;
@@ -760,10 +760,10 @@ TEST(GroObcAttdetNode, StepOnlyLoopRatesAndNoNaN) {
 // no sensor and ends without an update (GRO-5.2.3.4-R14), counted in n_nomeas and ASIG AE_N_NOSENSOR.
 // First-cycle covariance by hand (R6 then R9-R11 with TP = TPSNOM = 32.768 s, PM12 = 0):
 //   PM11(1,1) = PA0 + TP^2 PG0 + VG TP + VR TP^3/3
-//             = 1e-6 + 1073.742 * 2.35044e-13 + 1e-13 * 32.768 + 1e-21 * 35184.4 / 3
-//             = 1e-6 + 2.52377e-10 + 3.2768e-12 + 1.2e-17 = 1.000255654e-6 rad^2
+//             = 1e-6 + 1073.742 * 2.35044e-13 + 1e-13 * 32.768 + 9.79e-23 * 35184.4 / 3
+//             = 1e-6 + 2.52377e-10 + 3.2768e-12 + 1.1e-18 = 1.000255654e-6 rad^2
 //   sigma = 1.000127819e-3 rad = 206.2911 arcsec -> AE_SIG_AX = 20629 (LSB 0.01")
-//   PM22(1,1) = PG0 + VR TP = 2.35044e-13 + 3.3e-20 -> sigma_b = 4.84814e-7 rad/s = 0.1000000"/s
+//   PM22(1,1) = PG0 + VR TP = 2.35044e-13 + 3.2e-21 -> sigma_b = 4.84814e-7 rad/s = 0.1000000"/s
 //   -> AE_SIG_BX = 10000 (LSB 1e-5"/s).
 TEST(GroObcAttdetNode, NoSensorLoopCountsNomeas) {  // GRO-5.2.3.4-R1, R6, R11, R14
   Node n;
