@@ -181,11 +181,11 @@ def gro_obc_star_error(ctx, c):
 def gro_obc_los_error(ctx, c):
     """OBC STARDAT line of sight (OBC_TLM_LOS: XSC, YSC, ZSC = sqrt(1 - XSC^2 - YSC^2), in the axes of FHST
     LOS_FHST) minus the truth star direction in that frame averaged over the four samples of the STARAVG
-    average it was computed from (arcsec, angle between the two). `min_samples` default 5."""
+    average it was computed from (arcsec, angle between the two) inside [from_s, until_s]. `min_samples` default 5."""
     tl, tr = ctx["telemetry"], ctx["truth"]
     cols = ["OBC_TLM_LOS.LOS_XSC", "OBC_TLM_LOS.LOS_YSC", "OBC_TLM_LOS.LOS_FHST", "OBC_TLM_LOS.LOS_VALID"]
     m, j = align(ctx, cols)
-    ok = (column(tl, cols[3])[m] > 0.5) & (j >= 6)
+    ok = (column(tl, cols[3])[m] > 0.5) & (j >= 6) & time_mask(c, column(tl, "t_s")[m])  # from_s / until_s
     units = column(tl, cols[2])[m].astype(int) + 1
     rows = np.nonzero(ok)[0]
     ks = j[rows][:, None] - np.array([0, 2, 4, 6])  # truth rows of the four samples of each average
