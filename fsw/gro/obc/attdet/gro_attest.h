@@ -96,7 +96,7 @@ typedef enum {
 #define GRO_ATTEST_PA0_DEFAULT 1.0e-6        /* rad^2: 1 mrad (206") 1 sigma per axis            */
 #define GRO_ATTEST_PG0_DEFAULT 2.35044e-13   /* (rad/s)^2: (0.1"/s)^2, 2.5 x the AIDR 0.04"/s      */
 #define GRO_ATTEST_VG_DEFAULT 1.0e-13        /* rad^2/s: sigma_v 3.16e-7 rad/sqrt(s) (sim IRU)     */
-#define GRO_ATTEST_VR_DEFAULT 9.7935e-23     /* rad^2/s^3: (0.0003"/s over 6 h)^2 / 21600 s (D-087) */
+#define GRO_ATTEST_VR_DEFAULT 1.0e-21        /* rad^2/s^3: 10 x (0.0003"/s over 6 h)^2 / 21600 s   */
 #define GRO_ATTEST_TPSNOM_DEFAULT 32.768     /* s, the ATTEST period                               */
 #define GRO_ATTEST_TPD_DEFAULT 0.1           /* s                                                  */
 #define GRO_ATTEST_TPMAX_DEFAULT 655.36      /* s: 20 nominal cycles; longer gaps are clamped      */

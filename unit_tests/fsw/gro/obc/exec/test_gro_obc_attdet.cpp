@@ -760,10 +760,10 @@ TEST(GroObcAttdetNode, StepOnlyLoopRatesAndNoNaN) {
 // no sensor and ends without an update (GRO-5.2.3.4-R14), counted in n_nomeas and ASIG AE_N_NOSENSOR.
 // First-cycle covariance by hand (R6 then R9-R11 with TP = TPSNOM = 32.768 s, PM12 = 0):
 //   PM11(1,1) = PA0 + TP^2 PG0 + VG TP + VR TP^3/3
-//             = 1e-6 + 1073.742 * 2.35044e-13 + 1e-13 * 32.768 + 9.79e-23 * 35184.4 / 3
-//             = 1e-6 + 2.52377e-10 + 3.2768e-12 + 1.1e-18 = 1.000255654e-6 rad^2
+//             = 1e-6 + 1073.742 * 2.35044e-13 + 1e-13 * 32.768 + 1e-21 * 35184.4 / 3
+//             = 1e-6 + 2.52377e-10 + 3.2768e-12 + 1.2e-17 = 1.000255654e-6 rad^2
 //   sigma = 1.000127819e-3 rad = 206.2911 arcsec -> AE_SIG_AX = 20629 (LSB 0.01")
-//   PM22(1,1) = PG0 + VR TP = 2.35044e-13 + 3.2e-21 -> sigma_b = 4.84814e-7 rad/s = 0.1000000"/s
+//   PM22(1,1) = PG0 + VR TP = 2.35044e-13 + 3.3e-20 -> sigma_b = 4.84814e-7 rad/s = 0.1000000"/s
 //   -> AE_SIG_BX = 10000 (LSB 1e-5"/s).
 TEST(GroObcAttdetNode, NoSensorLoopCountsNomeas) {  // GRO-5.2.3.4-R1, R6, R11, R14
   Node n;
