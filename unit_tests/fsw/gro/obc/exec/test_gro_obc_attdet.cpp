@@ -466,11 +466,11 @@ TEST(GroObcAttdetNode, StagedAttestLoad) {  // GRO-D-R1, GRO-D-R7, GRO-5.2.3.4-R
   n.run(0, 2);
   gro_attmeas_cfg_t dm;
   gro_attmeas_cfg_default(&dm);
-  // the node's FHST variances (D-069): STARAVG's 4-sample average, 10" / sqrt(4) = 5" near the centre,
-  // 7.5" outside: RL = (5 * 4.8481368e-6)^2 = 5.8761076e-10, RU = (7.5 * 4.8481368e-6)^2 = 1.3221242e-9 rad^2
-  // (= the dictionary defaults of A088 / A089)
+  // the node's FHST variances (D-069, D-087): STARAVG's 4-sample average, 10" / sqrt(4) = 5" over the whole
+  // FOV (Sec 1.2.1.1: 10" 1 sigma calibrated over the 8 deg FOV): RL = RU = (5 * 4.8481368e-6)^2 = 5.8761076e-10
+  // rad^2 (= the dictionary defaults of A088 / A089)
   EXPECT_NEAR(n.obc->attm.cfg.rl, std::pow(5.0 * kArcsec, 2), 1e-18);
-  EXPECT_NEAR(n.obc->attm.cfg.ru, std::pow(7.5 * kArcsec, 2), 1e-18);
+  EXPECT_NEAR(n.obc->attm.cfg.ru, std::pow(5.0 * kArcsec, 2), 1e-18);
   dm.rl = n.obc->attm.cfg.rl;
   dm.ru = n.obc->attm.cfg.ru;
   gro_attest_cfg_t da;
