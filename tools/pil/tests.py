@@ -325,15 +325,16 @@ def tier_vm(t):
             err = crit.gro_attdet_axis_error(ctx, {"from_s": VM_ATTDET_SETTLED_S})
             n_upd = crit.gro_attest_count(ctx, {"where": {"AE_UPDATE": 1}})
             n_bad = crit.gro_attest_star_id_errors(ctx, {})
-            nees = crit.gro_attdet_nees(ctx, {"from_s": VM_ATTDET_SETTLED_S})
+            nees = crit.gro_attdet_nees_chi2(ctx, {"from_s": VM_ATTDET_SETTLED_S, "decorrelation_s": 1200.0})
         except (KeyError, ValueError) as e:
             err, n_upd, n_bad, nees = float("inf"), 0, -1, float("nan")
             log(f"vm attdet evaluation failed: {e}")
         t.check(f"vm: gro-attdet-hold over socketcan:vcan0 ({VM_ATTDET_DURATION_S:.0f} s): ATTEST updates, right stars, "
-                f"per-axis error on truth <= 10 arcsec from {VM_ATTDET_SETTLED_S:.0f} s, NEES <= 3 (not overconfident; "
-                f"early on the filter is conservative: PG0 is 2.5x the AIDR)",
-                err <= 10.0 and n_upd >= 15 and n_bad == 0 and nees <= 3.0,
-                f"max error {err:.2f} arcsec, {n_upd} updates, {n_bad} wrong identifications, NEES {nees:.2f}")
+                f"per-axis error on truth <= 10 arcsec from {VM_ATTDET_SETTLED_S:.0f} s, attitude NEES inside its two-sided "
+                f"95 % chi-square interval (decorrelation 1200 s as gro-attdet-hold, D-086: the window holds less than "
+                f"one independent sample, so this is a weak test)",
+                err <= 10.0 and n_upd >= 15 and n_bad == 0 and 0.025 <= nees <= 0.975,
+                f"max error {err:.2f} arcsec, {n_upd} updates, {n_bad} wrong identifications, NEES chi-square F {nees:.3f}")
         fa_ad = _twin_check(t, "vm: gro-attdet-hold socketcan:vcan0 bus.log == inproc bus.log (OBC node as its own process)",
                     ad_sc, os.path.join(out, "attdet-inproc-twin"), "gro-attdet-hold", VM_ATTDET_DURATION_S)
     else:

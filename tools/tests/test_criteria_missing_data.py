@@ -582,6 +582,27 @@ case("gro_attdet_within_3sigma", "missing",
      mod(lambda: (_nees(), {"op": ">=", "limit": 0.9}), setv("truth", "qy", 68, NAN)), "NaN")
 
 
+# Chi-square NEES test: 23 cycles, decorrelation_s 32.768 s (the ATTEST period) -> N_eff = 23, k = 3 N_eff = 69.
+# sigma_x = 2 / sqrt(3): z_x = sqrt(3), mean NEES = 3 / 3 = 1, F = chi2_cdf(69, 69); Wilson-Hilferty:
+# ((69/69)^(1/3) - (1 - 2/621)) / sqrt(2/621) = sqrt(2/621) = 0.0568 -> Phi(0.0568) = 0.5226 (WH good to ~1e-3 here).
+# sigma_x = 2: mean 1/3, x = 23: ((1/3)^(1/3) - 0.99678) / 0.05675 = -5.35 -> F ~ 4e-8 (too pessimistic).
+_CHI = {"decorrelation_s": 32.768, "op": "in", "limit": [0.025, 0.975]}
+case("gro_attdet_nees_chi2", "pass", lambda: (_nees(2.0 / math.sqrt(3.0)), dict(_CHI)), (0.5226, 0.002))
+case("gro_attdet_nees_chi2", "fail", lambda: (_nees(), dict(_CHI)), (0.0, 1e-6))
+case("gro_attdet_nees_chi2", "missing", lambda: (_nees(), {"op": "in", "limit": [0.025, 0.975]}), "decorrelation_s")
+case("gro_attdet_nees_chi2", "missing", lambda: (_nees(), dict(_CHI, min_samples=50)), "fewer than min_samples 50")
+case("gro_attdet_nees_chi2", "missing", lambda: (_nees(), dict(_CHI, from_s=100.0)), "ATTEST")
+
+# Binomial 3-sigma test, n = round(3 x 23) = 69 samples: sigma_x 2 -> |z| <= 1 everywhere, none outside, P(X >= 0) = 1;
+# sigma_x 0.5 -> z_x = 4 on every cycle, 23 of 69 outside: P(X >= 23 | 69, 0.0027) < C(69, 23) 0.0027^23 ~ 1e-40
+_BIN = {"decorrelation_s": 32.768, "op": ">=", "limit": 0.025}
+case("gro_attdet_3sigma_binom", "pass", lambda: (_nees(), dict(_BIN)), 1.0)
+# (the metric forms 1 - cdf, so doubles give ~1e-15 for it: the tolerance is the rounding, not the figure)
+case("gro_attdet_3sigma_binom", "fail", lambda: (_nees(0.5), dict(_BIN)), (0.0, 1e-12))
+case("gro_attdet_3sigma_binom", "missing", lambda: (_nees(), {"op": ">=", "limit": 0.025}), "decorrelation_s")
+case("gro_attdet_3sigma_binom", "missing", lambda: (_nees(), dict(_BIN, min_samples=50)), "fewer than min_samples 50")
+
+
 def _attest():
     # as test_criteria_gro_attdet._attest_ctx: FHST 1 tracks HR 5, then HR 7 from t = 10.0; FHST 2 HR 9
     t = np.round(np.arange(0, 40.0, TICK), 6)
