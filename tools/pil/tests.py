@@ -38,7 +38,7 @@ INPROC_SCENARIOS = ["hessi-acquisition", "hessi-acquisition-4dps", "hessi-comman
                     "hessi-reboot", "hessi-reboot-spec", "hessi-launch", "hessi-spin-up", "hessi-idle-trip-beta",
                     "hessi-idle-trip-rate", "hessi-eclipse", "hessi-bad-commands", "hessi-balance", "hessi-spin-hold",
                     "hessi-prec-albedo-045", "hessi-mag-coupling", "hessi-spin-hold-eclipse",
-                    "hessi-launch-prebalance", "gro-sim-openloop", "gro-sim-orbit", "gro-obc-sensing",
+                    "hessi-launch-prebalance", "hessi-spin-up-spec", "gro-sim-openloop", "gro-sim-orbit", "gro-obc-sensing",
                     "gro-obc-commands", "gro-attdet-hold", "gro-attdet-slew", "gro-attdet-faults",
                     "gro-attdet-fss"]
 # The sanitizer tier runs the unit tests and a short representative scenario per area on the ASan+UBSan
@@ -70,6 +70,10 @@ KNOWN_FINDINGS = {
                            "hysteresis never cycles")],
     ("hessi-idle-trip-beta", 1): [("HESSI-3.2-R3", "D-096: Prec->Normal taken on one FSS sample, Normal entered "
                                                    "above 0.2 deg")],
+    ("hessi-spin-up-spec", 1): [(i, "D-042 at 0 (the spec's Spin law): Spin ends in Idle with flag 5 at 19234 s, "
+                                   "Normal never reached") for i in
+                                ("HESSI-5.4-R1", "HESSI-5.4-R1", "HESSI-5.3-R1", "HESSI-6.4.2-R1", "HESSI-3.2-R3",
+                                 "HESSI-3.2-R2", "HESSI-3.2-R4", "DERIVED-3.2-R4-WINDOWS")],
     ("hessi-reboot", 3): [("HESSI-3.2-R3", "D-093: the reboot's pointing settles onto the 0.2 deg bound itself "
                                            "(3 of 20 seeds 0.2001-0.2059 deg)")],
 }
