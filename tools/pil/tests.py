@@ -125,6 +125,26 @@ def _case(ns):
     return summary, err
 
 
+def judge_case(s, known, require_pass=True):
+    """Verdict of one finished run (its summary): (ok, label suffix, detail). ok needs the in-process transport, no
+    dead node and, with require_pass, every criterion passed - or, for a recorded finding (`known`, a
+    KNOWN_FINDINGS value), exactly the recorded criteria failed, no more and no fewer."""
+    failed = [c["id"] for c in s["criteria"] if c["pass"] is False]
+    suffix = ""
+    if known is not None:
+        passes = sorted(failed) == sorted(i for i, _ in known)
+        suffix = f" [recorded finding: fails exactly {', '.join(sorted(i for i, _ in known))}]"
+    else:
+        passes = s["pass"] or not require_pass
+    ok = passes and s["transport"] == "inproc" and not s["dead_nodes"]
+    detail = (f"{s['sim_seconds']:.0f} sim s in {s['wall_seconds']:.1f} s"
+              + (f"; failed: {', '.join(failed)}" if failed else "")
+              + (f" ({'; '.join(f'{k}: {v}' for k, v in known)})" if known else "")
+              + (f"; dead nodes {s['dead_nodes']}" if s["dead_nodes"] else "")
+              + ("" if s["transport"] == "inproc" else f"; transport {s['transport']}, not inproc"))
+    return ok, suffix, detail
+
+
 def run_cases(t, cases, jobs=JOBS, require_pass=True):
     """Runs (label, namespace) cases `jobs` at a time in worker processes and checks each: the run
     finished, it used the in-process transport, no node was declared dead, and (require_pass) every
@@ -142,19 +162,9 @@ def run_cases(t, cases, jobs=JOBS, require_pass=True):
             if s is None:
                 t.check(label, False, f"{err or 'no summary'} (log: {os.path.join(ns.out, 'run.txt')})")
                 continue
-            failed = [c["id"] for c in s["criteria"] if c["pass"] is False]
-            known = KNOWN_FINDINGS.get((ns.scenario, ns.seed))
-            if known is not None and require_pass:
-                passes = sorted(failed) == sorted(i for i, _ in known)
-                label += f" [recorded finding: fails exactly {', '.join(sorted(i for i, _ in known))}]"
-            else:
-                passes = s["pass"] or not require_pass
-            ok = passes and s["transport"] == "inproc" and not s["dead_nodes"]
-            t.check(label, ok, f"{s['sim_seconds']:.0f} sim s in {s['wall_seconds']:.1f} s"
-                    + (f"; failed: {', '.join(failed)}" if failed else "")
-                    + (f" ({'; '.join(f'{k}: {v}' for k, v in known)})" if known and require_pass else "")
-                    + (f"; dead nodes {s['dead_nodes']}" if s["dead_nodes"] else "")
-                    + ("" if s["transport"] == "inproc" else f"; transport {s['transport']}, not inproc"))
+            ok, suffix, detail = judge_case(s, KNOWN_FINDINGS.get((ns.scenario, ns.seed)) if require_pass else None,
+                                            require_pass)
+            t.check(label + suffix, ok, detail)
             done[label] = s
     return done
 

@@ -142,3 +142,33 @@ def test_same_bus_allows_other_senders_interleaving_but_not_a_senders_reordering
     assert not ok and "sender OBC" in why
     ok, why = pil_tests.same_bus([cmd1, cmd2, ack1], logged, "gro")          # a frame missing on the wire
     assert not ok and "sender OBC: 1 vs 2 frames" in why
+
+
+# ----------------------------------------------------------------------------- recorded findings in the test tier
+def _summary(failed_ids, transport="inproc", dead=()):
+    crits = [{"id": i, "pass": False} for i in failed_ids] + [{"id": "OK-1", "pass": True}]
+    return {"criteria": crits, "pass": not failed_ids, "transport": transport, "dead_nodes": list(dead),
+            "sim_seconds": 10.0, "wall_seconds": 1.0}
+
+
+def test_recorded_finding_passes_only_when_it_fails_exactly_as_recorded():
+    known = [("HESSI-3.2-R4", "D-094"), ("HESSI-6.4.2-R1", "D-094")]
+    ok, suffix, detail = pil_tests.judge_case(_summary(["HESSI-6.4.2-R1", "HESSI-3.2-R4"]), known)
+    assert ok and "recorded finding" in suffix and "D-094" in detail
+    assert not pil_tests.judge_case(_summary(["HESSI-3.2-R4"]), known)[0]                      # one now passes
+    assert not pil_tests.judge_case(_summary(["HESSI-3.2-R4", "HESSI-6.4.2-R1", "X-9"]), known)[0]  # a new failure
+    assert not pil_tests.judge_case(_summary(["HESSI-3.2-R4", "HESSI-3.2-R4", "HESSI-6.4.2-R1"]), known)[0]
+    assert not pil_tests.judge_case(_summary(["HESSI-3.2-R4", "HESSI-6.4.2-R1"], dead=["ACS"]), known)[0]
+
+
+def test_a_scenario_without_a_finding_must_pass_everything():
+    assert pil_tests.judge_case(_summary([]), None)[0]
+    assert not pil_tests.judge_case(_summary(["X-1"]), None)[0]
+    assert pil_tests.judge_case(_summary(["X-1"]), None, require_pass=False)[0]    # determinism runs
+    assert not pil_tests.judge_case(_summary([], transport="socketcan:vcan0"), None)[0]
+
+
+def test_every_recorded_finding_names_its_decision():
+    for (scenario, seed), rows in pil_tests.KNOWN_FINDINGS.items():
+        assert scenario in pil_tests.INPROC_SCENARIOS and seed in pil_tests.SCENARIO_SEEDS.get(scenario, [1])
+        assert rows and all("D-0" in why or "D-1" in why for _, why in rows)
