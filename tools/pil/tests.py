@@ -263,6 +263,11 @@ def tier_scenarios(t):
                                                 shallow=False))
 
 
+def _spacecraft(scenario):
+    """The spacecraft a scenario name belongs to (the scenario files are named gro-* and hessi-*)."""
+    return "gro" if scenario.startswith("gro-") else "hessi"
+
+
 def handshake_ids(spacecraft):
     """IDs of the lockstep start-up handshake (PING, HELLO_<node> of the spacecraft's DBC): on the wire, so candump
     records them, but not in the runner's bus.log."""
@@ -292,11 +297,11 @@ def _twin_check(t, label, vm_run, twin_out, scenario, duration):
     runmod.run(_ns(scenario, twin_out, no_plots=True, seed=VM_SEED, duration=duration))
     with open(os.path.join(vm_run, "run.json")) as f:
         vm_transport = json.load(f).get("transport")  # the VM run must really have been a SocketCAN run
-    skip = handshake_ids("gro" if scenario.startswith("gro-") else "hessi")
+    skip = handshake_ids(_spacecraft(scenario))
     fa = _frames(os.path.join(vm_run, "bus.log"), skip)
     fb = _frames(os.path.join(twin_out, "bus.log"), skip)
     d = next((i for i, (x, y) in enumerate(zip(fa, fb)) if x != y), None)
-    n_obc = sum(1 for i, _, _ in fa if 0x300 <= i <= 0x3FF) if scenario.startswith("gro-") else None
+    n_obc = sum(1 for i, _, _ in fa if 0x300 <= i <= 0x3FF) if _spacecraft(scenario) == "gro" else None
     t.check(label, len(fa) == len(fb) and d is None and len(fa) > 0 and n_obc != 0 and vm_transport == VM_BUS,
             f"VM run transport {vm_transport}, {len(fa)} vs {len(fb)} frames" + (f", {n_obc} OBC telemetry frames" if n_obc is not None else "") +
             (f", first difference at frame {d}: {fa[d]} vs {fb[d]}" if d is not None else ""))
@@ -393,7 +398,7 @@ def _candump_check(t, scenario, run_dir, frames):
     if not os.path.exists(cd):
         t.check(f"vm: {scenario}: the real candump -l recording exists", False, f"no {cd}")
         return
-    sc = "gro" if scenario.startswith("gro-") else "hessi"
+    sc = _spacecraft(scenario)
     fc = [(i, d) for i, d, _ in _frames(cd, handshake_ids(sc))]
     fd = [(i, d) for i, d, _ in frames]
     ok, why = same_bus(fc, fd, sc)

@@ -16,6 +16,9 @@ sys.path.insert(0, ROOT)
 from tools.pil import criteria as crit  # noqa: E402
 from tools.pil.criteria import core, gro_common  # noqa: E402
 
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from test_criteria_gro_attdet import _attest_ctx  # noqa: E402  (one copy of the synthetic ATTEST rows)
+
 NAN = float("nan")
 ARCSEC = math.pi / 648000.0
 TICK = 0.128
@@ -604,24 +607,9 @@ case("gro_attdet_3sigma_binom", "missing", lambda: (_nees(), dict(_BIN, min_samp
 
 
 def _attest():
-    # as test_criteria_gro_attdet._attest_ctx: FHST 1 tracks HR 5, then HR 7 from t = 10.0; FHST 2 HR 9
-    t = np.round(np.arange(0, 40.0, TICK), 6)
-    #             t      sensor VSD  HR    update
-    rows = [(5.12, 0, 1, 5, 1),     # held HR 5 over [3.92, 5.12]: right
-            (10.496, 0, 1, 7, 1),   # the span [9.296, 10.496] still holds HR 5: wrong
-            (12.032, 0, 1, 7, 1),   # right
-            (20.096, 0, 1, 9, 1),   # FHST 1 never tracked HR 9: wrong
-            (24.064, 1, 1, 9, 0),   # FHST 2 tracks HR 9: right (not applied)
-            (28.032, 2, 1, 3, 0),   # FSS: not a star identification
-            (32.0, 0, 0, 3, 0)]     # no valid measurement: not counted
-    tl = {"t_s": np.array([r[0] for r in rows]),
-          "OBC_TLM_AEST.AE_SENSOR": np.array([r[1] for r in rows], dtype=float),
-          "OBC_TLM_AEST.AE_VSD": np.array([r[2] for r in rows], dtype=float),
-          "OBC_TLM_AEST.AE_HR": np.array([r[3] for r in rows], dtype=float),
-          "OBC_TLM_AEST.AE_UPDATE": np.array([r[4] for r in rows], dtype=float),
-          "OBC_TLM_AEST.AE_CYCLES": np.arange(1.0, len(rows) + 1)}
-    return {"truth": {"t_s": t, "fhst1_hr": np.where(t < 10.0, 5.0, 7.0), "fhst2_hr": np.full(len(t), 9.0)},
-            "telemetry": tl, "run": {}}
+    # test_criteria_gro_attdet's ATTEST rows: FHST 1 tracks HR 5, then HR 7 from t = 10.0; FHST 2 HR 9; two of
+    # the four FHST identifications are wrong (its comments give the row-by-row reasons)
+    return dict(_attest_ctx(), run={})
 
 
 def b_count():
