@@ -38,7 +38,7 @@ INPROC_SCENARIOS = ["hessi-acquisition", "hessi-acquisition-4dps", "hessi-comman
                     "hessi-reboot", "hessi-reboot-spec", "hessi-launch", "hessi-spin-up", "hessi-idle-trip-beta",
                     "hessi-idle-trip-rate", "hessi-eclipse", "hessi-bad-commands", "hessi-balance", "hessi-spin-hold",
                     "hessi-prec-albedo-045", "hessi-mag-coupling", "hessi-spin-hold-eclipse",
-                    "hessi-launch-prebalance", "hessi-spin-up-spec", "gro-sim-openloop", "gro-sim-orbit", "gro-obc-sensing",
+                    "hessi-launch-prebalance", "hessi-spin-up-spec", "hessi-idle-trip-beta-spec", "gro-sim-openloop", "gro-sim-orbit", "gro-obc-sensing",
                     "gro-obc-commands", "gro-attdet-hold", "gro-attdet-slew", "gro-attdet-faults",
                     "gro-attdet-fss"]
 # The sanitizer tier runs the unit tests and a short representative scenario per area on the ASan+UBSan
@@ -68,8 +68,9 @@ KNOWN_FINDINGS = {
         ("HESSI-3.2-R4", "D-094: with spin control in eclipse only (P-18) the eclipse windows carry it"),
         ("HESSI-6.4.2-R1", "D-094: at 10 A.m2 in eclipse only the rate is not recovered against the drag: the "
                            "hysteresis never cycles")],
-    ("hessi-idle-trip-beta", 1): [("HESSI-3.2-R3", "D-096: Prec->Normal taken on one FSS sample, Normal entered "
-                                                   "above 0.2 deg")],
+    ("hessi-idle-trip-beta-spec", 1): [("HESSI-3.2-R3", "D-096: TIME_BETA_PERSIST = 0 (the spec's one-cycle "
+                                                        "test): Prec->Normal on one FSS sample, Normal entered "
+                                                        "above 0.2 deg (D-140 fixes it)")],
     ("hessi-spin-up-spec", 1): [(i, "D-042 at 0 (the spec's Spin law): Spin ends in Idle with flag 5 at 19234 s, "
                                    "Normal never reached") for i in
                                 ("HESSI-5.4-R1", "HESSI-5.4-R1", "HESSI-5.3-R1", "HESSI-6.4.2-R1", "HESSI-3.2-R3",

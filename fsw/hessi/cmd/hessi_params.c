@@ -77,6 +77,8 @@ const hessi_param_def_t HESSI_PARAM_DEFS[HESSI_PARAM_COUNT] = {
     HESSI_PDEF(ACQ_REBOOT_RATE,          0.5,         0.0,       2.0,      0u, "rad/s"),
     /* D-042: 1.0 deg, the gate's value before it became a parameter; 0 = the spec's law; range to 10 deg */
     HESSI_PDEF(SPIN_SUN_GATE_BETA,       0.0175,      0.0,       0.1745,   0u, "rad"),
+    /* D-140: one revolution at NORM_SPIN_COM (15 rpm = 4 s); 0 = the spec's one-cycle test; to 60 s */
+    HESSI_PDEF(TIME_BETA_PERSIST,        4.0,         0.0,       60.0,     0u, "s"),
 };
 
 /* Range bounds of row `id` as uploaded: the value travels as float32 (hessi.dbc PARAM_SET PARAM_VALUE),

@@ -23,7 +23,7 @@
 extern "C" {
 #endif
 
-#define HESSI_PARAM_COUNT 58 /* ids 1..57; index 0 unused */
+#define HESSI_PARAM_COUNT 59 /* ids 1..58; index 0 unused */
 
 /* One enumerator per parameter; value = Table 7-1 row number (1..42) or project addition (43..55). */
 enum hessi_param_id {
@@ -86,10 +86,13 @@ enum hessi_param_id {
     HESSI_P_ACQ_REBOOT_RATE = 56,        /* DEVIATION D-041: in Acquisition, no dipole while a valid
                                             Omega_hat exceeds this (a reboot at science spin);
                                             0 = the spec (law always on)                  [rad/s]  */
-    HESSI_P_SPIN_SUN_GATE_BETA = 57      /* DEVIATION D-042: Spin-mode Sun-hold gate on (Mx, My), the
+    HESSI_P_SPIN_SUN_GATE_BETA = 57,     /* DEVIATION D-042: Spin-mode Sun-hold gate on (Mx, My), the
                                             sunlit beta above which the spin dipole may not push
                                             the axis away from the Sun; 0 = the spec (E-SPINM,
                                             no gate at all)                               [rad]    */
+    HESSI_P_TIME_BETA_PERSIST = 58       /* DEVIATION D-140: Prec->Normal and the two Spin exits
+                                            (Normal, Idle flag 5) need their beta condition held
+                                            continuously this long; 0 = the spec (one cycle) [s]   */
 };
 
 typedef enum {

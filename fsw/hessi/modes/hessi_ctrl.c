@@ -66,6 +66,8 @@ static uint8_t ctrl_enter_mode(hessi_ctrl_state_t *c, const hessi_params_t *p, u
     c->mode = mode;
     c->t_in_mode = 0.0;
     c->acq2norm_timer = 0.0;
+    c->beta_below_timer = 0.0;
+    c->beta_above_timer = 0.0;
     hessi_law_reset(&c->law, p); /* filters (P-16), point_check, spin_check */
     c->n_transitions++;
     return 1u;
@@ -259,8 +261,13 @@ static uint8_t ctrl_transitions(hessi_ctrl_state_t *c, const hessi_params_t *p, 
         break;
     case HESSI_CTRL_MODE_PREC:
         in_band = ((in->rate_ok != 0u) && (d_om < p->v[HESSI_P_DRATE_PREC2NORM])) ? 1u : 0u;
-        if ((in->fine_spi != 0u) && (c->beta_pt < p->v[HESSI_P_POINT_PREC2NORM]) && (in_band != 0u)) {
+        /* D-140: the whole Prec->Normal condition held for TIME_BETA_PERSIST (0 = this cycle alone) */
+        cond = ((in->fine_spi != 0u) && (c->beta_pt < p->v[HESSI_P_POINT_PREC2NORM]) && (in_band != 0u)) ? 1u : 0u;
+        c->beta_below_timer = (cond != 0u) ? (c->beta_below_timer + h) : 0.0;
+        if ((cond != 0u) && (c->beta_below_timer >= p->v[HESSI_P_TIME_BETA_PERSIST])) {
             next = HESSI_CTRL_MODE_NORMAL;
+        } else if (cond != 0u) {
+            /* waiting for the persistence: neither exit */
         } else if ((in->rate_ok != 0u) && (in_band == 0u)) {
             /* Prec -> Idle (flag 2): beta < POINT_PREC2IDLE (P-15) AND NOT in band; beta from the
              * fine sensor, or from S_CSS while the coarse law runs */
@@ -299,13 +306,26 @@ static uint8_t ctrl_transitions(hessi_ctrl_state_t *c, const hessi_params_t *p, 
     case HESSI_CTRL_MODE_SPIN:
         /* both exits need the rate in band AND a beta measurement (SPI = 1) */
         in_band = ((in->rate_ok != 0u) && (d_om < p->v[HESSI_P_DRATE_SPIN2NORM])) ? 1u : 0u;
+        /* D-140: each exit's condition (rate in band, SPI = 1, beta on its side of the gate) held for
+         * TIME_BETA_PERSIST; 0 = the spec, the first cycle in band decides */
         if ((in_band != 0u) && (in->fine_spi != 0u)) {
             if (c->beta_pt < p->v[HESSI_P_POINT_SPIN2NORM]) {
-                next = HESSI_CTRL_MODE_NORMAL;
+                c->beta_below_timer += h;
+                c->beta_above_timer = 0.0;
+                if (c->beta_below_timer >= p->v[HESSI_P_TIME_BETA_PERSIST]) {
+                    next = HESSI_CTRL_MODE_NORMAL;
+                }
             } else {
-                next = HESSI_CTRL_MODE_IDLE;
-                *flag = 5u;
+                c->beta_above_timer += h;
+                c->beta_below_timer = 0.0;
+                if (c->beta_above_timer >= p->v[HESSI_P_TIME_BETA_PERSIST]) {
+                    next = HESSI_CTRL_MODE_IDLE;
+                    *flag = 5u;
+                }
             }
+        } else {
+            c->beta_below_timer = 0.0;
+            c->beta_above_timer = 0.0;
         }
         break;
     case HESSI_CTRL_MODE_IDLE:
@@ -371,6 +391,8 @@ void hessi_ctrl_step(hessi_ctrl_state_t *c, const hessi_params_t *p, const hessi
         }
     } else {
         c->acq2norm_timer = 0.0; /* persistence is observed under autonomous control only */
+        c->beta_below_timer = 0.0;
+        c->beta_above_timer = 0.0;
     }
 
     /* step 6: the law of the (new) mode (an idle fine chain is marked for re-initialisation, P-16) */

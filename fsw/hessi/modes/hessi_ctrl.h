@@ -56,6 +56,8 @@ typedef struct hessi_ctrl_state_s {
     uint8_t ground_mode;     /* Table 7-2: 0 = no hold, else the held mode (P-20) */
     double t_in_mode;        /* time since the mode's first cycle: 0 during that cycle, k*h k cycles later [s] */
     double acq2norm_timer;   /* s the whole Acq->Normal condition has held continuously (OCR-37) [s] */
+    double beta_below_timer; /* Prec/Spin: s the ->Normal beta condition has held continuously (D-140) [s] */
+    double beta_above_timer; /* Spin: s the ->Idle (flag 5) beta condition has held continuously (D-140) [s] */
     double beta_pt;          /* pointing error acos(S_z) of the active fine sensor, raw (OCR-17) [rad];
                                 0 when beta_valid = 0 */
     uint8_t beta_valid;      /* 1 if the active fine sensor's SPI = 1 this cycle */

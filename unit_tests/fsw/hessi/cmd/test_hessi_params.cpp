@@ -84,6 +84,7 @@ const ExpectedRow kRows[] = {
     {55, "TQR_I_MAX", 0.25, 0, 0.25, 0},
     {56, "ACQ_REBOOT_RATE", 0.5, 0, 2.0, 0},  // project deviation D-041
     {57, "SPIN_SUN_GATE_BETA", 0.0175, 0, 0.1745, 0},  // project deviation D-042 (1.0 deg; 0 = the spec)
+    {58, "TIME_BETA_PERSIST", 4.0, 0, 60.0, 0},  // project deviation D-140 (60 s / 15 rpm; 0 = the spec)
 };
 
 bool SameTable(const hessi_params_t &a, const hessi_params_t &b)
@@ -114,8 +115,8 @@ void MakeRoomFor(hessi_params_t *p, int id, double value)
 // HESSI-7.1-R1, HESSI-7.1-R2: ids, names, defaults, ranges and types match Table 7-1 + additions.
 TEST(HessiParams, TableMatchesTable71_HESSI_7_1_R1_R2)
 {
-    ASSERT_EQ(HESSI_PARAM_COUNT, 58);
-    ASSERT_EQ(sizeof(kRows) / sizeof(kRows[0]), 57u);
+    ASSERT_EQ(HESSI_PARAM_COUNT, 59);
+    ASSERT_EQ(sizeof(kRows) / sizeof(kRows[0]), 58u);
     EXPECT_EQ(HESSI_PARAM_DEFS[0].name, nullptr);
     for (const ExpectedRow &r : kRows) {
         const hessi_param_def_t &d = HESSI_PARAM_DEFS[r.id];
@@ -282,7 +283,7 @@ TEST(HessiParams, UnknownIdRejected_HESSI_7_1_R2)
     hessi_params_init(&p);
     const hessi_params_t before = p;
     EXPECT_EQ(hessi_params_set(&p, 0, 1.0), HESSI_PARAM_UNKNOWN_ID);
-    EXPECT_EQ(hessi_params_set(&p, 58, 1.0), HESSI_PARAM_UNKNOWN_ID);
+    EXPECT_EQ(hessi_params_set(&p, 59, 1.0), HESSI_PARAM_UNKNOWN_ID);
     EXPECT_EQ(hessi_params_set(&p, 0xFFFF, 1.0), HESSI_PARAM_UNKNOWN_ID);
     EXPECT_TRUE(SameTable(p, before));
     EXPECT_EQ(hessi_params_set(nullptr, 1, 1.0), HESSI_PARAM_UNKNOWN_ID);

@@ -182,6 +182,7 @@ TEST(HessiCtrl, T03_Ocr16Consequence_HESSI_6_6_R2_R5_R9)
 // T-04 / HESSI-6.6-R3, R4, P-15, OCR-15: Prec -> Normal at beta 0.19 deg, Omega 1.5708; Prec -> Idle
 // flag 2 at beta 4.9 deg, Omega 0.035; beta 4.9 deg, Omega 1.55 -> no transition. beta from S_CSS only
 // for the 5-deg test while the coarse law runs; rate conditions false while omega_valid = 0.
+// The spec's one-cycle test: TIME_BETA_PERSIST = 0 (D-140; the persistence has its own test below).
 TEST(HessiCtrl, T04_PrecessionExits_HESSI_6_6_R3_R4)
 {
     struct Case {
@@ -215,6 +216,7 @@ TEST(HessiCtrl, T04_PrecessionExits_HESSI_6_6_R3_R4)
     }
     for (const Case &cs : cases) {
         Ctl k;
+        ASSERT_EQ(hessi_params_set(&k.p, HESSI_P_TIME_BETA_PERSIST, 0.0), HESSI_PARAM_OK);
         k.GoTo(HESSI_CTRL_MODE_PREC);
         uint8_t mode = 0u;
         for (int n = 0; n < 40; ++n) {
@@ -290,7 +292,8 @@ TEST(HessiCtrl, T05_NormalToIdle_HESSI_6_6_R5_HESSI_7_3_R1)
 
 // T-06 / HESSI-6.6-R6, R7: Spin -> Normal (dOmega 0.04, beta 0.1 deg); Spin -> Idle flag 5 (dOmega
 // 0.04, beta 0.3 deg); dOmega 0.06 -> stay. Decision: both exits need a beta measurement (SPI = 1), so
-// the end of spin-up in eclipse stays in Spin until the Sun is seen.
+// the end of spin-up in eclipse stays in Spin until the Sun is seen. The spec's one-cycle test:
+// TIME_BETA_PERSIST = 0 (D-140), so the first cycle in band decides.
 TEST(HessiCtrl, T06_SpinExits_HESSI_6_6_R6_R7)
 {
     struct Case {
@@ -309,13 +312,84 @@ TEST(HessiCtrl, T06_SpinExits_HESSI_6_6_R6_R7)
     cases.push_back({Sense(0.1 * kDeg, kOmegaS - 0.04, 0u, 1u), HESSI_CTRL_MODE_SPIN, 0u, "omega invalid"});
     for (const Case &cs : cases) {
         Ctl k;
+        ASSERT_EQ(hessi_params_set(&k.p, HESSI_P_TIME_BETA_PERSIST, 0.0), HESSI_PARAM_OK);
         k.GoTo(HESSI_CTRL_MODE_SPIN);
         uint8_t mode = k.Step(cs.s);
+        const bool first = (mode != HESSI_CTRL_MODE_SPIN);
         for (int n = 0; n < 40 && mode == HESSI_CTRL_MODE_SPIN; ++n) {
             mode = k.Step(cs.s);
         }
         EXPECT_EQ(mode, cs.mode) << cs.what;
         EXPECT_EQ(k.c.to_idle_flag, cs.flag) << cs.what;
+        if (cs.mode != HESSI_CTRL_MODE_SPIN) {
+            EXPECT_TRUE(first) << cs.what << ": the spec decides on the first cycle in band";
+        }
+    }
+}
+
+// D-140 (deviation; HESSI-6.6-R3, R6, R7): with TIME_BETA_PERSIST = T the beta condition of Prec->Normal
+// and of both Spin exits must hold for T continuously. Expected cycle by hand: the timer adds h = 0.125 s
+// per cycle from 0.125 on the first cycle the condition holds, so T = 4 s is reached on the 32nd such cycle
+// (0-based index 31; 0.125 is exact in binary, so no rounding). The D-096 pattern - one sample below the
+// gate among samples above it - never enters Normal, and a single sample on the other side restarts the
+// count (Spin: neither exit while beta alternates about the gate).
+TEST(HessiCtrl, BetaPersistence_D140_HESSI_6_6_R3_R6_R7)
+{
+    const int kCycles = 32;  // 4.0 s / 0.125 s
+    {
+        Ctl k;
+        EXPECT_EQ(k.p.v[HESSI_P_TIME_BETA_PERSIST], 4.0) << "default: one revolution at 15 rpm";
+        k.GoTo(HESSI_CTRL_MODE_PREC);
+        for (int n = 0; n < kCycles - 1; ++n) {
+            ASSERT_EQ(k.Step(Sense(0.19 * kDeg, 1.5708)), HESSI_CTRL_MODE_PREC) << n;
+        }
+        EXPECT_EQ(k.Step(Sense(0.19 * kDeg, 1.5708)), HESSI_CTRL_MODE_NORMAL);
+    }
+    {  // D-096: 0.25 deg with one 0.19-deg sample every 8 cycles, for 600 s: never Normal
+        Ctl k;
+        k.GoTo(HESSI_CTRL_MODE_PREC);
+        for (int n = 0; n < 4800; ++n) {
+            const double b = (n % 8 == 7) ? 0.19 * kDeg : 0.25 * kDeg;
+            ASSERT_EQ(k.Step(Sense(b, 1.5708)), HESSI_CTRL_MODE_PREC) << n;
+        }
+    }
+    {  // a sample above the gate at cycle 20 restarts the count: Normal 32 cycles after it
+        Ctl k;
+        k.GoTo(HESSI_CTRL_MODE_PREC);
+        int entered = -1;
+        for (int n = 0; n < 100 && entered < 0; ++n) {
+            const double b = (n == 20) ? 0.21 * kDeg : 0.19 * kDeg;
+            if (k.Step(Sense(b, 1.5708)) == HESSI_CTRL_MODE_NORMAL) {
+                entered = n;
+            }
+        }
+        EXPECT_EQ(entered, 20 + kCycles);
+    }
+    for (double beta : {0.1 * kDeg, 0.3 * kDeg}) {  // Spin: Normal / Idle flag 5 on the 32nd cycle
+        Ctl k;
+        k.GoTo(HESSI_CTRL_MODE_SPIN);
+        for (int n = 0; n < kCycles - 1; ++n) {
+            ASSERT_EQ(k.Step(Sense(beta, kOmegaS - 0.04)), HESSI_CTRL_MODE_SPIN) << n;
+        }
+        const uint8_t want = (beta < 0.2 * kDeg) ? HESSI_CTRL_MODE_NORMAL : HESSI_CTRL_MODE_IDLE;
+        EXPECT_EQ(k.Step(Sense(beta, kOmegaS - 0.04)), want);
+        EXPECT_EQ(k.c.to_idle_flag, (want == HESSI_CTRL_MODE_IDLE) ? 5u : 0u);
+    }
+    {  // Spin, beta alternating 0.19 / 0.21 deg in band: neither exit; leaving the band resets
+        Ctl k;
+        k.GoTo(HESSI_CTRL_MODE_SPIN);
+        for (int n = 0; n < 800; ++n) {
+            const double b = (n % 2 == 0) ? 0.19 * kDeg : 0.21 * kDeg;
+            ASSERT_EQ(k.Step(Sense(b, kOmegaS - 0.04)), HESSI_CTRL_MODE_SPIN) << n;
+        }
+        for (int n = 0; n < kCycles - 1; ++n) {
+            ASSERT_EQ(k.Step(Sense(0.1 * kDeg, kOmegaS - 0.04)), HESSI_CTRL_MODE_SPIN);
+        }
+        ASSERT_EQ(k.Step(Sense(0.1 * kDeg, kOmegaS - 0.06)), HESSI_CTRL_MODE_SPIN);  // out of band
+        for (int n = 0; n < kCycles - 1; ++n) {
+            ASSERT_EQ(k.Step(Sense(0.1 * kDeg, kOmegaS - 0.04)), HESSI_CTRL_MODE_SPIN) << n;
+        }
+        EXPECT_EQ(k.Step(Sense(0.1 * kDeg, kOmegaS - 0.04)), HESSI_CTRL_MODE_NORMAL);
     }
 }
 
@@ -467,6 +541,8 @@ TEST(HessiCtrl, AutonomousTransitionsOnlyTable61_HESSI_6_6_R8_HESSI_7_3_R1)
         k.GoTo(start);
         ASSERT_EQ(hessi_params_set(&k.p, HESSI_P_TIME_ACQ2PREC, 60.0), HESSI_PARAM_OK);
         ASSERT_EQ(hessi_params_set(&k.p, HESSI_P_TIME_ACQ2NORM, 0.5), HESSI_PARAM_OK);
+        // D-140 persistence shortened like TIME_ACQ2NORM (two cycles) so random inputs can hold it
+        ASSERT_EQ(hessi_params_set(&k.p, HESSI_P_TIME_BETA_PERSIST, 0.25), HESSI_PARAM_OK);
         for (int n = 0; n < 2000; ++n) {
             const double beta = (regime == 1) ? r.U(0.0, 0.004) : r.U(0.0, 0.02);
             const double om = (regime == 1) ? kOmegaS + r.U(-0.06, 0.06)
