@@ -68,6 +68,7 @@ void Start(gro_hltcon_state_t& s, const gro_hltcon_cfg_t& c, double delvtg = 100
 
 // HL-1: GRO-5.2.4.1-R2 (init), R17 (DELVTB, timer counts). RS = W exactly, RS2 = 0, DELVT = DELVTG + DELVK1 -
 // ACSINT after the first cycle, DELVTB = DELVTG + DELVK2 = 10 + 1.024 s -> ceil(11.024 / 0.128) = 87 counts.
+// Requirements: GRO-5.2.4.1-R2, GRO-5.2.4.1-R17.
 TEST(GroHltcon, HL1_InitSetsEstimatorAndCountdown_R2_R17)
 {
     gro_hltcon_state_t s;
@@ -93,6 +94,7 @@ TEST(GroHltcon, HL1_InitSetsEstimatorAndCountdown_R2_R17)
 }
 
 // HL-2: GRO-5.2.4.1-R3, R4, R5 bank gating: a bank off disables its OATs every cycle and freezes its axis.
+// Requirements: GRO-5.2.4.1-R3, GRO-5.2.4.1-R4, GRO-5.2.4.1-R5.
 TEST(GroHltcon, HL2_BankGating_R3_R4_R5)
 {
     gro_hltcon_state_t s;
@@ -126,6 +128,7 @@ TEST(GroHltcon, HL2_BankGating_R3_R4_R5)
 }
 
 // HL-3: GRO-5.2.4.1-R13 dead band from IH = 0 (ERR = -E with HKP = 1, HKR = 0; D-112).
+// Requirements: GRO-5.2.4.1-R13.
 TEST(GroHltcon, HL3_DeadBandFromRest_R13)
 {
     gro_hltcon_cfg_t c = PositionOnlyCfg();
@@ -155,6 +158,7 @@ TEST(GroHltcon, HL3_DeadBandFromRest_R13)
 
 // HL-4: GRO-5.2.4.1-R11, R12 hysteresis: IH = +1 holds while ERR <= -D3 and releases (no off-pulse that cycle)
 // when ERR > -D3; mirror for IH = -1.
+// Requirements: GRO-5.2.4.1-R11, GRO-5.2.4.1-R12.
 TEST(GroHltcon, HL4_Hysteresis_R11_R12)
 {
     gro_hltcon_cfg_t c = PositionOnlyCfg();
@@ -185,6 +189,7 @@ TEST(GroHltcon, HL4_Hysteresis_R11_R12)
 
 // HL-5: GRO-5.2.4.1-R6..R9 limiters. KRE (W - RS) >> RL1: RS1 = RL1 every cycle; RS2 = k KIRE RL1 until RL2,
 // reached after ceil(RL2 / (KIRE RL1)) = ceil(0.3 / 0.05) = 6 cycles; RS_k = RS_{k-1} + RL1 + RS2_k.
+// Requirements: GRO-5.2.4.1-R6, GRO-5.2.4.1-R7, GRO-5.2.4.1-R8, GRO-5.2.4.1-R9.
 TEST(GroHltcon, HL5_EstimatorLimiters_R6_R7_R8_R9)
 {
     gro_hltcon_cfg_t c;
@@ -219,6 +224,7 @@ TEST(GroHltcon, HL5_EstimatorLimiters_R6_R7_R8_R9)
 // HL-6: GRO-5.2.4.1-R6..R9 estimator. (a) constant W, no off-pulses: RS -> W geometrically (poles 0.7 +- 0.1j);
 // (b) with off-pulses and the truth rate changing by exactly DW IH per cycle: RS == W throughout; (c) a constant
 // disturbance d per cycle on top: RS2 -> d and W - RS -> -d (steady state of the recursion, worked in D-116).
+// Requirements: GRO-5.2.4.1-R6, GRO-5.2.4.1-R9.
 TEST(GroHltcon, HL6_EstimatorTracking_R6_R9)
 {
     gro_hltcon_cfg_t c;
@@ -261,6 +267,7 @@ TEST(GroHltcon, HL6_EstimatorTracking_R6_R9)
 
 // HL-7: GRO-5.2.4.1-R14, R15 countdown: DELVTG = 10 x 0.256 s, DELVK1 = 0: cycles 1..9 fire, cycle 10 all ICNTL
 // = 0 and ACADMDT = 6; with the default DELVK1 = 0.256 s, 10 cycles fire (DELVTG rounded up to whole cycles).
+// Requirements: GRO-5.2.4.1-R14, GRO-5.2.4.1-R15, GRO-5.2.4.1-R16.
 TEST(GroHltcon, HL7_CountdownEndsInTmmRequest_R14_R15)
 {
     for (double k1 : {0.0, 0.256}) {
@@ -292,6 +299,7 @@ TEST(GroHltcon, HL7_CountdownEndsInTmmRequest_R14_R15)
 
 // HL-8: GRO-5.2.4.1-R11..R13 polarity against the Table 4-1 geometry (CM at the origin), D-112: a positive E
 // (commanded ahead) gives a positive body torque on that axis, 169.48 N m.
+// Requirements: GRO-5.2.4.1-R11, GRO-5.2.4.1-R12, GRO-5.2.4.1-R13.
 TEST(GroHltcon, HL8_OffPulsePolarityFromTable41_R11_R12_R13)
 {
     const double arm_torque = kF * 0.381;  // 169.477 N m
@@ -309,6 +317,7 @@ TEST(GroHltcon, HL8_OffPulsePolarityFromTable41_R11_R12_R13)
 }
 
 // GRO-1.2.2-R2 inhibit: the law runs, nothing is enabled, HLCNT does not count.
+// Requirements: GRO-1.2.2-R2, GRO-5.2.4.1-R15.
 TEST(GroHltcon, InhibitForcesAllOatsOff_R1_2_2_R2)
 {
     gro_hltcon_state_t s;
@@ -326,6 +335,7 @@ TEST(GroHltcon, InhibitForcesAllOatsOff_R1_2_2_R2)
 
 // D-115: the bank predicate (a burn with both banks off is refused by the caller); stepping anyway enables
 // nothing and is counted; timer counts.
+// Requirements: GRO-5.2.4.1-R4, GRO-5.2.4.1-R17.
 TEST(GroHltcon, BurnPredicateAndTimerCounts)
 {
     EXPECT_EQ(gro_hltcon_burn_allowed(0u, 0u), 0);
@@ -349,6 +359,7 @@ TEST(GroHltcon, BurnPredicateAndTimerCounts)
 
 // D-115 bad data: NaN / inf in E, W or WC of an axis: no off-pulse on it, estimator held, IH = 0, counted; the
 // countdown continues. Bad flags refuse the cycle with every ICNTL 0.
+// Requirements: GRO-5.2.4.1-R5.
 TEST(GroHltcon, BadInputNoOffPulseStateHeld)
 {
     const double nan = std::numeric_limits<double>::quiet_NaN();
@@ -423,6 +434,7 @@ TEST(GroHltcon, LoadAndDelvtgRejectOutOfRangeStateUnchanged)
 // for one cycle. Paper figures (D-116), written before the run: off-pulse duty of OAT 2 = 8.896 / (8.896 +
 // 162.80) = 5.18 % (the torque balance: all on +0.020 F, B off -0.366 F); |E_Y| <= D1 + HKR DW / 2 + 2.9e-4
 // rad = 2.30e-3 rad; roll undisturbed: no roll off-pulse; burn length DELVTG + DELVK1 = whole cycles.
+// Requirements: GRO-5.2.4.1-R6, GRO-5.2.4.1-R10, GRO-5.2.4.1-R13, GRO-1.2.1.8-R1, GRO-1.2.2.7-R1.
 TEST(GroHltcon, ClosedLoopCmOffsetDutyAndExcursion_D116)
 {
     const double iyy = 82440.0, T = 0.256, delay = 0.128, cgx = 0.005;

@@ -79,6 +79,7 @@ int AxisOf(uint8_t u, uint8_t v)
 
 // LL-1: GRO-5.2.4.2-R2 (filter states = WC - W at init), R6 (filter). Constant rate error: WF == x from the
 // first cycle (unity DC gain, no transient); a step 0 -> x gives WF = LCC x, 3 LCC x, 4 LCC x - LCB LCC x.
+// Requirements: GRO-5.2.4.2-R2, GRO-5.2.4.2-R6.
 TEST(GroLltcon, LL1_FilterDcGainAndStepResponse_R2_R6)
 {
     gro_lltcon_state_t s;
@@ -105,6 +106,7 @@ TEST(GroLltcon, LL1_FilterDcGainAndStepResponse_R2_R6)
 }
 
 // LL-2: GRO-5.2.4.2-R8 relay with hysteresis; R5 (limit) and R7; D-112 sign (S = LKP (-E)).
+// Requirements: GRO-5.2.4.2-R5, GRO-5.2.4.2-R7, GRO-5.2.4.2-R8.
 TEST(GroLltcon, LL2_RelayThresholdAndHysteresis_R5_R7_R8)
 {
     gro_lltcon_state_t s;
@@ -135,6 +137,7 @@ TEST(GroLltcon, LL2_RelayThresholdAndHysteresis_R5_R7_R8)
 }
 
 // LL-3: GRO-5.2.4.2-R11 (steps 1-11), all 32 (previous state, R, P, Y) cases against the prose rule; SS one-hot.
+// Requirements: GRO-5.2.4.2-R11.
 TEST(GroLltcon, LL3_TransitionTruthTableMatchesSeedProse_R11)
 {
     const uint8_t uv[4][2] = {{0, 0}, {0, 1}, {1, 0}, {1, 1}};  // none, X, Y, Z
@@ -151,6 +154,7 @@ TEST(GroLltcon, LL3_TransitionTruthTableMatchesSeedProse_R11)
 }
 
 // LL-4: GRO-5.2.4.2-R10, R12, R13 multiple firing with CSL (D-113 reconstruction of Figure 5-10).
+// Requirements: GRO-5.2.4.2-R10, GRO-5.2.4.2-R12, GRO-5.2.4.2-R13.
 TEST(GroLltcon, LL4_MultipleFiringSequences_R10_R12_R13)
 {
     auto run = [](const std::array<int32_t, 3>& csl, double ex, double ey, double ez, int n) {
@@ -179,6 +183,7 @@ TEST(GroLltcon, LL4_MultipleFiringSequences_R10_R12_R13)
 }
 
 // LL-5: GRO-5.2.4.2-R4 (LLF), R13 (none when SS_4 = 1), R15 (LLCNT, D-113), GRO-1.2.2-R2 (inhibit).
+// Requirements: GRO-5.2.4.2-R4, GRO-5.2.4.2-R13, GRO-5.2.4.2-R15, GRO-1.2.2-R2.
 TEST(GroLltcon, LL5_LlfNoneInhibitAndLlcnt_R4_R13_R15_Inhibit)
 {
     gro_lltcon_state_t s;
@@ -219,6 +224,7 @@ TEST(GroLltcon, LL5_LlfNoneInhibitAndLlcnt_R4_R13_R15_Inhibit)
 
 // LL-6: GRO-5.2.4.2-R6..R8 direction with the default gains; D-112. A positive body rate is damped by a
 // negative rotation; a positive attitude error (commanded ahead of actual) needs a positive rotation.
+// Requirements: GRO-5.2.4.2-R6, GRO-5.2.4.2-R7, GRO-5.2.4.2-R8.
 TEST(GroLltcon, LL6_DirectionRateAndPosition_R6_R7_R8_D112)
 {
     for (int ax = 0; ax < 3; ++ax) {
@@ -238,6 +244,7 @@ TEST(GroLltcon, LL6_DirectionRateAndPosition_R6_R7_R8_D112)
 
 // D-113 pair table: the default valve masks give torque about the commanded axis with the commanded sign and
 // none about the others (Table 4-1 positions, cant 29 deg, theta = 0, both sides).
+// Requirements: GRO-5.2.4.2-R13.
 TEST(GroLltcon, PairMasksTorqueTheCommandedAxis)
 {
     const double pos[8][3] = {{1.659, 1.546, -0.475},  {-1.659, 1.546, -0.475}, {-1.659, -1.546, -0.475},
@@ -272,6 +279,7 @@ TEST(GroLltcon, PairMasksTorqueTheCommandedAxis)
 
 // Bad data (D-113): NaN / inf in E, W or WC of an axis: no request from it, its state held, counted; other
 // axes still served. Bad set / LLF: the cycle is refused.
+// Requirements: GRO-5.2.4.2-R4.
 TEST(GroLltcon, BadInputCountedNoFiringStateHeld)
 {
     const double nan = std::numeric_limits<double>::quiet_NaN();
@@ -358,6 +366,7 @@ TEST(GroLltcon, LoadAndCslRejectOutOfRangeStateUnchanged)
 //   X's 24.8 and Y's 30.1 reversal pulses and its own 62.0, 116.9 cycles);
 //   peak |attitude| <= omega0^2 / (2 alpha / 3) + 2 T omega0 = (2.29, 2.75, 7.29) deg;
 //   after 200 s: |E| <= 0.5 deg + 3 dw * 2 T, |rate| <= 3 dw.
+// Requirements: GRO-5.2.4.2-R5, GRO-5.2.4.2-R6, GRO-5.2.4.2-R7, GRO-5.2.4.2-R8, GRO-5.2.4.2-R9, GRO-1.2.2.6-R1.
 TEST(GroLltcon, ClosedLoopTmmRateDampingAndLimitCycle_D114)
 {
     const double inertia[3] = {54696.0, 82440.0, 100991.0};

@@ -110,6 +110,7 @@ constexpr double kT = 0.256;
 
 // TH-1: GRO-5.2.4.3-R2 (init latches DINIT, WCI, TTURN), R3/R4 (no turn while TF <= TTURNS: DTCP held, WC = 0;
 // D-110), R8 (WC = WCS once turning).
+// Requirements: GRO-5.2.4.3-R2, GRO-5.2.4.3-R3, GRO-5.2.4.3-R4, GRO-5.2.4.3-R8.
 TEST(GroThrustr, TH1_InitLatchesAndHoldsUntilTturn_R2_R3_R4_R8)
 {
     gro_thrustr_state_t s;
@@ -143,6 +144,7 @@ TEST(GroThrustr, TH1_InitLatchesAndHoldsUntilTturn_R2_R3_R4_R8)
 // TH-2: GRO-5.2.4.3-R5, R6, R7 against the exact rotation; D-111. N = 1000 steps at |w| = 0.01 rad/s about a
 // generic axis from a generic q0. The literal printed form (toggle + "- C3 DTCP4") misses the same oracle by
 // orders of magnitude.
+// Requirements: GRO-5.2.4.3-R5, GRO-5.2.4.3-R6, GRO-5.2.4.3-R7.
 TEST(GroThrustr, TH2_PropagationMatchesExactRotation_LiteralFails_R5_R6_R7)
 {
     double q0[4] = {0.3, -0.5, 0.1, 0.8};
@@ -183,6 +185,7 @@ TEST(GroThrustr, TH2_PropagationMatchesExactRotation_LiteralFails_R5_R6_R7)
 }
 
 // TH-3: GRO-5.2.4.3-R6 (q4 >= 0), R7 (normalisation): 1e4 steps at the largest accepted rate.
+// Requirements: GRO-5.2.4.3-R6, GRO-5.2.4.3-R7.
 TEST(GroThrustr, TH3_NormAndSignOver1e4Steps_R6_R7)
 {
     gro_thrustr_state_t s;
@@ -202,6 +205,7 @@ TEST(GroThrustr, TH3_NormAndSignOver1e4Steps_R6_R7)
 // TH-4: GRO-5.2.4.3-R5 series accuracy. One step from identity about X with half-angle B: exact result
 // (sin B, 0, 0, cos B). Hand bound: the series drop B^6/720 in cos and B^7/5040 in sin, normalisation
 // first order: error < B^6/720 (1.4e-9 at B = 0.1).
+// Requirements: GRO-5.2.4.3-R5.
 TEST(GroThrustr, TH4_SeriesAccuracyOneStep_R5)
 {
     for (double b : {1e-4, 1e-3, 0.01, 0.05, 0.1}) {
@@ -217,6 +221,7 @@ TEST(GroThrustr, TH4_SeriesAccuracyOneStep_R5)
 }
 
 // TH-5: GRO-5.2.4.3-R8, R9: after TTURN, WC equals WCS exactly every cycle; TCPON re-initialises DTCP.
+// Requirements: GRO-5.2.4.3-R8, GRO-5.2.4.3-R2.
 TEST(GroThrustr, TH5_WcEqualsWcsAfterTturnAndTcponRestarts_R8_R2)
 {
     gro_thrustr_state_t s;
@@ -241,6 +246,7 @@ TEST(GroThrustr, TH5_WcEqualsWcsAfterTturnAndTcponRestarts_R8_R2)
 }
 
 // Bad input (issue 14 "DINIT that is not a unit quaternion"): refused, counted, state unchanged.
+// Requirements: GRO-5.2.4.3-R2.
 TEST(GroThrustr, BadDinitWciTturnRefusedStateUnchanged)
 {
     gro_thrustr_state_t s;
