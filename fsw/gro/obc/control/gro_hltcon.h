@@ -23,7 +23,8 @@
  *   refused by the caller: it would count down with every OAT disabled); DELVTG from the ground:
  *   gro_hltcon_set_delvtg; DBC table: gro_hltcon_load; VCM entry (HLTINIT, Table 5-6):
  *   gro_hltcon_request_init.
- *   each cycle: gro_hltcon_input_t { E (gro_atterr_state_t.e[0..1]), W (GYRCOMP rates X, Y), WC
+ *   each cycle: gro_hltcon_input_t { E (gro_atterr_state_t.e[0..1]), W (gro_gyro_state_t.w[0..1]; NaN for an
+ *   axis with axis_bad or without rates_valid: no off-pulse on it), WC
  *   (gro_thrustr_state_t.wc[0..1]), B1ON, B2ON (App. D commands), inhibit (GRO-1.2.2-R2) }.
  *   after the step: s->icntl[0..3] -> OBC_OAT ICNTL bits 0..3 (OAT A..D) with BANK1 = B1ON, BANK2 = B2ON,
  *   ARM = 1 while the burn runs; s->acadmdt = 6 -> MODECON (VCM -> TMM, priority 4); at the HLTINIT cycle

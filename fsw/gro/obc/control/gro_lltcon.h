@@ -29,7 +29,8 @@
  *
  * Interface for the caller (the executive, after THRUSTR, ATTERR and GYRCOMP, every 256 ms in modes 6, 7;
  * R1, R14: the command goes out in the same cycle):
- *   each cycle: gro_lltcon_input_t { E (gro_atterr_state_t.e), W (GYRCOMP compensated rates), WC
+ *   each cycle: gro_lltcon_input_t { E (gro_atterr_state_t.e), W (gro_gyro_state_t.w; NaN for an axis with
+ *   gro_gyro_state_t.axis_bad or without rates_valid, so that axis fires nothing), WC
  *   (gro_thrustr_state_t.wc), LLF_i and the parameter set j (MODECON: Table 5-6 TMM LLF = 1 1 1, j = 1;
  *   VCM j = 2, LLF1 = 0 if B2ON, LLF2 = 0 if B1ON), the thruster drive inhibit (GRO-1.2.2-R2), the ACT side }
  *   mode entry (LLTINIT, Table 5-6): gro_lltcon_request_init; CSLX/Y/Z: gro_lltcon_set_csl; DBC tables:

@@ -20,7 +20,8 @@
  *              kinematics q' = 0.5 Omega(w) q, proven by TH-2 against the exact rotation)
  *              q4 < 0 -> q = -q (R6); q = 0.5 (3 - |q|^2) q (R7); WC = WCS (R8)
  * Rate and order (R1): every 256 ms in modes 6 and 7, before ATTERR (the caller's schedule, Table 5-5).
- * Outputs (R9): dtcp -> gro_atterr_step(..., dtcp, ...) in modes 6, 7; wc -> gro_lltcon / gro_hltcon.
+ * Outputs (R9): dtcp -> gro_atterr_step(..., dtcp, ...) in modes 6, 7 (valid = 1 after the first step, which
+ * always initialises at power-on: TCPINIT = 1); wc -> gro_lltcon / gro_hltcon input wc.
  *
  * Interface for the caller (the executive):
  *   ground commands (App. D): Q1..Q4 -> gro_thrustr_set_dinit (only a unit quaternion is taken: collect the

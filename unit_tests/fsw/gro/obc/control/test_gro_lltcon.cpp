@@ -222,6 +222,33 @@ TEST(GroLltcon, LL5_LlfNoneInhibitAndLlcnt_R4_R13_R15_Inhibit)
     EXPECT_EQ(s.out.valve_mask, 0x90u);  // B side: ACT 5 + 8
 }
 
+// GRO-5.2.4.2-R3: CP/CN are reset every pass, so an axis whose LLF drops to 0 while it was firing stops at once
+// (its old CN does not survive into the arbitration), and one whose error vanishes stops although C > 1.
+// Requirements: GRO-5.2.4.2-R3, GRO-5.2.4.2-R4.
+TEST(GroLltcon, FlagsResetEveryPass_R3_R4)
+{
+    gro_lltcon_state_t s;
+    gro_lltcon_init(&s);
+    gro_lltcon_cfg_t c = PositionOnlyCfg(0.0);
+    ASSERT_EQ(gro_lltcon_load(&s, &c), GRO_LLTCON_OK);
+    ASSERT_EQ(gro_lltcon_set_csl(&s, 0, 5), GRO_LLTCON_OK);
+    gro_lltcon_input_t in = In(-2.0, 0.0, 0.0);
+    ASSERT_EQ(gro_lltcon_step(&s, &in), GRO_LLTCON_OK);
+    ASSERT_EQ(s.out.cmd, GRO_LLT_CMD_NX);
+    ASSERT_EQ(s.c, 5u);
+    in.llf[0] = 0u;
+    ASSERT_EQ(gro_lltcon_step(&s, &in), GRO_LLTCON_OK);
+    EXPECT_EQ(s.out.cmd, GRO_LLT_CMD_NONE);
+    EXPECT_EQ(s.cn[0], 0u);
+    EXPECT_EQ(s.ss[3], 1u);
+    in = In(-2.0, 0.0, 0.0);
+    ASSERT_EQ(gro_lltcon_step(&s, &in), GRO_LLTCON_OK);
+    ASSERT_EQ(s.out.cmd, GRO_LLT_CMD_NX);
+    in = In(0.0, 0.0, 0.0);  // S = 0 < 1 - LHY: released, C = 5 notwithstanding
+    ASSERT_EQ(gro_lltcon_step(&s, &in), GRO_LLTCON_OK);
+    EXPECT_EQ(s.out.cmd, GRO_LLT_CMD_NONE);
+}
+
 // LL-6: GRO-5.2.4.2-R6..R8 direction with the default gains; D-112. A positive body rate is damped by a
 // negative rotation; a positive attitude error (commanded ahead of actual) needs a positive rotation.
 // Requirements: GRO-5.2.4.2-R6, GRO-5.2.4.2-R7, GRO-5.2.4.2-R8.
