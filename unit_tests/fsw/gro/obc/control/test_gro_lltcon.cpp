@@ -447,3 +447,48 @@ TEST(GroLltcon, ClosedLoopTmmRateDampingAndLimitCycle_D114)
         RecordProperty(a + "_late_w_over_dw", std::to_string(late_w[i] / dw));
     }
 }
+
+// VCM yaw hold at unit level (D-114): set j = 2, LLF = (0, 0, 1) (both OAT banks on), a constant yaw disturbance
+// of 14 N m (the largest OAT disturbance torque of Sec 1.2.1.8) on I_zz = 100991 kg m^2, pulses 128 ms late.
+// Paper figures (D-114), written before the run: the mean pulse torque balances the disturbance, so C.LLTN_Z in
+// 14 / 33.34 = 42.0 % of the cycles (+-0.5 %) and never C.LLTP_Z once settled; S stays within [0.15, 1.42]
+// and the rate within +-1e-4 rad/s (two cycles of overshoot on each side), so |E_Z| <= (1.42 + 5916 x 1e-4) /
+// LKP = 1.0 deg.
+// Requirements: GRO-5.2.4.2-R4, GRO-5.2.4.2-R9, GRO-1.2.2.7-R1.
+TEST(GroLltcon, ClosedLoopVcmYawAgainstOatDisturbance_D114)
+{
+    const double izz = 100991.0, tz = 33.33996, td = 14.0, T = 0.256, delay = 0.128;
+    double th = 0.0, w = 0.0, acc_prev = td / izz, e_max = 0.0;
+    int n_neg = 0, n_pos = 0;
+    const int settle = 400, n = 4000;
+    gro_lltcon_state_t s;
+    gro_lltcon_init(&s);
+    for (int k = 0; k < settle + n; ++k) {
+        gro_lltcon_input_t in = In(0.0, 0.0, -th);
+        in.set = 2u;
+        in.llf[0] = in.llf[1] = 0u;
+        in.w[2] = w;
+        ASSERT_EQ(gro_lltcon_step(&s, &in), GRO_LLTCON_OK);
+        ASSERT_TRUE(s.out.cmd == GRO_LLT_CMD_NONE || s.out.cmd == GRO_LLT_CMD_PZ || s.out.cmd == GRO_LLT_CMD_NZ);
+        double u = 0.0;
+        if (s.out.cmd == GRO_LLT_CMD_NZ) u = -tz;
+        if (s.out.cmd == GRO_LLT_CMD_PZ) u = tz;
+        const double acc_new = (td + u) / izz;
+        th += w * delay + 0.5 * acc_prev * delay * delay;
+        w += acc_prev * delay;
+        th += w * (T - delay) + 0.5 * acc_new * (T - delay) * (T - delay);
+        w += acc_new * (T - delay);
+        acc_prev = acc_new;
+        e_max = std::max(e_max, std::fabs(th));
+        if (k >= settle) {
+            n_neg += (s.out.cmd == GRO_LLT_CMD_NZ);
+            n_pos += (s.out.cmd == GRO_LLT_CMD_PZ);
+        }
+    }
+    const double duty = static_cast<double>(n_neg) / n;
+    EXPECT_NEAR(duty, td / tz, 0.005);
+    EXPECT_EQ(n_pos, 0);
+    EXPECT_LE(e_max, 1.0 * kDeg);
+    RecordProperty("yaw_duty", std::to_string(duty));
+    RecordProperty("yaw_e_max_deg", std::to_string(e_max / kDeg));
+}
