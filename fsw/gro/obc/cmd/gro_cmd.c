@@ -382,3 +382,22 @@ gro_cmd_status_t gro_cmd_apply(gro_cmd_t *c, gro_cmd_vars_t *v, const uint8_t *f
     }
     return st;
 }
+
+/* The consumer of an accepted command refused it (GRO-D-R4: MODECON's validity test for a mode command):
+ * the last acknowledgement becomes a rejection with status st and the value now in effect, which the
+ * caller has restored; the counters move from accepted to rejected. */
+int gro_cmd_refuse_last(gro_cmd_t *c, gro_cmd_status_t st, uint32_t value_bits)
+{
+    if ((c == NULL) || (c->ack.status != (uint8_t)GRO_CMD_ST_ACCEPTED) || (c->accepted == 0u) ||
+        (st == GRO_CMD_ST_ACCEPTED) || (st == GRO_CMD_ST_PENDING) || ((uint32_t)st >= (uint32_t)GRO_CMD_ST_COUNT)) {
+        return -1;
+    }
+    c->accepted--;
+    c->rejected_total++;
+    c->rejected[st]++;
+    c->last_reject_opcode = c->ack.opcode;
+    c->last_reject_status = (uint8_t)st;
+    c->ack.status = (uint8_t)st;
+    c->ack.value_bits = value_bits;
+    return 0;
+}

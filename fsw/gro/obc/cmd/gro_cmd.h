@@ -41,7 +41,7 @@ typedef enum {
     GRO_CMD_ST_NOT_FINITE = 4,     /* R*4 / R*8 NaN or Inf */
     GRO_CMD_ST_WRONG_TYPE = 5,     /* CMD_TYPE differs from the dictionary type (GRO-D-R3) */
     GRO_CMD_ST_BAD_LENGTH = 6,     /* frame length != 8 or no frame */
-    GRO_CMD_ST_NOT_ALLOWED = 7,    /* not in the allowed set (SAnPER) */
+    GRO_CMD_ST_NOT_ALLOWED = 7,    /* not in the allowed set (SAnPER); a mode command MODECON refuses (GRO-D-R4) */
     GRO_CMD_ST_SEQUENCE = 8,       /* R*8 second half without a matching first half */
     GRO_CMD_ST_PENDING = 9,        /* R*8 first half staged (not a rejection) */
     GRO_CMD_ST_RESERVED = 10,      /* fixed-value command with CMD_VALUE != 0 */
@@ -84,6 +84,12 @@ void gro_cmd_init(gro_cmd_t *c);
 /* Decodes and applies one GND_CMD frame; returns the acknowledgement status (also in c->ack).
  * c or v NULL: returns GRO_CMD_ST_BAD_LENGTH and touches nothing. GRO-D-R1..R7. */
 gro_cmd_status_t gro_cmd_apply(gro_cmd_t *c, gro_cmd_vars_t *v, const uint8_t *frame, size_t len);
+
+/* The consumer refused the command just accepted (GRO-D-R4: MODECON's validity test decides a mode
+ * command): the last ack becomes a rejection with status st (not ACCEPTED or PENDING) and value_bits (the
+ * value the caller has restored), counted as rejected instead of accepted. Returns 0, or -1 (nothing
+ * changed) when the last ack was not an acceptance or st is not a rejection. */
+int gro_cmd_refuse_last(gro_cmd_t *c, gro_cmd_status_t st, uint32_t value_bits);
 
 /* Descriptor of an opcode, NULL when unknown. */
 const gro_cmd_desc_t *gro_cmd_desc(uint16_t opcode);

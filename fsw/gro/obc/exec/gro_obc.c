@@ -2,7 +2,7 @@
  * gro_obc.c - the GRO OBC flight node: the executive (seed Sec 5.1, Table 5-5; D-059, D-069).
  *
  * One minor frame per STEP: the functions of Table 5-5 due in the frame, in row order (gro_sched.h), the
- * ATTEST wiring (Table 5-3 inputs, gro_attest + gro_attmeas) and the MODECON stand-in, each followed by
+ * ATTEST wiring (Table 5-3 inputs, gro_attest + gro_attmeas) and MODECON with its bus commands, each followed by
  * the telemetry that reports it. The node's other roles: bus receive gro_obc_rx.c, command variables and
  * the DBC patch gro_obc_cmds.c, telemetry packing and the transmit queue gro_obc_tlm.c (shared
  * declarations: gro_obc_priv.h). See gro_obc.h for the design.
@@ -12,6 +12,7 @@
 #include <math.h>
 #include <string.h>
 
+#include "gro_icd.h"
 #include "gro_obc_priv.h"
 #include "gro_sched.h"
 
@@ -52,7 +53,8 @@ void gro_obc_init(gro_obc_t *obc)
     gro_atterr_init(&obc->aerr);
     obc->qoa[3] = 1.0; /* ACAD = observatory axes until a misalignment is loaded */
     memcpy(obc->epa, obc->kin.epa, sizeof(obc->epa));
-    obc->acadmd = 0u;  /* GRO-5.2.4.6-R4: the first MODECON cycle enters SM */
+    gro_modecon_init(&obc->mc); /* GRO-5.2.4.6-R4: the first MODECON cycle enters SM */
+    obc->acadmd = obc->mc.acadmd;
     obc->stardat_last = 1u;
     gro_obc_tlm_init(obc);
     /* the variables the functions were initialised with are App. D's defaults: nothing to push */
@@ -61,18 +63,228 @@ void gro_obc_init(gro_obc_t *obc)
 
 /* ---------------------------------------------------------------- executive */
 
-/* Stand-in for MODECON until mode control exists: the first cycle enters SM with the SM entry
- * flags of Table 5-6 (GRO-5.2.4.6-R4, R19). */
-static void modecon_minimal(gro_obc_t *obc)
+/* ---------------------------------------------------------------- MODECON (issue 14, D-120..D-126) */
+
+int gro_obc_commands_actuators(const gro_obc_t *obc)
 {
-    if (obc->acadmd == 0u) {
-        obc->acadmd = 1u;
-        gro_gyro_request_init(&obc->gyro);    /* GYRINIT = 1 */
-        gro_gyro_request_fltinit(&obc->gyro); /* FLTINIT = 1 */
-        gro_attest_request_init(&obc->att);    /* FLTINIT = 1 (ATTEST A-1) */
-        gro_tacpro_request_init(&obc->tach);  /* MINIT = 1 */
-        gro_staravg_mode_entry(&obc->staravg); /* ISTCNT = 0, STRAVG = 0 */
+    return (obc != NULL && obc->acadmd != GRO_MODE_SRPM && obc->acadmd != GRO_MODE_SHM) ? 1 : 0;
+}
+
+/* OBC_ACT carrying only the PE levels (no valve, on-time 0): C.LLTD / C.LLTE / C.LLTDR / C.LLTDP and the
+ * B-side thruster switch (digest I 0x040 b4). */
+static void send_pe_act(gro_obc_t *obc)
+{
+    uint8_t buf[8];
+    struct gro_icd_obc_act_t a;
+    memset(&a, 0, sizeof(a));
+    a.act_seq = ++obc->seq_act;
+    a.llt_en = obc->pe_llt_en;
+    a.roll_dis = obc->pe_roll_dis;
+    a.pitch_dis = obc->pe_pitch_dis;
+    a.b_side_set = obc->pe_b_side;
+    gro_obc_tx_push(obc, GRO_ICD_OBC_ACT_FRAME_ID, buf, gro_icd_obc_act_pack(buf, &a, sizeof(buf)));
+}
+
+/* C.HLTD: every OAT off (ARM = 0, no fire bit, timer 0), the bank and per-OAT enables as commanded. */
+static void send_hltd(gro_obc_t *obc)
+{
+    uint8_t buf[8];
+    struct gro_icd_obc_oat_t o;
+    unsigned i;
+    memset(&o, 0, sizeof(o));
+    o.bank1 = obc->v.b1on ? 1u : 0u;
+    o.bank2 = obc->v.b2on ? 1u : 0u;
+    for (i = 0u; i < 4u; ++i) {
+        o.chl |= (uint8_t)((obc->v.chl[i] ? 1u : 0u) << i);
     }
+    o.timer_load = 0u;
+    o.oat_seq = ++obc->seq_oat;
+    gro_obc_tx_push(obc, GRO_ICD_OBC_OAT_FRAME_ID, buf, gro_icd_obc_oat_pack(buf, &o, sizeof(buf)));
+}
+
+static void send_hw(gro_obc_t *obc, uint8_t group, uint8_t mask, uint8_t value)
+{
+    uint8_t buf[8];
+    struct gro_icd_obc_hw_cmd_t h;
+    memset(&h, 0, sizeof(h));
+    h.hw_seq = ++obc->seq_hw;
+    h.hw_group = group;
+    h.hw_mask = mask;
+    h.hw_value = value;
+    gro_obc_tx_push(obc, GRO_ICD_OBC_HW_CMD_FRAME_ID, buf, gro_icd_obc_hw_cmd_pack(buf, &h, sizeof(buf)));
+}
+
+/* TRWD(1..4, k) for axis k as OBC_ACE_TRWD_X/Y/Z (LSB 2^-14, saturated to the field). */
+static int16_t trwd_count(double x)
+{
+    const double c = x / GRO_ICD_OBC_ACE_TRWD_X_TRWD1_SCALE;
+    if (!(c > -32768.0)) {
+        return (int16_t)-32768;
+    }
+    if (c > 32767.0) {
+        return (int16_t)32767;
+    }
+    return (int16_t)lround(c);
+}
+
+static void send_trwd(gro_obc_t *obc, const double trwd[GRO_MC_WHEELS][GRO_MC_AXES])
+{
+    static const uint32_t ids[3] = {GRO_ICD_OBC_ACE_TRWD_X_FRAME_ID, GRO_ICD_OBC_ACE_TRWD_Y_FRAME_ID,
+                                    GRO_ICD_OBC_ACE_TRWD_Z_FRAME_ID};
+    unsigned k;
+    for (k = 0u; k < GRO_MC_AXES; ++k) {
+        uint8_t buf[8];
+        struct gro_icd_obc_ace_trwd_x_t t; /* X, Y and Z have the same layout */
+        t.trwd1 = trwd_count(trwd[0][k]);
+        t.trwd2 = trwd_count(trwd[1][k]);
+        t.trwd3 = trwd_count(trwd[2][k]);
+        t.trwd4 = trwd_count(trwd[3][k]);
+        gro_obc_tx_push(obc, ids[k], buf, gro_icd_obc_ace_trwd_x_pack(buf, &t, sizeof(buf)));
+    }
+}
+
+/* The commands MODECON issued this cycle on the bus (Table 5-8, R18, R21, R25..R27; digest I sec 3.1 hand-
+ * over order: TRWD, C.RWON_i, then OBC_ACE_MODE with IGF, FAILW and the BMC request, all in one tick). */
+static void send_mode_commands(gro_obc_t *obc)
+{
+    const gro_modecon_out_t *o = &obc->mc.out;
+    const uint32_t c = o->cmds;
+    if (c == 0u) {
+        return;
+    }
+    if ((c & (GRO_MC_C_LLTD | GRO_MC_C_LLTE | GRO_MC_C_LLTDR | GRO_MC_C_LLTDP | GRO_MC_C_LLTB)) != 0u) {
+        if ((c & (GRO_MC_C_LLTD | GRO_MC_C_LLTE)) != 0u) {
+            obc->pe_llt_en = (c & GRO_MC_C_LLTE) ? 1u : 0u;
+            obc->pe_roll_dis = 0u;
+            obc->pe_pitch_dis = 0u;
+        }
+        if ((c & GRO_MC_C_LLTDR) != 0u) {
+            obc->pe_roll_dis = 1u;
+        }
+        if ((c & GRO_MC_C_LLTDP) != 0u) {
+            obc->pe_pitch_dis = 1u;
+        }
+        if ((c & GRO_MC_C_LLTB) != 0u) {
+            obc->pe_b_side = 1u;
+        }
+        send_pe_act(obc);
+    }
+    if ((c & GRO_MC_C_HLTD) != 0u) {
+        send_hltd(obc);
+    }
+    if ((c & GRO_MC_C_RWTZ) != 0u) {
+        uint8_t buf[8];
+        struct gro_icd_obc_rw_t r;
+        memset(&r, 0, sizeof(r));
+        gro_obc_tx_push(obc, GRO_ICD_OBC_RW_FRAME_ID, buf, gro_icd_obc_rw_pack(buf, &r, sizeof(buf)));
+    }
+    if ((c & GRO_MC_C_MGTZ) != 0u) {
+        uint8_t buf[8];
+        struct gro_icd_obc_mta_t m;
+        memset(&m, 0, sizeof(m));
+        m.mta_tde_side = obc->mta_tde_side;
+        m.mta_zero_cmd = 1u;
+        m.mta_seq = ++obc->seq_mta;
+        gro_obc_tx_push(obc, GRO_ICD_OBC_MTA_FRAME_ID, buf, gro_icd_obc_mta_pack(buf, &m, sizeof(buf)));
+    }
+    if ((c & GRO_MC_C_GHR) != 0u) {
+        send_hw(obc, 1u, 0x07u, 0u); /* IRU range of gyros 1..3 = high (digest I 0x048 example) */
+    }
+    if ((c & GRO_MC_C_FWRWX) != 0u && o->trwd_valid) {
+        send_trwd(obc, o->trwd);
+    }
+    if ((c & GRO_MC_C_RWON) != 0u) {
+        send_hw(obc, 3u, o->rwon, o->rwon); /* RW power on for the wheels in rwon */
+    }
+    if ((c & (GRO_MC_C_FWRWS | GRO_MC_C_FWTHR | GRO_MC_C_BSIDE | GRO_MC_C_LLTB | GRO_MC_C_FWGYR |
+              GRO_MC_C_FWSRP | GRO_MC_C_FWSH)) != 0u) {
+        uint8_t buf[8];
+        struct gro_icd_obc_ace_mode_t a;
+        unsigned i;
+        memset(&a, 0, sizeof(a));
+        a.mode_seq = ++obc->seq_ace_mode;
+        if ((c & GRO_MC_C_FWSRP) != 0u) {
+            a.bmc_req = 1u; /* C.FWSRP */
+        } else if ((c & GRO_MC_C_FWSH) != 0u) {
+            a.bmc_req = 4u; /* C.FWSH */
+        } else if (o->entered != 0u && o->entered != GRO_MODE_SRPM && o->entered != GRO_MODE_SHM) {
+            a.bmc_req = 0u; /* an OBC mode: release (digest I K27) */
+        } else {
+            a.bmc_req = 255u; /* SRPM/SHM entry waiting for SYNCK: no change yet */
+        }
+        if ((c & (GRO_MC_C_FWRWS | GRO_MC_C_FWTHR)) != 0u) {
+            a.ilatch_req = (c & GRO_MC_C_FWTHR) ? 1u : 0u;
+            a.ilatch_valid = 1u;
+        }
+        a.b_acad = (c & GRO_MC_C_BSIDE) ? 1u : 0u;
+        a.b_llt = (c & GRO_MC_C_LLTB) ? 1u : 0u;
+        if ((c & GRO_MC_C_FWGYR) != 0u) {
+            a.igf_valid = 1u;
+            for (i = 0u; i < 6u; ++i) {
+                a.igf_req |= (uint8_t)((o->igf[i] ? 1u : 0u) << i);
+            }
+            a.failw_req = o->failw;
+        }
+        a.trwd_valid = ((c & GRO_MC_C_FWRWX) != 0u && o->trwd_valid) ? 1u : 0u;
+        gro_obc_tx_push(obc, GRO_ICD_OBC_ACE_MODE_FRAME_ID, buf, gro_icd_obc_ace_mode_pack(buf, &a, sizeof(buf)));
+    }
+}
+
+/* Table 5-6 flags for the functions that exist (GRO-5.2.4.6-R16, R33); each one acted on is cleared in the
+ * MODECON state, the others stay there for the control laws (gro_obc.h). */
+static void apply_entry_flags(gro_obc_t *obc)
+{
+    gro_modecon_flags_t *f = &obc->mc.f;
+    unsigned i;
+    if (f->gyrinit) {
+        gro_gyro_request_init(&obc->gyro); /* GYRINIT */
+        f->gyrinit = 0u;
+    }
+    if (f->fltinit) {
+        gro_gyro_request_fltinit(&obc->gyro); /* FLTINIT (the gyro prefilter restarts with the filter) */
+        gro_attest_request_init(&obc->att);   /* FLTINIT (ATTEST A-1) */
+        f->fltinit = 0u;
+    }
+    if (f->mominit) {
+        gro_tacpro_request_init(&obc->tach); /* MOMINIT: MINIT of the wheel-momentum processing */
+        f->mominit = 0u;
+    }
+    if (f->istcnt_zero || f->stravg_zero) {
+        gro_staravg_mode_entry(&obc->staravg); /* ISTCNT = 0, STRAVG = 0 */
+        f->istcnt_zero = 0u;
+        f->stravg_zero = 0u;
+    }
+    if (f->tfscan_set) {
+        for (i = 0u; i < GRO_STARAVG_UNITS; ++i) {
+            (void)gro_staravg_set_tfscan(&obc->staravg, i, 1u); /* TFSCAN = 1 (SRPM, SHM) */
+        }
+        f->tfscan_set = 0u;
+    }
+}
+
+/* MODECON (GRO-5.2.4.6): the cycle, then the Table 5-6 flags and the Table 5-8 commands of an entry. The
+ * DW matrices are WHECON's DBC (not wired yet: NULL, so an SRPM hand-over with a failed wheel carries no
+ * TRWD and is counted in mc.n_no_dw). SAFECON and HLTCON request through gro_modecon_request. */
+static void run_modecon(gro_obc_t *obc)
+{
+    gro_modecon_input_t in;
+    unsigned i;
+    memset(&in, 0, sizeof(in));
+    in.sunprs = (obc->fss.valid && obc->fss.sunprs) ? 1u : 0u;
+    in.b1on = obc->v.b1on ? 1u : 0u;
+    in.b2on = obc->v.b2on ? 1u : 0u;
+    in.failw = obc->v.failw;
+    for (i = 0u; i < GRO_MC_AXES; ++i) {
+        in.igy[i] = obc->v.igy[i];
+    }
+    in.dw = NULL;
+    gro_modecon_step(&obc->mc, &in);
+    obc->acadmd = obc->mc.acadmd;
+    obc->v.acadmdg = 0; /* R14: the ground request is consumed */
+    if (obc->mc.out.entered != 0u) {
+        apply_entry_flags(obc);
+    }
+    send_mode_commands(obc);
 }
 
 static uint32_t acsint_ms(uint8_t mode)
@@ -277,7 +489,7 @@ static void run_row(gro_obc_t *obc, enum gro_func f, uint8_t mode, uint32_t k)
 {
     switch (f) {
     case GRO_F_MODECON:
-        modecon_minimal(obc);
+        run_modecon(obc);
         break;
     case GRO_F_GYRODAT:
         gro_gyrod(&obc->gyro);

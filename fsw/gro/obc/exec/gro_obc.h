@@ -15,9 +15,17 @@
  *    then DONE_OBC(k).
  *  - Sensor frames received before STEP(k) are the tick-k samples. IRU_A + IRU_B form one
  *    sample set per tick (GYROD sees 2 sets per 256 ms cycle plus the last of the previous one).
- *  - Mode control (MODECON, a later issue) is not implemented. The node enters Standby (mode 1) at
- *    its first MODECON slot with the SM entry flags of Table 5-6 (GYRINIT, FLTINIT, MINIT, STARAVG
- *    reset). Ground mode requests are recorded in ACADMDG, reported in telemetry, and left pending.
+ *  - Mode control (issue 14, gro_modecon, D-120..D-126): MODECON runs first in every 256 ms cycle. The
+ *    node enters Standby (mode 1) at its first cycle. A ground mode command (STAND .. VELCON, MODE) is a
+ *    request ACADMDG checked against Table 5-7 when it arrives: a refused one is acknowledged
+ *    NOT_ALLOWED (value in effect = the request still pending, or 0) and counted by MODECON; an accepted
+ *    one takes effect in the next MODECON cycle. On every mode entry the Table 5-6 flags reach the
+ *    functions that exist (GYRINIT, FLTINIT, MOMINIT, ISTCNT/STRAVG, TFSCAN); the others (MAGINIT,
+ *    WHEINIT, ANTINIT, LLTINIT, HLTINIT, SCMINIT, CMDxxx, LLF, the selected constants) wait in
+ *    obc->mc.f for their control laws. The Table 5-8 commands go on the bus as actuator/PE frames
+ *    (OBC_ACT, OBC_OAT, OBC_RW, OBC_MTA), OBC_HW_CMD (C.GHR, C.RWON_i) and OBC_ACE_MODE (C.FWRWS/
+ *    C.FWTHR as ILATCH, the SRPM/SHM hand-over with IGF, FAILW, TRWD); OBC_TLM_MODE reports MODECON.
+ *    In SRPM and SHM the OBC commands no actuator (gro_obc_commands_actuators).
  *  - Attitude determination (issue 6, D-069): KININT propagates EPA from the attitude the ground
  *    loads with Q1..Q4 (DINIT) with the compensated gyro increments. Every 32.768 s ATTEST
  *    (gro_attest: save, propagation, the two-pass update) runs with gro_attmeas, which owns the
@@ -25,7 +33,7 @@
  *    onboard catalogue (or compensates the FSS) and hands the two scalar measurements to the
  *    filter. The next KININT applies SE1..3 to EPA and SE4..6 to THETB, which GYROCOMP uses from
  *    then on. ATTERR computes E against the commanded attitude D (DCMD1..4) with QOA every 512 ms.
- *  - Not implemented yet (later issues): MODECON, the control laws, SAFECON, ANTCON.
+ *  - Not implemented yet (later issues): the control laws, SAFECON, ANTCON.
  */
 #ifndef GRO_OBC_H
 #define GRO_OBC_H
@@ -43,6 +51,7 @@
 #include "gro_gyro.h"
 #include "gro_kinint.h"
 #include "gro_magproc.h"
+#include "gro_modecon.h"
 #include "gro_occult.h"
 #include "gro_orient.h"
 #include "gro_staravg.h"
@@ -135,8 +144,17 @@ typedef struct {
     /* command-variable values last pushed into the functions (changes are applied once) */
     gro_cmd_vars_t applied;
 
+    /* mode control (MODECON) and the drive-electronics levels its commands set (Table 5-8) */
+    gro_modecon_state_t mc;
+    uint8_t pe_llt_en;       /* C.LLTE = 1 / C.LLTD = 0: OBC_ACT LLT_EN */
+    uint8_t pe_roll_dis;     /* C.LLTDR: OBC_ACT ROLL_DIS (cleared by C.LLTE / C.LLTD) */
+    uint8_t pe_pitch_dis;    /* C.LLTDP: OBC_ACT PITCH_DIS */
+    uint8_t pe_b_side;       /* "use B-side low-level thrusters": OBC_ACT B_SIDE_SET */
+    uint8_t mta_tde_side;    /* OBC_MTA TDE side in use (0 = A) */
+    uint8_t seq_act, seq_oat, seq_mta, seq_hw, seq_ace_mode; /* frame sequence counters */
+
     /* executive */
-    uint8_t acadmd;          /* ACAD mode: 0 pre-init, 1 SM .. 7 VCM */
+    uint8_t acadmd;          /* ACAD mode: 0 pre-init, 1 SM .. 7 VCM (= mc.acadmd after each MODECON cycle) */
     uint32_t frame;          /* minor frame (= STEP tick) being run */
     bool have_tick;
     uint32_t last_tick;
@@ -154,6 +172,10 @@ typedef struct {
 
 /* Power-on initialisation: App. D defaults, every function's default DBCs, mode 0. */
 void gro_obc_init(gro_obc_t *obc);
+
+/* 1 while the OBC owns the actuators: not in SRPM or SHM, where the CPE firmware controls the spacecraft
+ * (GRO-5.2.4.6-R1, R23); the control laws must not send actuator frames when this is 0. */
+int gro_obc_commands_actuators(const gro_obc_t *obc);
 
 /* fsw_node_ops_t entry points (lockstep: STEP -> outputs + telemetry + DONE_OBC). */
 void gro_obc_rx(void *node, const fsw_can_frame_t *frame);

@@ -9,6 +9,7 @@
 #include "gro_obc.h"
 
 #include <math.h>
+#include <stddef.h>
 #include <string.h>
 
 #include "gro_icd.h"
@@ -27,11 +28,30 @@ static void send_ack(gro_obc_t *obc)
     obc->cmd_ack_sent = obc->cmd.ack_count;
 }
 
+/* GRO-D-R4: an accepted mode command (STAND .. VELCON, MODE: the variable ACADMDG) is a ground request
+ * to MODECON, checked against Table 5-7 now (MODECON's state changes only in its own cycle, so the answer
+ * holds until then). A refused request leaves the pending one (or 0) in ACADMDG and is acknowledged
+ * NOT_ALLOWED; MODECON counts it with its reason (OBC_TLM_MODE). */
+static void mode_request(gro_obc_t *obc, int32_t before)
+{
+    const gro_cmd_desc_t *d = gro_cmd_desc(obc->cmd.ack.opcode);
+    if (d == NULL || d->offset != (uint16_t)offsetof(gro_cmd_vars_t, acadmdg) ||
+        obc->cmd.ack.status != (uint8_t)GRO_CMD_ST_ACCEPTED) {
+        return;
+    }
+    if (gro_modecon_request(&obc->mc, GRO_MC_SRC_G, obc->v.acadmdg) != GRO_MC_RSN_OK) {
+        obc->v.acadmdg = before;
+        (void)gro_cmd_refuse_last(&obc->cmd, GRO_CMD_ST_NOT_ALLOWED, (uint32_t)before);
+    }
+}
+
 /* GRO-D-R7: every GND_CMD frame, whatever its length, is decoded and acknowledged. */
 void gro_obc_command(gro_obc_t *obc, const fsw_can_frame_t *frame)
 {
+    const int32_t acadmdg = obc->v.acadmdg;
     (void)gro_cmd_apply(&obc->cmd, &obc->v, frame->data, frame->dlc);
     if (obc->cmd.ack_count != obc->cmd_ack_sent) {
+        mode_request(obc, acadmdg);
         send_ack(obc);
     }
 }

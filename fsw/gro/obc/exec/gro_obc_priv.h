@@ -3,7 +3,7 @@
  * gro_obc.h). The node is split by role, cFS sample_app style (seed Sec 5.1; D-059):
  *
  *   gro_obc.c       the executive: init, the minor frame in Table 5-5 order, the ATTEST wiring, MODECON
- *                   stand-in
+ *                   and its bus commands
  *   gro_obc_rx.c    bus receive: frames into the input structs, lengths, STEP, PING
  *   gro_obc_cmds.c  App. D command variables pushed into the functions, the DBC patch, CMD_ACK
  *   gro_obc_tlm.c   telemetry packing (every OBC_TLM_* frame), OBC_FHSTn_CMD, DONE_OBC, the transmit queue

@@ -372,6 +372,32 @@ static void tlm_housekeeping(gro_obc_t *obc)
     gro_obc_tx_push(obc, GRO_ICD_OBC_CMD_COUNT_FRAME_ID, buf, gro_icd_obc_cmd_count_pack(buf, &cc, sizeof(buf)));
 }
 
+/* OBC_TLM_MODE: MODECON's state and its last refused request (GRO-5.2.4.6-R15). */
+static void tlm_mode(gro_obc_t *obc)
+{
+    uint8_t buf[8];
+    struct gro_icd_obc_tlm_mode_t m;
+    const gro_modecon_state_t *mc = &obc->mc;
+    const int32_t rq = mc->last.req;
+    memset(&m, 0, sizeof(m));
+    m.mode_acadmd = (uint8_t)(mc->acadmd & FSW_FIELD_MAX(GRO_ICD_OBC_TLM_MODE_MODE_ACADMD));
+    m.mode_modex = (uint8_t)(mc->modex & FSW_FIELD_MAX(GRO_ICD_OBC_TLM_MODE_MODE_MODEX));
+    m.mode_prevmode = (uint8_t)(mc->prevmode & FSW_FIELD_MAX(GRO_ICD_OBC_TLM_MODE_MODE_PREVMODE));
+    m.mode_rej_src = (uint8_t)(mc->last.src & FSW_FIELD_MAX(GRO_ICD_OBC_TLM_MODE_MODE_REJ_SRC));
+    m.mode_recreq = mc->recreq ? 1u : 0u;
+    m.mode_rej_req = (int8_t)(rq < -128 ? -128 : (rq > 127 ? 127 : rq));
+    m.mode_rej_from = (uint8_t)(mc->last.from & FSW_FIELD_MAX(GRO_ICD_OBC_TLM_MODE_MODE_REJ_FROM));
+    m.mode_rej_reason = (uint8_t)(mc->last.reason & FSW_FIELD_MAX(GRO_ICD_OBC_TLM_MODE_MODE_REJ_REASON));
+    m.mode_n_rejected = (uint16_t)(mc->n_rejected & FSW_FIELD_MAX(GRO_ICD_OBC_TLM_MODE_MODE_N_REJECTED));
+    m.mode_n_cancelled = (uint8_t)(mc->n_cancelled & FSW_FIELD_MAX(GRO_ICD_OBC_TLM_MODE_MODE_N_CANCELLED));
+    m.mode_synck = (uint8_t)(mc->synck < 0 ? 0 : (mc->synck > 15 ? 15 : mc->synck));
+    m.mode_cmdwhe = mc->f.cmdwhe ? 1u : 0u;
+    m.mode_cmdmag = mc->f.cmdmag ? 1u : 0u;
+    m.mode_cmdant = mc->f.cmdant ? 1u : 0u;
+    m.mode_cmdbkt = mc->f.cmdbkt ? 1u : 0u;
+    gro_obc_tx_push(obc, GRO_ICD_OBC_TLM_MODE_FRAME_ID, buf, gro_icd_obc_tlm_mode_pack(buf, &m, sizeof(buf)));
+}
+
 /* ---------------------------------------------------------------- the telemetry schedule (gro_sched.h) */
 
 /* Row t packed and queued (D-059, D-069). */
@@ -389,6 +415,7 @@ static void tlm_row(gro_obc_t *obc, enum gro_tlm t)
     case GRO_TLM_FIELD: tlm_field(obc); break;
     case GRO_TLM_WHEEL: tlm_wheel(obc); break;
     case GRO_TLM_HK: tlm_housekeeping(obc); break;
+    case GRO_TLM_MODE: tlm_mode(obc); break;
     case GRO_TLM_COUNT:
     default: break;
     }

@@ -83,6 +83,7 @@ static const gro_tlm_row_t k_tlm[GRO_TLM_COUNT] = {
     {"FIELD",                                 GRO_F_MAGCON,  0u,    {0u, 512u, 512u, 0u, 512u, 512u, 0u, 0u}},
     {"WHEEL",                                 GRO_F_MAGCON,  0u,    {0u, 512u, 512u, 0u, 512u, 512u, 0u, 0u}},
     {"EXEC, GYRO, ERR1, ERR2, CMD_COUNT",     GRO_F_COUNT,   1024u, {2048u, 2048u, 2048u, 2048u, 2048u, 2048u, 2048u, 2048u}},
+    {"MODE",                                  GRO_F_MODECON, 0u,    {256u, 256u, 256u, 256u, 256u, 256u, 256u, 256u}},
 };
 
 const gro_tlm_row_t *gro_tlm_row(enum gro_tlm t)

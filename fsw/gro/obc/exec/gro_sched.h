@@ -82,6 +82,7 @@ enum gro_tlm {
     GRO_TLM_FIELD,    /* OBC_TLM_FIELD, in MAGCON's slot (the MAGPROC result MAGCON would use) */
     GRO_TLM_WHEEL,    /* OBC_TLM_WHEEL, in MAGCON's slot (the TACPRO result WHECON would use) */
     GRO_TLM_HK,       /* OBC_TLM_EXEC, GYRO, ERR1, ERR2, OBC_CMD_COUNT, at the end of the frame */
+    GRO_TLM_MODE,     /* OBC_TLM_MODE, after MODECON (every MODECON cycle: a mode held 256 ms is seen) */
     GRO_TLM_COUNT
 };
 

@@ -118,7 +118,7 @@ const TlmRow kTlm[] = {
     {GRO_TLM_SUPPORT, "OCCULT", -1, 0, false},  {GRO_TLM_ATTEST, "ATTEST", -1, 0, false},
     {GRO_TLM_LOS, "STARDAT", -1, 0, false},     {GRO_TLM_AERR, "ATTERR", 2.048, 1.536, false},
     {GRO_TLM_FIELD, "MAGCON", -1, 0, false},    {GRO_TLM_WHEEL, "MAGCON", -1, 0, false},
-    {GRO_TLM_HK, "", 2.048, 1.024, true},
+    {GRO_TLM_HK, "", 2.048, 1.024, true},       {GRO_TLM_MODE, "MODECON", -1, 0, false},
 };
 
 }  // namespace
