@@ -28,6 +28,15 @@ meaning (opcodes, wire types, ranges, boot values, side effects) is worked out h
 node-side writes the model knows of: EPHEM clears EPH_LOAD_PEND, ATTEST ATT_LOAD_PEND, ATT_INIT_PEND and
 DBC_PATCH_PEND at the next STEP (gro_obc.c apply_variables). A rejected frame's ack carrying the value in effect before it proves it changed nothing.
 
+Mode commands (the variable ACADMDG: STAND .. VELCON, MODE) are ground requests to MODECON (GRO-D-R4, issue 14):
+the model keeps the ACAD mode (SM from the first MODECON cycle at tick 0, GRO-5.2.4.6-R4) and the pending
+request; a request Table 5-7 does not allow from the current mode (written out again below from the seed's
+printed matrix), for the current mode (R12) or outside 1..7 (THRCOM, ORBCON, D-121) is acknowledged NOT_ALLOWED
+with the pending request (or 0) in effect; a second accepted request before the MODECON cycle replaces the first
+(SUPERSEDED, D-122). MODECON runs in the even ticks (every 256 ms, Table 5-5) after that tick's commands: the
+pending request takes effect and ACADMDG returns to 0 (R14). The scenario checks the effect: the modes
+OBC_TLM_MODE shows, in order, and MODECON's refused / cancelled counters.
+
 Frames go out at most FRAMES_PER_TICK per 128 ms tick (an R*8 pair is never split), in script order, each
 dictionary row from a new tick. Epoch, orbit, attitude and sensor settings are copied from
 gro-obc-sensing.json: re-run after changing it or the dictionary.
@@ -138,6 +147,13 @@ def read_dictionary(path=TSV):
     return rows
 
 
+# Seed Table 5-7 (lines 6210-6222), the ground's letters G: FROM mode -> the modes it may request (D-120 reads
+# the garbled SM row; the ground's cells are the same either way).
+GROUND_TABLE_57 = {1: {2, 3, 4, 5, 6}, 2: {1, 3, 4, 5, 6}, 3: {1, 2, 4, 5, 6}, 4: {1, 2, 3, 5, 6},
+                   5: {1, 2, 3, 4, 6}, 6: {1, 2, 3, 4, 5, 7}, 7: {1, 5, 6}}
+MODE_VAR = ("acadmdg", 0)
+
+
 # ----------------------------------------------------------------------------- the independent model
 class Model:
     """The command variables and the decoder rules of the GND_CMD interface (gro.dbc, gro_cmd.h)."""
@@ -161,6 +177,9 @@ class Model:
         self.side_written = set()  # (var, elem) last written as another command's side effect (GRO-D-R6)
         self.pending = None        # staged R*8 first half: (opcode, seq, hi)
         self.accepted = self.rejected = self.aborted = 0
+        self.mode = 1              # ACADMD: SM from the first MODECON cycle (tick 0)
+        self.modes = [1]           # the modes entered, in order
+        self.mode_refused = self.mode_cancelled = 0
 
     def _stored(self, k, x):
         ct = self.ctype[k]
@@ -203,8 +222,30 @@ class Model:
             lo, hi = f32(lo), f32(hi)
         return "OUT_OF_RANGE" if (x < lo or x > hi) else "ACCEPTED"
 
+    def _mode_request(self, r, before):
+        """MODECON's answer to an accepted ACADMDG write: ACCEPTED (pending until the next even tick) or
+        NOT_ALLOWED with the value before it restored."""
+        if (r["var"], r["elem"]) != MODE_VAR:
+            return "ACCEPTED"
+        g = int(self.val[MODE_VAR])
+        if g not in GROUND_TABLE_57.get(self.mode, set()):
+            self.val[MODE_VAR] = before
+            self.mode_refused += 1
+            return "NOT_ALLOWED"
+        if before != 0:
+            self.mode_cancelled += 1
+        return "ACCEPTED"
+
     def _decide(self, data):
         """(status name, dictionary row or None) of one frame; updates the variables."""
+        before = self.val.get(MODE_VAR, 0.0)
+        st, r = self._decide_frame(data)
+        if st == "ACCEPTED" and r is not None:
+            st = self._mode_request(r, before)
+        return st, r
+
+    def _decide_frame(self, data):
+        """(status name, dictionary row or None) of one frame by the dictionary rules alone."""
         had = self.pending is not None
         if len(data) != 8:
             if had:
@@ -263,13 +304,19 @@ class Model:
         return {"opcode": opcode, "seq": data[2] if echo else 0, "status": ST[st], "value_bits": bits,
                 "_st": st, "_side": k in self.side_written}
 
-    def step(self):
-        """A STEP: EPHEM takes (or refuses) a committed element set and clears EPH_LOAD_PEND; ATTEST takes the
-        staged DBC set (ATTLOAD), the FLTINIT request (ATTINIT) and a DBC patch (DBCPATCH) and clears their flags
-        (gro_obc.c)."""
+    def step(self, tick):
+        """The STEP of `tick`: EPHEM takes (or refuses) a committed element set and clears EPH_LOAD_PEND; ATTEST
+        takes the staged DBC set (ATTLOAD), the FLTINIT request (ATTINIT) and a DBC patch (DBCPATCH) and clears
+        their flags (gro_obc.c); in an even tick MODECON takes the pending mode request and clears ACADMDG."""
         for k in (("eph_load_pend", 0), ("att_load_pend", 0), ("att_init_pend", 0), ("dbc_patch_pend", 0)):
             if k in self.val:
                 self.val[k] = 0.0
+        if tick % 2 == 0:
+            g = int(self.val.get(MODE_VAR, 0.0))
+            if g != 0:
+                self.mode = g
+                self.modes.append(g)
+            self.val[MODE_VAR] = 0.0
 
 
 # ----------------------------------------------------------------------------- the scenario
@@ -289,7 +336,7 @@ class Script:
         return q
 
     def _advance(self):
-        self.m.step()  # the STEP that ends the tick
+        self.m.step(self.tick)  # the STEP that ends the tick
         self.tick += 1
         self.in_tick = 0
 
@@ -306,6 +353,7 @@ class Script:
         """entry: the ground entry without t_s; frames: its GND_CMD frames (byte lists) as pil encodes them;
         want: the intended status names (checked against the model); req: requirement tags of the acks."""
         self.fit(len(frames))
+        want = [w() if callable(w) else w for w in want]  # a mode command's answer depends on the mode now
         self.in_tick += len(frames)
         t = round(self.tick * TICK_S, 3)
         self.ground.append(dict({"t_s": t}, **entry))
@@ -405,9 +453,14 @@ def build():
     jd = 2451545.0 + (datetime.datetime.fromisoformat(ep) - datetime.datetime(2000, 1, 1, 12)).total_seconds() / 86400.0
     epoch_tcon = round((jd - SCLK_EPOCH_JD) * 86400.0, 3)
 
+    def mode_want(x):
+        """What MODECON answers to a ground request for mode x now (Table 5-7; modes 8, 9 are not MODECON's)."""
+        return lambda: "ACCEPTED" if int(x) in GROUND_TABLE_57.get(m.mode, set()) else "NOT_ALLOWED"
+
     n_r4 = 0
     for i, r in enumerate(rows):
         name, w, op = r["mnemonic"], r["wire"], r["opcode"]
+        is_mode = (r["var"], r["elem"]) == MODE_VAR
         s.new_tick()
         if r["param"]:
             for v, st in out_of_range(r):
@@ -422,13 +475,16 @@ def build():
             if not r["allowed_set"]:
                 hi = r["hi"] if w != WIRE["R4"] else f32(r["hi"])
                 hv = int(hi) if w in (WIRE["Byte"], WIRE["L1"], WIRE["I4"]) else hi
-                s.cmd(r, hv, ["PENDING", "ACCEPTED"] if w == WIRE["R8"] else "ACCEPTED", ["R5"],
-                      f"{name} = {hv!r} (maximum)")
-            v = valid_value(m, r, epoch_tcon)
-            s.cmd(r, v, ["PENDING", "ACCEPTED"] if w == WIRE["R8"] else "ACCEPTED", ["R1"], f"{name} = {v!r}")
+                s.cmd(r, hv, ["PENDING", "ACCEPTED"] if w == WIRE["R8"] else (mode_want(hv) if is_mode else "ACCEPTED"),
+                      ["R4"] if is_mode else ["R5"], f"{name} = {hv!r} (maximum)")
+            # a mode the model's mode may go to (Table 5-7), else the generic valid value
+            v = min(GROUND_TABLE_57[m.mode]) if is_mode else valid_value(m, r, epoch_tcon)
+            s.cmd(r, v, ["PENDING", "ACCEPTED"] if w == WIRE["R8"] else (mode_want(v) if is_mode else "ACCEPTED"),
+                  ["R1", "R4"] if is_mode else ["R1"], f"{name} = {v!r}")
         else:
             s.raw(frame(op, s.seq, w, 1), "RESERVED", ["R5"], f"{name} with CMD_VALUE 1")
-            s.cmd(r, None, "ACCEPTED", ["R1"], f"{name}")
+            s.cmd(r, None, mode_want(r["fixed_value"]) if is_mode else "ACCEPTED",
+                  ["R1", "R4"] if is_mode else ["R1"], f"{name}")
         if i % 3 == 2:
             dlc = 4 + (i // 3) % 4
             s.raw(frame(op, s.seq, w, 0, dlc), "BAD_LENGTH", ["R7"], f"{name} DLC {dlc}")
@@ -484,11 +540,13 @@ def build():
             s.raw(frame(op, q + dq, typ, val, dlc), want, ["R1"] if want == "ACCEPTED" else
                   (["R7"] if want == "BAD_LENGTH" else ["R3"]), what)
     last_tick = s.tick
+    s.new_tick()
+    s.m.step(s.tick + (s.tick % 2))  # the next MODECON cycle takes a request still pending (R14)
 
     n_frames = len(s.expect)
     duration = round((last_tick + MARGIN_TICKS) * TICK_S, 3)
     expect = s.expect
-    tally = {k: sum(1 for e in expect if k in e["req"]) for k in ("R1", "R3", "R5", "R6", "R7")}
+    tally = {k: sum(1 for e in expect if k in e["req"]) for k in ("R1", "R3", "R4", "R5", "R6", "R7")}
     out = {
         "name": "gro-obc-commands",
         "spacecraft": "gro",
@@ -529,6 +587,23 @@ def build():
             {"id": "GRO-D-R6", "description": f"acks whose value in effect was written as another command's side "
              f"effect (SAnINEN, SAnNEG, SAnPOS -> MODESA, SAMOVE) ({tally['R6']} acks): missing or different",
              "metric": "gro_obc_acks_expected", "only": "R6", "limit": 0, "op": "==", "units": "acks"},
+            {"id": "GRO-D-R4", "description": f"mode commands: accepted as ground requests where Table 5-7 allows "
+             f"them from the mode of the moment, refused NOT_ALLOWED with the pending request in effect otherwise "
+             f"({tally['R4']} acks): missing or different", "metric": "gro_obc_acks_expected", "only": "R4",
+             "limit": 0, "op": "==", "units": "acks"},
+            {"id": "GRO-5.2.4.6-R8", "description": "the effect of the mode commands: the ACAD modes OBC_TLM_MODE "
+             "shows, in order (each accepted request taken at the next MODECON cycle, a superseded one never)",
+             "metric": "telemetry_value_sequence", "column": "OBC_TLM_MODE.MODE_ACADMD", "limit": m.modes,
+             "op": "==", "units": ""},
+            {"id": "GRO-5.2.4.6-R8", "description": "the mode the executive runs in (OBC_TLM_EXEC) at the end = the "
+             "model's", "metric": "telemetry_final", "columns": ["OBC_TLM_EXEC.EXEC_ACADMD"], "limit": m.mode,
+             "op": "==", "units": ""},
+            {"id": "GRO-5.2.4.6-R15", "description": "mode requests MODECON refused (range, same mode, Table 5-7), "
+             "counted in OBC_TLM_MODE", "metric": "telemetry_final", "columns": ["OBC_TLM_MODE.MODE_N_REJECTED"],
+             "limit": m.mode_refused, "op": "==", "units": "count"},
+            {"id": "GRO-5.2.4.6-R15", "description": "mode requests cancelled (superseded by a newer ground request "
+             "before the MODECON cycle, D-122), counted in OBC_TLM_MODE", "metric": "telemetry_final",
+             "columns": ["OBC_TLM_MODE.MODE_N_CANCELLED"], "limit": m.mode_cancelled, "op": "==", "units": "count"},
             {"id": "GRO-D-R7", "description": "OBC_CMD_ACK frames minus GND_CMD frames sent (one ack per frame)",
              "metric": "gro_obc_ack_count_error", "limit": 0, "op": "==", "units": "frames"},
             {"id": "GRO-D-R7", "description": "OBC_CMD_COUNT accepted at the end = the model's accepted commands",

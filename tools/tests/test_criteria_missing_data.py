@@ -292,6 +292,17 @@ case("telemetry_seq_gaps", "missing", lambda: (_tl(s=[NAN, 7, NAN]), b_seq()[1])
 case("telemetry_seq_gaps", "missing", mod(b_seq, crit_set(columns=["s", "u"])), "column u")
 
 
+def b_valseq():
+    return _tl(m=[1, NAN, 1, 3, 3, 2, NAN, 2, 5]), {"column": "m", "op": "==", "limit": [1, 3, 2, 5]}
+
+
+# repeats merged, the NaN rows (other frames) skipped: 1, 3, 2, 5
+case("telemetry_value_sequence", "pass", b_valseq, [1, 3, 2, 5])
+case("telemetry_value_sequence", "fail", lambda: (_tl(m=[1, 1, 2, 1]), b_valseq()[1]), [1, 2, 1])
+case("telemetry_value_sequence", "missing", lambda: (_tl(m=[NAN] * 4), b_valseq()[1]), "m: 0 samples")
+case("telemetry_value_sequence", "missing", mod(b_valseq, crit_set(column="q")), "column q")
+
+
 def b_changes():
     return _tl(x=[0, 0, 1, 1, 0, 0, 1]), {"column": "x", "op": ">=", "limit": 2}
 

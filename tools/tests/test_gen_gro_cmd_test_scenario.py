@@ -102,8 +102,8 @@ def _replay(sc):
     for e in gro_cmd.resolve_ground(sc):
         k = round(e["t_s"] / g.TICK_S)
         if tick is not None:
-            for _ in range(k - tick):
-                m.step()
+            for j in range(tick, k):
+                m.step(j)
         tick = k
         for f in e["frames"]:
             assert f["id"] == g.GND_CMD_ID
@@ -137,7 +137,15 @@ def test_at_most_four_frames_per_tick_and_room_after_the_last(sc, expect):
 def test_every_dictionary_row_accepted(rows, expect):  # GRO-D-R1
     acc = {e["opcode"] for e in expect if e["status"] == ST["ACCEPTED"] and "R1" in e["req"]}
     assert len(rows) == 187 + 99  # App. D + additions A001..A099
-    assert [r["id"] for r in rows if r["opcode"] not in acc] == []
+    # ORBCON (9) and THRCOM (8) are ACE modes: MODECON refuses them in every mode (GRO-D-R4, D-121)
+    assert [r["id"] for r in rows if r["opcode"] not in acc] == ["D093", "D161"]
+
+
+def test_mode_commands_refused_where_table_57_forbids(rows, expect):  # GRO-D-R4
+    modes = {r["opcode"] for r in rows if r["var"] == "acadmdg"}
+    refused = [e for e in expect if e["opcode"] in modes and e["status"] == ST["NOT_ALLOWED"]]
+    assert {e["opcode"] for e in refused} >= {93, 161}
+    assert all("R4" in e["req"] for e in refused)
 
 
 def test_every_row_gets_a_wrong_type_frame(rows, sc, expect):  # GRO-D-R3
@@ -194,10 +202,13 @@ def test_rejected_frames_report_the_value_before(expect, rows):  # GRO-D-R5 "cha
     """A rejected or staged frame's ack carries the value the previous ack of the same command showed
     (frames next to each other in the script; EPHLOAD excluded: EPHEM clears its flag at the STEP)."""
     ephload = next(r["opcode"] for r in rows if r["mnemonic"] == "EPHLOAD")
+    modes = {r["opcode"] for r in rows if r["var"] == "acadmdg"}
     n = 0
     for p, e in zip(expect, expect[1:]):
         if e["opcode"] != p["opcode"] or e["opcode"] == ephload or e["status"] == ST["ACCEPTED"]:
             continue
+        if e["opcode"] in modes and e["t_s"] != p["t_s"]:
+            continue  # a MODECON cycle between the two ticks took the request and cleared ACADMDG (R14)
         if ST["BAD_LENGTH"] in (e["status"], p["status"]) or e["status"] == ST["UNKNOWN_OPCODE"]:
             continue
         assert e["value_bits"] == p["value_bits"], e["what"]

@@ -240,3 +240,13 @@ def run_transport(ctx, c):
     if not isinstance(v, str) or not v:
         raise KeyError("run.json has no transport")
     return v
+
+
+@metric
+def telemetry_value_sequence(ctx, c):
+    """The values telemetry `column` took, in order, consecutive repeats merged (e.g. the modes a node went
+    through), as a list of numbers (integers where integral). Fails when the column never reported."""
+    x = column(ctx["telemetry"], c["column"])
+    x = require(x[~np.isnan(x)], c, c["column"])
+    first = np.concatenate([[True], x[1:] != x[:-1]]) if len(x) else np.zeros(0, dtype=bool)
+    return [int(v) if float(v).is_integer() else float(v) for v in x[first]]

@@ -102,7 +102,7 @@ static void send_hltd(gro_obc_t *obc)
     gro_obc_tx_push(obc, GRO_ICD_OBC_OAT_FRAME_ID, buf, gro_icd_obc_oat_pack(buf, &o, sizeof(buf)));
 }
 
-static void send_hw(gro_obc_t *obc, uint8_t group, uint8_t mask, uint8_t value)
+void gro_obc_send_hw_cmd(gro_obc_t *obc, uint8_t group, uint8_t mask, uint8_t value)
 {
     uint8_t buf[8];
     struct gro_icd_obc_hw_cmd_t h;
@@ -188,13 +188,13 @@ static void send_mode_commands(gro_obc_t *obc)
         gro_obc_tx_push(obc, GRO_ICD_OBC_MTA_FRAME_ID, buf, gro_icd_obc_mta_pack(buf, &m, sizeof(buf)));
     }
     if ((c & GRO_MC_C_GHR) != 0u) {
-        send_hw(obc, 1u, 0x07u, 0u); /* IRU range of gyros 1..3 = high (digest I 0x048 example) */
+        gro_obc_send_hw_cmd(obc, 1u, 0x07u, 0u); /* IRU range of gyros 1..3 = high (digest I 0x048 example) */
     }
     if ((c & GRO_MC_C_FWRWX) != 0u && o->trwd_valid) {
         send_trwd(obc, o->trwd);
     }
     if ((c & GRO_MC_C_RWON) != 0u) {
-        send_hw(obc, 3u, o->rwon, o->rwon); /* RW power on for the wheels in rwon */
+        gro_obc_send_hw_cmd(obc, 3u, o->rwon, o->rwon); /* RW power on for the wheels in rwon */
     }
     if ((c & (GRO_MC_C_FWRWS | GRO_MC_C_FWTHR | GRO_MC_C_BSIDE | GRO_MC_C_LLTB | GRO_MC_C_FWGYR |
               GRO_MC_C_FWSRP | GRO_MC_C_FWSH)) != 0u) {

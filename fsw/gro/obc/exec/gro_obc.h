@@ -15,7 +15,7 @@
  *    then DONE_OBC(k).
  *  - Sensor frames received before STEP(k) are the tick-k samples. IRU_A + IRU_B form one
  *    sample set per tick (GYROD sees 2 sets per 256 ms cycle plus the last of the previous one).
- *  - Mode control (issue 14, gro_modecon, D-120..D-126): MODECON runs first in every 256 ms cycle. The
+ *  - Mode control (issue 14, gro_modecon, D-120..D-127): MODECON runs first in every 256 ms cycle. The
  *    node enters Standby (mode 1) at its first cycle. A ground mode command (STAND .. VELCON, MODE) is a
  *    request ACADMDG checked against Table 5-7 when it arrives: a refused one is acknowledged
  *    NOT_ALLOWED (value in effect = the request still pending, or 0) and counted by MODECON; an accepted

@@ -45,6 +45,24 @@ static void mode_request(gro_obc_t *obc, int32_t before)
     }
 }
 
+/* GYnHI / GYnLO (App. D D039..D044, SENSTA(n)): an accepted one goes to the IRU as OBC_HW_CMD group 1
+ * (IRU range, bit 1 = low) for gyro n, whatever the range was: the ground must be able to command the low
+ * rate after MODECON's C.GHR (Table 5-8 note, GRO-5.2.4.6-R34). App. D's SENSTA 1 = high (digest F 5.1
+ * polarity conflict; the bus bit follows Sec 5.2.1.1: 1 = low). */
+static void gyro_range(gro_obc_t *obc)
+{
+    const gro_cmd_desc_t *d = gro_cmd_desc(obc->cmd.ack.opcode);
+    unsigned k;
+    if (d == NULL || obc->cmd.ack.status != (uint8_t)GRO_CMD_ST_ACCEPTED) {
+        return;
+    }
+    for (k = 0u; k < 3u; ++k) {
+        if (d->offset == (uint16_t)(offsetof(gro_cmd_vars_t, sensta) + k * sizeof(int32_t))) {
+            gro_obc_send_hw_cmd(obc, 1u, (uint8_t)(1u << k), (uint8_t)((obc->v.sensta[k] == 1) ? 0u : (1u << k)));
+        }
+    }
+}
+
 /* GRO-D-R7: every GND_CMD frame, whatever its length, is decoded and acknowledged. */
 void gro_obc_command(gro_obc_t *obc, const fsw_can_frame_t *frame)
 {
@@ -52,6 +70,7 @@ void gro_obc_command(gro_obc_t *obc, const fsw_can_frame_t *frame)
     (void)gro_cmd_apply(&obc->cmd, &obc->v, frame->data, frame->dlc);
     if (obc->cmd.ack_count != obc->cmd_ack_sent) {
         mode_request(obc, acadmdg);
+        gyro_range(obc);
         send_ack(obc);
     }
 }

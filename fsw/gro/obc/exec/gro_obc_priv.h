@@ -22,6 +22,9 @@
  * (seed Sec 5.1, Table 5-5 note 4; D-059, D-069). Called by the STEP handler before DONE_OBC(k). */
 void gro_obc_cycle(gro_obc_t *obc, uint32_t k);
 
+/* OBC_HW_CMD: discrete `group` (gro.dbc VAL_ 72), the units in `mask` set to the bits of `value`. */
+void gro_obc_send_hw_cmd(gro_obc_t *obc, uint8_t group, uint8_t mask, uint8_t value);
+
 /* ---------------------------------------------------------------- commands (gro_obc_cmds.c) */
 
 /* GND_CMD: App. D decode and the acknowledgement OBC_CMD_ACK (GRO-D-R7). */
