@@ -287,9 +287,10 @@ static void run_modecon(gro_obc_t *obc)
     send_mode_commands(obc);
 }
 
-static uint32_t acsint_ms(uint8_t mode)
+/* ACSINT as MODECON set it on the last mode entry (GRO-5.2.4.6-R32: 512 ms in modes 1-5, 256 ms in 6-7). */
+static uint32_t acsint_ms(const gro_obc_t *obc)
 {
-    return (mode >= 6u) ? 256u : 512u; /* GRO-5.2.4.6-R32 */
+    return (obc->mc.f.acsint_ms != 0u) ? (uint32_t)obc->mc.f.acsint_ms : 512u;
 }
 
 /* STARDAT alone (ATTEST did not run this cycle) on the FHST that gro_attmeas_stardat_alone_unit picks
@@ -439,15 +440,15 @@ static void run_attest(gro_obc_t *obc)
 
 /* GYROCOMP then KININT, at the KININT rate (GRO-5.2.1.1.2-R1, GRO-5.2.3.2-R1..R3, K-9; D-069): the last
  * ATTEST update (SE1..6) enters KININT, a new drift estimate THETB goes to GYROCOMP at once. */
-static void run_kinint(gro_obc_t *obc, uint8_t mode)
+static void run_kinint(gro_obc_t *obc)
 {
-    gro_gyrocomp(&obc->gyro, acsint_ms(mode));
+    gro_gyrocomp(&obc->gyro, acsint_ms(obc));
     if (obc->gyro.rates_valid) {
         double se[6];
         if (gro_attest_take(&obc->att, se)) { /* UPDATE = 1: SE1..6 for this KININT (R3) */
             (void)gro_kinint_set_estimate(&obc->kin, se, 1u);
         }
-        (void)gro_kinint_step(&obc->kin, obc->gyro.theta, acsint_ms(mode));
+        (void)gro_kinint_step(&obc->kin, obc->gyro.theta, acsint_ms(obc));
         memcpy(obc->epa, obc->kin.epa, sizeof(obc->epa));
         if (obc->kin.thetb_changed) { /* K-9: the new drift compensation goes to GYROCOMP */
             (void)gro_gyro_set_bias(&obc->gyro, obc->kin.thetb);
@@ -511,7 +512,7 @@ static void run_row(gro_obc_t *obc, enum gro_func f, uint8_t mode, uint32_t k)
         run_staravg(obc, k);
         break;
     case GRO_F_KININT:
-        run_kinint(obc, mode);
+        run_kinint(obc);
         break;
     case GRO_F_EPHEM:
         if (obc->sclk_valid) {
