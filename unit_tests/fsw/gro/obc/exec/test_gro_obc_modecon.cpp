@@ -223,3 +223,57 @@ TEST(GroObcModecon, D127_GyroRangeCommandsReachTheIru)
     EXPECT_EQ(hw[2].hw_mask, 4u);
     EXPECT_EQ(hw[2].hw_value, 4u);
 }
+
+// GRO-5.2.4.6-R2, R25, R26, R27 on the bus: SRPM entry with FAILW = 3 (A005) and IGY = (1, 0, 0) (XCHANB):
+// C.RWON 1, 2, 4 as OBC_HW_CMD group 3 (mask = value = 0b1011), then OBC_ACE_MODE with BMC 1 (C.FWSRP), ILATCH 0
+// (C.FWRWS), IGF = (0, 0, 0, 1, 0, 0) -> bits 0b001000, FAILW 3; no DW matrix is handed to MODECON yet, so no TRWD
+// frame and TRWD_VALID 0 (D-126).
+TEST(GroObcModecon, R25_SrpmHandoverWithFailedWheel)
+{
+    Node n;
+    Tick(n, 0);
+    gro_icd_gnd_cmd_t c{};
+    uint8_t b[8];
+    c.cmd_opcode = 205;  // A005 FAILW (I*4)
+    c.cmd_seq = 1;
+    c.cmd_type = 3;
+    c.cmd_value = 3;
+    gro_icd_gnd_cmd_pack(b, &c, 8);
+    n.rx(GRO_ICD_GND_CMD_FRAME_ID, b, 8);
+    c.cmd_opcode = 175;  // D175 XCHANB (Byte)
+    c.cmd_seq = 2;
+    c.cmd_type = 1;
+    c.cmd_value = 0;
+    gro_icd_gnd_cmd_pack(b, &c, 8);
+    n.rx(GRO_ICD_GND_CMD_FRAME_ID, b, 8);
+    Cmd(n, 154, 3);  // SUNREF
+    ASSERT_EQ(LastAck(n).ack_status, 0u);
+    n.out.clear();
+    Tick(n, 1);
+    Tick(n, 2);
+    EXPECT_EQ(n.obc->acadmd, 4u);
+    const auto hw = Frames<gro_icd_obc_hw_cmd_t>(n, GRO_ICD_OBC_HW_CMD_FRAME_ID, gro_icd_obc_hw_cmd_unpack);
+    ASSERT_EQ(hw.size(), 1u);  // no C.GHR on SRPM entry: only C.RWON
+    EXPECT_EQ(hw[0].hw_group, 3u);
+    EXPECT_EQ(hw[0].hw_mask, 0x0Bu);
+    EXPECT_EQ(hw[0].hw_value, 0x0Bu);
+    const auto ace = Frames<gro_icd_obc_ace_mode_t>(n, GRO_ICD_OBC_ACE_MODE_FRAME_ID, gro_icd_obc_ace_mode_unpack);
+    ASSERT_EQ(ace.size(), 1u);
+    EXPECT_EQ(ace[0].bmc_req, 1u);
+    EXPECT_EQ(ace[0].ilatch_req, 0u);
+    EXPECT_EQ(ace[0].ilatch_valid, 1u);
+    EXPECT_EQ(ace[0].igf_valid, 1u);
+    EXPECT_EQ(ace[0].igf_req, 0x08u);
+    EXPECT_EQ(ace[0].failw_req, 3u);
+    EXPECT_EQ(ace[0].trwd_valid, 0u);
+    EXPECT_TRUE(n.frames(GRO_ICD_OBC_ACE_TRWD_X_FRAME_ID).empty());
+    EXPECT_EQ(n.obc->mc.n_no_dw, 1u);
+    // the hand-over frames follow the C.RWON frame (digest I sec 3.1 order)
+    size_t i_hw = 0, i_ace = 0;
+    for (size_t i = 0; i < n.out.size(); ++i) {
+        if (n.out[i].id == GRO_ICD_OBC_HW_CMD_FRAME_ID) i_hw = i;
+        if (n.out[i].id == GRO_ICD_OBC_ACE_MODE_FRAME_ID) i_ace = i;
+    }
+    EXPECT_LT(i_hw, i_ace);
+    EXPECT_EQ(gro_obc_commands_actuators(n.obc.get()), 0);
+}
