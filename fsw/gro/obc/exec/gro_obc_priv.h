@@ -3,7 +3,7 @@
  * gro_obc.h). The node is split by role, cFS sample_app style (seed Sec 5.1; D-059):
  *
  *   gro_obc.c       the executive: init, the minor frame in Table 5-5 order, the ATTEST wiring, MODECON
- *                   stand-in
+ *                   and its bus commands
  *   gro_obc_rx.c    bus receive: frames into the input structs, lengths, STEP, PING
  *   gro_obc_cmds.c  App. D command variables pushed into the functions, the DBC patch, CMD_ACK
  *   gro_obc_tlm.c   telemetry packing (every OBC_TLM_* frame), OBC_FHSTn_CMD, DONE_OBC, the transmit queue
@@ -21,6 +21,9 @@
 /* One minor frame k: Table 5-5 rows due in frame k in row order, each followed by its telemetry
  * (seed Sec 5.1, Table 5-5 note 4; D-059, D-069). Called by the STEP handler before DONE_OBC(k). */
 void gro_obc_cycle(gro_obc_t *obc, uint32_t k);
+
+/* OBC_HW_CMD: discrete `group` (gro.dbc VAL_ 72), the units in `mask` set to the bits of `value`. */
+void gro_obc_send_hw_cmd(gro_obc_t *obc, uint8_t group, uint8_t mask, uint8_t value);
 
 /* ---------------------------------------------------------------- commands (gro_obc_cmds.c) */
 
