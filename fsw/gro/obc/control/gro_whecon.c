@@ -34,7 +34,7 @@ const gro_whecon_cfg_t GRO_WHECON_CFG_DEFAULT = {
     VEL0,                                 /* ETHRESH                        */
     { VEL0, VEL0, VEL0 },                 /* VEL (equal: eigen-axis direction kept) */
     { 0.00436, 0.00436, 0.00436 },        /* WL (ACE WLIM, 0.25 deg/s)      */
-    { 0.01, 0.01, 0.01 },                 /* IEL                            */
+    { 7.44e-3, 4.93e-3, 4.03e-3 },        /* IEL: WKI IEL = 0.15 ft lbf      */
     { 0.3646, 0.3646, 0.3646 },           /* TL (ACE TLIM)                  */
     { FB0, FB0, FB0 },                    /* WCA                            */
     { FB1, FB1, FB1 },                    /* WCA1                           */

@@ -556,3 +556,59 @@ TEST(GroWhecon, LoadRejectsOutOfRange)
     EXPECT_EQ(s.cfg.wkp[0], 700.0);
     EXPECT_EQ(gro_whecon_load(&s, nullptr), GRO_WHECON_EINVAL);
 }
+
+// CL-4 at module level, GRO-5.2.4.5-R7, R8, R10, R11, R15 with the D-102 defaults (TEX = 0: the body model here
+// has no wheel friction): a rigid body with the Table P-1 principal inertias (small angles, E = -theta, W = omega
+// exact), driven by the quantised wheel torques -A C.WCT (1.3558179 N m per ft lbf) held over each 0.512 s cycle.
+// (a) Constant disturbance (0.02, 0.05, -0.03) N m: the integrator removes the error (a P-D loop would hold
+// d/WKP = 0.05 / (1038 x 1.3558) rad = 7.3" on Y) down to the count quantisation: half a count on each wheel,
+// 0.5 x 4.2256e-4 N m x sum_j |a_jy| (2.474) = 5.2e-4 N m, over WKP_Y = 1407 N m/rad is 0.076": |E| < 0.08"
+// after 3000 s.
+// (b) Gravity-gradient-like disturbance 0.0909 N m at 2n = 2.288e-3 rad/s on Y: the steady error amplitude is the
+// D-103 linear-model figure 11.44 "/(N m) x 0.0909 = 1.040" (tools/analysis/gro_whecon_loop_model.py, delay 0),
+// asserted to 10 % (the model has no quantisation).
+TEST(GroWhecon, ClosedLoopDisturbanceRejectionCL4)
+{
+    const double inertia[3] = {54696.0, 82440.0, 100991.0};
+    const double ftlbf = 1.3558179483314004, arcsec = kPi / 648000.0;
+    const Eigen::Matrix<double, 3, 4> a = Axes();
+    for (int kase = 0; kase < 2; ++kase) {
+        gro_whecon_cfg_t c = GRO_WHECON_CFG_DEFAULT;
+        for (int j = 0; j < 4; ++j) c.tex[j] = 0.0;
+        gro_whecon_state_t s = Make(c);
+        double th[3] = {0, 0, 0}, om[3] = {0, 0, 0};
+        double hw[4] = {60.0, -50.0, -50.0, 60.0};
+        double amp = 0.0, emax = 0.0;
+        const int n = 20000;
+        for (int k = 0; k < n; ++k) {
+            gro_whecon_input_t in = In(-th[0], -th[1], -th[2]);
+            for (int i = 0; i < 3; ++i) in.w[i] = om[i];
+            for (int j = 0; j < 4; ++j) in.hw[j] = hw[j];
+            ASSERT_EQ(gro_whecon_step(&s, &in), GRO_WHECON_OK);
+            const Eigen::Vector4d wct(s.wct[0], s.wct[1], s.wct[2], s.wct[3]);
+            const Eigen::Vector3d u = -a * wct * ftlbf;
+            for (int j = 0; j < 4; ++j) hw[j] += s.wct[j] * kT;
+            const int sub = 8;
+            for (int q = 0; q < sub; ++q) {
+                const double t = (k + (q + 0.5) / sub) * kT;
+                const double d[3] = {kase == 0 ? 0.02 : 0.0,
+                                     kase == 0 ? 0.05 : 0.0909 * std::sin(2.288e-3 * t),
+                                     kase == 0 ? -0.03 : 0.0};
+                for (int i = 0; i < 3; ++i) {
+                    const double acc = (u[i] + d[i]) / inertia[i];
+                    th[i] += om[i] * kT / sub + 0.5 * acc * (kT / sub) * (kT / sub);
+                    om[i] += acc * kT / sub;
+                }
+            }
+            if (k * kT > 3000.0) {
+                for (int i = 0; i < 3; ++i) emax = std::max(emax, std::fabs(th[i]) / arcsec);
+                if (kase == 1) amp = std::max(amp, std::fabs(th[1]) / arcsec);
+            }
+        }
+        if (kase == 0) {
+            EXPECT_LT(emax, 0.08);
+        } else {
+            EXPECT_NEAR(amp, 1.040, 0.104);
+        }
+    }
+}
