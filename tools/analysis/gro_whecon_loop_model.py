@@ -54,12 +54,13 @@ def loop(z, i_si, delay):
 
 
 def margins(i_si, delay):
+    """Crossover [rad/s], phase margin [deg], gain margin [dB] of L(e^jwT) up to Nyquist."""
     w = np.logspace(-5, np.log10(np.pi / T) - 1e-6, 200000)
     l = loop(np.exp(1j * w * T), i_si, delay)
-    mag, ph = np.abs(l), np.unwrap(np.angle(l))
+    mag = np.abs(l)
     ic = np.where(np.diff(np.sign(mag - 1)))[0]
     wc = w[ic[-1]]
-    pm = 180 + np.degrees(ph[ic[-1]]) % 360 - 360 if False else 180 + np.degrees(np.angle(l[ic[-1]]))
+    pm = 180 + np.degrees(np.angle(l[ic[-1]]))  # angle in (-180, 180]: the margin to -180 deg
     ip = np.where(np.diff(np.sign(np.sin(np.angle(l)))) != 0)[0]
     gm = [1 / mag[k] for k in ip if np.cos(np.angle(l[k])) < 0 and w[k] > wc]
     return wc, pm, (20 * np.log10(min(gm)) if gm else np.inf)
@@ -95,9 +96,12 @@ def main():
             e2n = error_per_disturbance(2 * N_ORBIT, i_si, d)
             e0 = error_per_disturbance(1e-7, i_si, d)
             t = [comp_sens(w, i_si, d) for w in (1e-3, 1e-2, 0.1, 0.3, 1.0)]
+            wg = np.logspace(-4, np.log10(np.pi / T) - 1e-6, 20000)
+            tg = comp_sens(wg, i_si, d)
             print(f"   delay {d}: crossover {wc:.4f} rad/s, PM {pm:.1f} deg, GM {gm:.1f} dB; |e/d| at 2n "
                   f"{e2n:.3e} rad/(N m) = {e2n * 206264.8:.2f} arcsec/(N m); at DC {e0:.2e};"
-                  f" |T| at 1e-3,1e-2,0.1,0.3,1 rad/s = {', '.join('%.3f' % v for v in t)}")
+                  f" |T| at 1e-3,1e-2,0.1,0.3,1 rad/s = {', '.join('%.3f' % v for v in t)};"
+                  f" peak |T| {tg.max():.3f} at {wg[tg.argmax()]:.4f} rad/s")
 
 
 if __name__ == "__main__":
