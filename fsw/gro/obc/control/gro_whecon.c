@@ -7,6 +7,8 @@
 #include <math.h>
 #include <stddef.h>
 
+#include "gro_icd_scales.h"
+
 #define KWC_MAX 1.0e5
 #define KD_MAX 0.1
 #define TRWINT_MIN 0.512
@@ -24,7 +26,9 @@
 #define FA2 0.4854128769
 #define VEL0 1.2e-3
 #define TEX0 0.0528
-#define KWC0 3208.556
+/* KWC: counts per ft lbf of the bus command (gro.dbc OBC_RW: 4.2256e-4 N m per count; ACE CONV 3208.556) */
+#define FTLBF_NM 1.3558179483314004
+#define KWC0 (FTLBF_NM / GRO_ICD_OBC_RW_RW1_CMD_SCALE)
 
 const gro_whecon_cfg_t GRO_WHECON_CFG_DEFAULT = {
     { 688.6759, 1037.9999, 1271.5750 },   /* WKP = I (wn^2 + 2 zeta wn a)   */
@@ -52,7 +56,7 @@ const gro_whecon_cfg_t GRO_WHECON_CFG_DEFAULT = {
     8.3333e-4,                            /* KD = 1/1200 s (ACE 4 CTAU)     */
     { 0.5, 0.5, 0.5, 0.5 },               /* WTL (ACE TRWLIM)               */
     { TEX0, TEX0, TEX0, TEX0 },           /* TEX (ACE TEX)                  */
-    { KWC0, KWC0, KWC0, KWC0 },           /* KWC (ACE CONV; = 1/4.2256e-4 N m per count, gro.dbc) */
+    { KWC0, KWC0, KWC0, KWC0 },           /* KWC = 3208.58 counts/ft lbf (the bus LSB)  */
     1.5,                                  /* HWET [ft lbf s]                */
     32.768,                               /* TRWINT [s] (64 cycles)         */
     450.0,                                /* hw_max [ft lbf s]              */

@@ -10,6 +10,7 @@
 #include <cstring>
 #include <limits>
 
+#include "gro_icd_scales.h"
 #include "test_rng.hpp"
 
 extern "C" {
@@ -285,8 +286,8 @@ TEST(GroWhecon, WheelLimitAndFrictionWH6)
 }
 
 // GRO-5.2.4.5-R15 (WH-7, MG-3 for RND): RND(2.5) = 3, RND(-2.5) = -3, RND(2.49) = 2, RND(0) = 0; counts are
-// RND(TCOM KWC), e.g. TCOM = 0.0528 (friction only, HW >= 0) x 3208.556 = 169.4118 -> 169; clamped to cnt_max;
-// C.WCT/KWC is the truth-model torque.
+// RND(TCOM KWC), e.g. TCOM = 0.0528 (friction only, HW >= 0) x 3208.58 = 169.41 -> 169; clamped to cnt_max;
+// C.WCT/KWC is the truth-model torque, and in N m it is the bus value counts x the OBC_RW LSB (gro.dbc).
 TEST(GroWhecon, CountsRoundedAndClampedWH7)
 {
     EXPECT_EQ(gro_whecon_rnd(2.5), 3);
@@ -302,7 +303,7 @@ TEST(GroWhecon, CountsRoundedAndClampedWH7)
     ASSERT_EQ(gro_whecon_step(&s, &in), GRO_WHECON_OK);
     for (int j = 0; j < 4; ++j) {
         EXPECT_EQ(s.cnt[j], 169);
-        EXPECT_NEAR(s.wct[j], 169.0 / 3208.556, 1e-15);
+        EXPECT_NEAR(s.wct[j] * 1.3558179483314004, 169 * GRO_ICD_OBC_RW_RW1_CMD_SCALE, 1e-15);
     }
     c.cnt_max = 100;
     ASSERT_EQ(gro_whecon_load(&s, &c), GRO_WHECON_OK);
@@ -348,7 +349,8 @@ TEST(GroWhecon, StuckWheelDetectedAtHandCycleWH8)
 
 // GRO-5.2.4.5-R17 (WH-8 resync): TW = 0.04 on every wheel (HDIS) with HW = 0: without a resync |HW - HWS| would
 // pass 1.5 at n = 74 (0.01024 + 73 x 0.02048 = 1.505); ICNT = TRWINT/ACSINT = 32.768/0.512 = 64 resets PHWS = HW
-// on cycle 64 (|HW - HWS| 1.30048 < 1.5 on that cycle, before the reset), so HWS restarts: on cycle 65 HWS = 0 + 0.512 (0.04 + 0.04)/2
+// on cycle 64 (|HW - HWS| 1.30048 < 1.5 on that cycle, before the reset), so HWS restarts: on cycle 65
+// HWS = 0 + 0.512 (0.04 + 0.04)/2
 // = 0.02048, and nothing is flagged over 640 cycles.
 TEST(GroWhecon, ResyncEveryTrwintWH8)
 {
