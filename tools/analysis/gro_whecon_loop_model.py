@@ -22,11 +22,16 @@ WF = 1.0                                                  # torque filter cut-of
 N_ORBIT = 1.144e-3                                        # 350 km mean motion [rad/s]
 
 
+NMM = False                                               # --nmm: the D-102 NMM table
+
+
 def gains(i_si):
-    """PID gains in SI from the pole placement of D-102."""
+    """PID gains in SI from the pole placement of D-102 (NPM default), or the NMM table (WKP = 0.015 WKR, WKI = 0)."""
     kp = i_si * (WN**2 + 2 * ZETA * WN * A_INT)
     kr = i_si * (2 * ZETA * WN + A_INT)
     ki = i_si * WN**2 * A_INT
+    if NMM:
+        return 0.015 * kr, 0.0, kr
     return kp, ki, kr
 
 
@@ -105,4 +110,6 @@ def main():
 
 
 if __name__ == "__main__":
+    import sys
+    NMM = "--nmm" in sys.argv[1:]
     main()

@@ -63,6 +63,30 @@ const gro_whecon_cfg_t GRO_WHECON_CFG_DEFAULT = {
     GRO_WHECON_CNT_REG                    /* cnt_max                        */
 };
 
+/* D-102 NMM table: the default with WKP = 0.015 WKR (sigma = WKP/WKR = 0.015 1/s), WKI = 0 and
+ * VEL = ETHRESH = ELO = 0.0333 rad: coast at sigma VEL = 5.0e-4 rad/s, braking at TL inside VEL. */
+#define NMM_VEL 0.0333
+static gro_whecon_cfg_t nmm_table(void)
+{
+    gro_whecon_cfg_t c = GRO_WHECON_CFG_DEFAULT;
+    int i;
+    for (i = 0; i < 3; i++) {
+        c.wkp[i] = 0.015 * c.wkr[i];
+        c.wki[i] = 0.0;
+        c.elo[i] = NMM_VEL;
+        c.vel[i] = NMM_VEL;
+    }
+    c.ethresh = NMM_VEL;
+    return c;
+}
+
+void gro_whecon_cfg_nmm(gro_whecon_cfg_t *cfg)
+{
+    if (cfg != NULL) {
+        *cfg = nmm_table();
+    }
+}
+
 void gro_whecon_cfg_default(gro_whecon_cfg_t *cfg)
 {
     if (cfg != NULL) {

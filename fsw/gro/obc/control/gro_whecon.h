@@ -95,6 +95,12 @@ extern const gro_whecon_cfg_t GRO_WHECON_CFG_DEFAULT;
 /* Copy GRO_WHECON_CFG_DEFAULT into *cfg (NULL ignored). */
 void gro_whecon_cfg_default(gro_whecon_cfg_t *cfg);
 
+/* The D-102 NMM (slew) table into *cfg (NULL ignored): the default with WKP = 0.015 WKR, WKI = 0,
+ * VEL = ETHRESH = ELO = 0.0333 rad (eigen-axis coast at 5e-4 rad/s, braking at TL inside VEL). Not a
+ * seed table: for MODECON (or the ground) to load on NMM entry and to replace by the default on NPM
+ * entry; the default alone slews at ~1.2e-4 rad/s (D-102). */
+void gro_whecon_cfg_nmm(gro_whecon_cfg_t *cfg);
+
 /* Inputs of one cycle (see the file comment for the source of each). */
 typedef struct {
     double e[3];        /* E [rad], commanded minus actual (ATTERR)        */

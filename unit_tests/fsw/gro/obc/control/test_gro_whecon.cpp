@@ -614,3 +614,54 @@ TEST(GroWhecon, ClosedLoopDisturbanceRejectionCL4)
         }
     }
 }
+
+// D-102 NMM table (GRO-5.2.4.5-R3, R4, R6, R8, R10, R13): a 90 deg eigen-axis slew about Z (the weakest axis,
+// Izz = 100 991 kg m^2, TL/Izz = 4.895e-6 rad/s^2), rigid body, E_Z = -2 sin(theta/2) as ATTERR gives it, wheels
+// absorbing the momentum. Derived: the error-limited coast rate is sigma VEL = 0.015 x 0.0333 = 5.0e-4 rad/s
+// (reached after ~102 s at TL); braking from it needs (5e-4)^2 / (2 x 4.895e-6) = 0.0255 rad < VEL, so the
+// approach stays linear and overdamped (poles -0.0164, -0.175 1/s): no overshoot; the slew takes about
+// (pi/2 - VEL)/5e-4 + 102 s + 5/0.0164 s = 3379 s. Asserted: peak rate <= 5.0e-4 x 1.05 (the 5 % for the filter's
+// lag while the rate loop catches the coast), overshoot < 1e-4 rad, |theta| < 1e-4 rad by 4000 s; the default
+// (NPM) table reaches less than a third of the way in the same time (D-102 finding, 1.2e-4 rad/s).
+TEST(GroWhecon, NmmTableSlewsNinetyDegreesWithoutOvershoot)
+{
+    const double izz = 100991.0, ftlbf = 1.3558179483314004;
+    const Eigen::Matrix<double, 3, 4> a = Axes();
+    double th_end[2] = {0, 0};
+    for (int table = 0; table < 2; ++table) {
+        gro_whecon_cfg_t c;
+        if (table == 0) {
+            gro_whecon_cfg_nmm(&c);
+        } else {
+            gro_whecon_cfg_default(&c);
+        }
+        for (int j = 0; j < 4; ++j) c.tex[j] = 0.0;
+        ASSERT_EQ(gro_whecon_cfg_check(&c), GRO_WHECON_OK);
+        gro_whecon_state_t s = Make(c);
+        double th = kPi / 2, om = 0.0, wmax = 0.0, over = 0.0, t_in = -1.0;
+        double hw[4] = {60.0, -50.0, -50.0, 60.0};
+        for (int k = 0; k < static_cast<int>(4000.0 / kT); ++k) {
+            gro_whecon_input_t in = In(0.0, 0.0, -2.0 * std::sin(th / 2));
+            in.w[2] = om;
+            for (int j = 0; j < 4; ++j) in.hw[j] = hw[j];
+            ASSERT_EQ(gro_whecon_step(&s, &in), GRO_WHECON_OK);
+            const Eigen::Vector3d u = -a * Eigen::Vector4d(s.wct[0], s.wct[1], s.wct[2], s.wct[3]) * ftlbf;
+            for (int j = 0; j < 4; ++j) hw[j] += s.wct[j] * kT;
+            const double acc = u[2] / izz;
+            th += om * kT + 0.5 * acc * kT * kT;
+            om += acc * kT;
+            wmax = std::max(wmax, std::fabs(om));
+            over = std::max(over, -th);
+            if (std::fabs(th) < 1e-4 && t_in < 0) t_in = k * kT;
+        }
+        th_end[table] = th;
+        if (table == 0) {
+            EXPECT_LE(wmax, 5.0e-4 * 1.05);
+            EXPECT_GT(wmax, 5.0e-4 * 0.95);
+            EXPECT_LT(over, 1e-4);
+            EXPECT_LT(std::fabs(th), 1e-4);
+            EXPECT_GT(t_in, 0.0);
+        }
+    }
+    EXPECT_GT(th_end[1], (2.0 / 3.0) * kPi / 2);
+}
