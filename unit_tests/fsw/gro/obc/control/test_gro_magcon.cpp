@@ -110,7 +110,8 @@ TEST(GroMagcon, InitZeroesMG6)
     }
 }
 
-// GRO-5.2.4.4-R3, R4, R9, R10, R11, R12 by hand: KBT = I, KM = XTDE = 1, CENFLAG = 0, BE = (0, 0, 0.5) G,
+// GRO-5.2.4.4-R3, GRO-5.2.4.4-R4, GRO-5.2.4.4-R9, GRO-5.2.4.4-R10, GRO-5.2.4.4-R11, GRO-5.2.4.4-R12 by hand: KBT =
+// I, KM = XTDE = 1, CENFLAG = 0, BE = (0, 0, 0.5) G,
 // HW = (2, 2, 2, 2) -> H = (8 cos 61 deg, 0, 0) = 3.878477 ft lbf s, HD_X = 5.258494 N m s,
 // M = BE x HD = (0, 0.5 x 5.258494, 0), M_Y = -KM M_Y = -2.629247 -> RND = -3 counts, C.ML = -3 A m^2.
 // With FAILW = 1 the same HW gives H_X = 6 cos 61 -> M_Y = -1.971935 -> -2.
@@ -172,7 +173,8 @@ TEST(GroMagcon, DipolePerpendicularAndUnloadsMG2)
     }
 }
 
-// GRO-5.2.4.4-R12, R13 (MG-3): counts = RND(MTORQ XTDE) (round half away from zero), |counts| <= KMD (default
+// GRO-5.2.4.4-R12, GRO-5.2.4.4-R13 (MG-3): counts = RND(MTORQ XTDE) (round half away from zero), |counts| <= KMD
+// (default
 // 2047), C.ML = counts / XTDE.
 TEST(GroMagcon, QuantisationAndLimitMG3)
 {
@@ -203,7 +205,8 @@ TEST(GroMagcon, QuantisationAndLimitMG3)
     EXPECT_EQ(s.n_clamped, clamped);
 }
 
-// GRO-5.2.4.4-R13, R1 (MG-4): CMDMAG = 0 (SM) computes but does not send; CMDMAG = 1 (NPM) sends.
+// GRO-5.2.4.4-R13 (MG-4): CMDMAG = 0 (SM) computes but does not send; CMDMAG = 1 (NPM) sends (the schedule of
+// R1 is the executive's).
 TEST(GroMagcon, CmdmagGatingMG4)
 {
     gro_magcon_state_t s = Make(GRO_MAGCON_CFG_DEFAULT);
@@ -219,7 +222,8 @@ TEST(GroMagcon, CmdmagGatingMG4)
     EXPECT_EQ(s.send, 1u);
 }
 
-// GRO-5.2.4.4-R5, R6, R7, R8 (MG-5 schedule, D-104): constant H_X = c = 4 ft lbf s, H_Y = -2: COUNTER counts
+// GRO-5.2.4.4-R5, GRO-5.2.4.4-R6, GRO-5.2.4.4-R7, GRO-5.2.4.4-R8 (MG-5 schedule, D-104): constant H_X = c = 4 ft
+// lbf s, H_Y = -2: COUNTER counts
 // every cycle, so the decay happens on cycles 101, 202, 303 (DCYLMT + 1 = 101 apart). On cycle 101: PEAKP_X =
 // 4 EADT2, HCENT_X = 0 EADT1 + TSML CENT (4 EADT2 + 0) DCYLMT; between decays PEAKP returns to 4 (H above it).
 // HCENT_Y gets the negative peak. A large CENT is clamped at XLIM.
@@ -259,7 +263,7 @@ TEST(GroMagcon, DecayScheduleAndCenteringStepMG5)
     EXPECT_EQ(s.hcent[1], -c.xlim);
 }
 
-// D-105 unloading time constant (GRO-5.2.4.4-R10, R12 defaults): H = (20/1.35582, 0, 0) ft lbf s, field
+// D-105 unloading time constant (GRO-5.2.4.4-R10, GRO-5.2.4.4-R12 defaults): H = (20/1.35582, 0, 0) ft lbf s, field
 // (0, 0.3, 0) G perpendicular to it, no disturbance: dHD/dt = -KM 1e-4 |B|^2 HD -> tau = 1/(250 x 1e-4 x 0.09) =
 // 444.4 s; after 868 cycles (444.4 s) HD = 20/e = 7.358 N m s (Euler at 0.512 s: factor exp(-1.0006)). The
 // dipole 250 x 0.3 x 20 = 1500 A m^2 < 2047/1.02228 = 2002 A m^2: no clamp.

@@ -118,7 +118,8 @@ TEST(GroWhecon, FilterIsButterworthAtOneRadPerSecondR10)
     }
 }
 
-// GRO-5.2.4.5-R3, R4 (WH-3): VEL = 0.1, ETHRESH = 0.01, E = (0.3, 0.4, 0): |E| = 0.5 -> EL = (0.06, 0.08, 0)
+// GRO-5.2.4.5-R3, GRO-5.2.4.5-R4 (WH-3): VEL = 0.1, ETHRESH = 0.01, E = (0.3, 0.4, 0): |E| = 0.5 -> EL = (0.06,
+// 0.08, 0)
 // -> EE = (0.06, 0.08, 0). |E| <= ETHRESH: EL = ELO = 0.003 -> E = (0.004, -0.003, 0.002) gives EE = (0.003,
 // -0.003, 0.002) (the middle one not above its limit).
 TEST(GroWhecon, VariableErrorLimitWH3)
@@ -147,7 +148,7 @@ TEST(GroWhecon, VariableErrorLimitWH3)
     EXPECT_NEAR(s.ee[2], -0.08, 1e-15);
 }
 
-// GRO-5.2.4.5-R2, R5, R7 (WH-4): trapezoid integrator with PEE = EE on init (no half step):
+// GRO-5.2.4.5-R2, GRO-5.2.4.5-R5, GRO-5.2.4.5-R7 (WH-4): trapezoid integrator with PEE = EE on init (no half step):
 // step 1 (init) E = 2e-4: IE = 0 + 0.512 (2e-4 + 2e-4)/2 = 1.024e-4; step 2 E = 6e-4: IE = 1.024e-4 + 0.512 (6e-4 +
 // 2e-4)/2 = 3.072e-4; then E = 1e-3 held: +5.12e-4 per step until IEL = 0.001 (step 3: 8.192e-4 + ... ->
 // 3.072e-4 + 0.512 (1e-3 + 6e-4)/2 = 7.168e-4, step 4: 7.168e-4 + 5.12e-4 = 1.2288e-3 -> clamped 1e-3).
@@ -181,7 +182,8 @@ TEST(GroWhecon, TrapezoidIntegratorWH4)
     EXPECT_NEAR(s.ie[0], 0.512e-4, 1e-15);
 }
 
-// GRO-5.2.4.5-R6, R8, R9, R10 (WH-5): on init the filter states are TE, so with unity DC gain TF = TE from the
+// GRO-5.2.4.5-R6, GRO-5.2.4.5-R8, GRO-5.2.4.5-R9, GRO-5.2.4.5-R10 (WH-5): on init the filter states are TE, so with
+// unity DC gain TF = TE from the
 // first cycle on for a constant TE (no transient): TE_X = WKP E + WKI IE - WKR WW, here with WKI = 0 and W = 1e-5
 // limited to WL = 2e-6: TE = 688.6759 x 1e-4 - 7722.263 x 2e-6 = 0.05342233 ft lbf. A demand beyond TL gives
 // TF = TL sign (also on init, R9 limits TF1, TF2).
@@ -259,7 +261,8 @@ TEST(GroWhecon, MomentumDistributionWH2)
     for (double t : s.tw) EXPECT_EQ(t, 0.0);
 }
 
-// GRO-5.2.4.5-R13, R14 (WH-6): |TW| <= WTL; friction TEX sign(HW) with sign(0) = +1: HW = 0 -> TCOM = TW + TEX,
+// GRO-5.2.4.5-R13, GRO-5.2.4.5-R14 (WH-6): |TW| <= WTL; friction TEX sign(HW) with sign(0) = +1: HW = 0 -> TCOM =
+// TW + TEX,
 // HW < 0 -> TW - TEX.
 TEST(GroWhecon, WheelLimitAndFrictionWH6)
 {
@@ -318,7 +321,8 @@ TEST(GroWhecon, CountsRoundedAndClampedWH7)
     EXPECT_EQ(s.wct[1], 0.0);
 }
 
-// GRO-5.2.4.5-R16, R18 (WH-8 stuck wheel): all HW held at 0 (wheels not responding) while HDIS commands
+// GRO-5.2.4.5-R16, GRO-5.2.4.5-R18, GRO-5.2.4.5-R19 (WH-8 stuck wheel; send = CMDWHE): all HW held at 0 (wheels
+// not responding) while HDIS commands
 // TW = (-0.1, 0.1, 0.1, -0.1) ft lbf (TF = 0, HBIAS = -0.1/KD). HWS = 0.512 (0.1 + 0)/2 = 0.0256 on the first
 // cycle (PTW = 0 after init), + 0.0512 per cycle after: |HW - HWS| = 0.0256 + (n - 1) 0.0512 first exceeds
 // HWET = 1.5 at n = 30 (1.5104; n = 29: 1.4592) = ceil(HWET / (0.1 x 0.512)) as digest E WH-8 says; ICNT = 64
@@ -374,7 +378,8 @@ TEST(GroWhecon, ResyncEveryTrwintWH8)
     }
 }
 
-// GRO-5.2.4.5-R16, R17 (WH-8 "no false WOK = 0 over 1 h with noise"): WHECON drives an independent model of the
+// GRO-5.2.4.5-R16, GRO-5.2.4.5-R17 (WH-8 "no false WOK = 0 over 1 h with noise"): WHECON drives an independent
+// model of the
 // four wheels for 7032 cycles (1 h): rotor I_w = 0.62547892 slug ft^2 (seed Sec 5.2.1.4), motor torque =
 // counts / KWC held over the cycle, Coulomb friction 0.0528 ft lbf (the simulator's, = TEX) plus viscous 5e-5
 // N m s/rad (D-052, not modelled by the law), tachometer 60 counts/rev differenced over the last 256 ms and
@@ -559,7 +564,8 @@ TEST(GroWhecon, LoadRejectsOutOfRange)
     EXPECT_EQ(gro_whecon_load(&s, nullptr), GRO_WHECON_EINVAL);
 }
 
-// CL-4 at module level, GRO-5.2.4.5-R7, R8, R10, R11, R15 with the D-102 defaults (TEX = 0: the body model here
+// CL-4 at module level, GRO-5.2.4.5-R7, GRO-5.2.4.5-R8, GRO-5.2.4.5-R10, GRO-5.2.4.5-R11, GRO-5.2.4.5-R15 with the
+// D-102 defaults (TEX = 0: the body model here
 // has no wheel friction): a rigid body with the Table P-1 principal inertias (small angles, E = -theta, W = omega
 // exact), driven by the quantised wheel torques -A C.WCT (1.3558179 N m per ft lbf) held over each 0.512 s cycle.
 // (a) Constant disturbance (0.02, 0.05, -0.03) N m: the integrator removes the error (a P-D loop would hold
@@ -615,7 +621,8 @@ TEST(GroWhecon, ClosedLoopDisturbanceRejectionCL4)
     }
 }
 
-// D-102 NMM table (GRO-5.2.4.5-R3, R4, R6, R8, R10, R13): a 90 deg eigen-axis slew about Z (the weakest axis,
+// D-102 NMM table (GRO-5.2.4.5-R3, GRO-5.2.4.5-R4, GRO-5.2.4.5-R6, GRO-5.2.4.5-R8, GRO-5.2.4.5-R10,
+// GRO-5.2.4.5-R13): a 90 deg eigen-axis slew about Z (the weakest axis,
 // Izz = 100 991 kg m^2, TL/Izz = 4.895e-6 rad/s^2), rigid body, E_Z = -2 sin(theta/2) as ATTERR gives it, wheels
 // absorbing the momentum. Derived: the error-limited coast rate is sigma VEL = 0.015 x 0.0333 = 5.0e-4 rad/s
 // (reached after ~102 s at TL); braking from it needs (5e-4)^2 / (2 x 4.895e-6) = 0.0255 rad < VEL, so the
