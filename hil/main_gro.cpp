@@ -143,7 +143,9 @@ hil::RunRecord gro_record(hil::RunRecord rec, const hil::GroRunSetup& setup, con
   c["iru_low_range"] = {cfg.iru.initial_low_range[0], cfg.iru.initial_low_range[1], cfg.iru.initial_low_range[2]};
   rec["config"] = c;
   rec["sim"] = {{"frames_received", fc.received}, {"frames_applied", fc.applied}, {"frames_ignored", fc.ignored},
-                {"bad_frames", fc.bad},           {"foreign_frames", fc.foreign}};
+                {"bad_frames", fc.bad},           {"foreign_frames", fc.foreign},
+                {"rejected_frames", fc.rejected}, {"propellant_used_kg", n(model.propellant_used_kg())},
+                {"mass_kg", n(model.mass_kg())},  {"orbit_integrated", model.orbit_integrated()}};
   rec["integrator"] = {{"steps", ac.steps},
                        {"rejected", ac.rejected},
                        {"halvings", ac.halvings},

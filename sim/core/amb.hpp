@@ -102,6 +102,8 @@ class AmbIntegrator {
 
   /// Replace the derivative function (e.g. new control torques). Call restart() or rebase_derivative() after it.
   void set_function(OdeFunction f) { f_ = std::move(f); }
+  /// Replace the per-component absolute tolerance (e.g. before a restart with a state that grew).
+  void set_abs_tol_vec(const Eigen::VectorXd& abs_tol) { config_.abs_tol_vec = abs_tol; }
 
   /// (Re)start at (t, y): new frame origin t, difference table rebuilt at the current K (k_initial the first
   /// time; `k >= 0` forces K). Throws std::invalid_argument on a bad y or K.

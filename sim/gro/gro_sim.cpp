@@ -13,6 +13,8 @@
 
 #include "gro/gro_sim_detail.hpp"
 
+#include "env/orbit_j2.hpp"
+
 namespace sim {
 
 using gro_sim_detail::AddElapsed;
@@ -47,6 +49,11 @@ GroSimConfig prepared(const GroSimConfig& in) {
       f.intensity_noise_sigma_mag = 0.0;
     }
   }
+  if (!(c.dry_mass_kg > 0.0) || !(c.propellant_kg >= 0.0))
+    throw std::invalid_argument("GroSim: dry mass must be positive and propellant non-negative");
+  if (!c.cm_offset_b_m.allFinite()) throw std::invalid_argument("GroSim: CM offset must be finite");
+  for (const auto& tk : c.tank_b_m)
+    if (!tk.allFinite()) throw std::invalid_argument("GroSim: tank positions must be finite");
   c.amb.frame_s = double(c.tick_us) / 1e6;
   c.amb.max_step_s = 0.0;
   if (c.internal_motion) {
@@ -164,6 +171,11 @@ GroSim::GroSim(const GroSimConfig& cfg)
     });
     thr_.set_cg_b(mass_props(0.0).cm_sc_m - cfg_.cm_sc_m);
   }
+  if ((cfg_.cm_offset_b_m.array() != 0.0).any()) thr_.set_cg_b(cm_at(0.0) - cfg_.cm_sc_m);
+  gravity_.mu = cfg_.orbit.mu;
+  gravity_.j2 = cfg_.orbit.j2;
+  gravity_.re_m = cfg_.orbit.re_m;
+  gravity_.include_j2 = cfg_.orbit.j2_secular;  // the analytic orbit's model: J2, or Kepler
 
   // initial state
   const double Iw = dyn_.wheels().inertia_kgm2;
@@ -197,6 +209,7 @@ GroSim::GroSim(const GroSimConfig& cfg)
     ac.abs_tol_vec.tail<4>().setConstant(1e-9);
   }
   amb_ = std::make_unique<AmbIntegrator>([this](double t, const Eigen::VectorXd& y) { return derivative(t, y); }, ac);
+  if (cfg_.integrate_orbit_from_start) start_translation(0.0);
 
   // the devices ran before t = 0 at the initial rates: their first samples count one period
   const Eigen::Vector4d s0 = cfg_.wheel_momentum0_Nms / Iw - W.transpose() * w0;
@@ -228,7 +241,7 @@ GroSim::Kinematics GroSim::kin_of(double t, const Eigen::VectorXd& y) const {
     k.omega_b = p.omega_b;
     k.theta_b = p.theta_b;
     k.L_mw = y.head<4>();
-    k.phi_rel = y.tail<4>();
+    k.phi_rel = y.segment<4>(4);
   }
   return k;
 }
@@ -251,7 +264,68 @@ GroArticulation GroSim::articulation_at(double t) const {
   return art;
 }
 
-Eigen::Vector3d GroSim::cm_at(double t) const { return internal_ ? mass_props(t).cm_sc_m : cfg_.cm_sc_m; }
+Eigen::Vector3d GroSim::cm_at(double t) const {
+  Eigen::Vector3d c = internal_ ? mass_props(t).cm_sc_m : cfg_.cm_sc_m;
+  if ((cfg_.cm_offset_b_m.array() != 0.0).any()) c += cfg_.cm_offset_b_m;
+  if (mass_active_) {
+    // the used propellant leaves the tanks (drained equally): the remainder's CM moves by d = -dm (tank centroid
+    // - CM) / m
+    Eigen::Vector3d tank_mean = Eigen::Vector3d::Zero();
+    for (const auto& tk : cfg_.tank_b_m) tank_mean += 0.25 * tk;
+    const Eigen::Vector3d c0 = c - cfg_.cm_sc_m;  // Table 4-1 coordinates, like the tanks
+    c += -prop_used_at(t) * (tank_mean - c0) / mass_at(t);
+  }
+  return c;
+}
+
+double GroSim::prop_used_at(double t) const { return prop_used0_ + mdot_held_ * (t - tick_t0_); }
+
+Eigen::Matrix3d GroSim::inertia_at(double t) const {
+  Eigen::Matrix3d I = internal_ ? mass_props(t).inertia_b : cfg_.inertia_b;
+  if (!mass_active_) return I;
+  // I about the CM before the propellant left (c0), minus the point masses that left, moved to the new CM:
+  //   I' = I - sum_k dm/4 J(rho_k) - m' J(d),  rho_k = tank_k - c0,  d = -dm (tank centroid - c0) / m'
+  auto J = [](const Eigen::Vector3d& x) { return Eigen::Matrix3d(x.squaredNorm() * Eigen::Matrix3d::Identity() - x * x.transpose()); };
+  Eigen::Vector3d c0 = (internal_ ? mass_props(t).cm_sc_m : cfg_.cm_sc_m) - cfg_.cm_sc_m;
+  if ((cfg_.cm_offset_b_m.array() != 0.0).any()) c0 += cfg_.cm_offset_b_m;
+  const double dm = prop_used_at(t), m1 = mass_at(t);
+  Eigen::Vector3d tank_mean = Eigen::Vector3d::Zero();
+  for (const auto& tk : cfg_.tank_b_m) {
+    I -= 0.25 * dm * J(tk - c0);
+    tank_mean += 0.25 * tk;
+  }
+  I -= m1 * J(-dm * (tank_mean - c0) / m1);
+  return I;
+}
+
+void GroSim::orbit_rv(double t, Eigen::Vector3d& r, Eigen::Vector3d& v) const {
+  if (rv_eval_) {  // inside a derivative evaluation: that state's (r, v)
+    r = r_eval_;
+    v = v_eval_;
+  } else if (translating_) {  // the integrated state at t_s_ (callers outside the integrator ask for t_s_ only)
+    r = y_.segment<3>(rv_);
+    v = y_.segment<3>(rv_ + 3);
+  } else {
+    orbit_.state_eci(t, r, v);
+  }
+}
+
+void GroSim::start_translation(double t0) {
+  // Cowell from here (D-130): (r, v) of the analytic orbit at the tick start appended to the state; the integrator
+  // restarts at t0 with it
+  Eigen::Vector3d r, v;
+  orbit_.state_eci(t0, r, v);
+  rv_ = y_.size();
+  y_.conservativeResize(rv_ + 6);
+  y_.segment<3>(rv_) = r;
+  y_.segment<3>(rv_ + 3) = v;
+  Eigen::VectorXd tol = amb_->config().abs_tol_vec;
+  tol.conservativeResize(rv_ + 6);
+  tol.tail<6>().setConstant(cfg_.amb.abs_tol);  // the relative part (|r| rel_tol) dominates
+  amb_->set_abs_tol_vec(tol);
+  translating_ = true;
+  restart_needed_ = true;
+}
 
 Eigen::Matrix3d GroSim::inertia_b() const { return dyn_.inertia(t_s_); }
 Eigen::Vector3d GroSim::cm_sc() const { return cm_at(t_s_); }
@@ -296,6 +370,17 @@ Eigen::VectorXd GroSim::derivative(double t, const Eigen::VectorXd& y) const {
   const double Iw = dyn_.wheels().inertia_kgm2;
   const Eigen::Matrix<double, 3, 4>& W = dyn_.wheel_matrix();
   Eigen::VectorXd d(y.size());
+  // translating: the torques inside this evaluation see this state's (r, v)
+  struct EvalRv {
+    bool& flag;
+    ~EvalRv() { flag = false; }
+  } guard{rv_eval_};
+  if (translating_) {
+    rv_eval_ = true;
+    r_eval_ = y.segment<3>(rv_);
+    v_eval_ = y.segment<3>(rv_ + 3);
+  }
+  Eigen::Quaterniond q_ib;
   if (cfg_.mode == GroAttitudeMode::kDynamics) {
     const Eigen::VectorXd x = y.head(kGroStateSize);
     d.head(kGroStateSize) = dyn_.derivative(t, x);
@@ -303,12 +388,18 @@ Eigen::VectorXd GroSim::derivative(double t, const Eigen::VectorXd& y) const {
     const Eigen::Vector3d w = dyn_.body_rate(t, st);
     d.segment<3>(kGroStateSize) = w;
     d.segment<4>(kGroStateSize + 3) = st.L_wheel / Iw - W.transpose() * w;
-    return d;
+    q_ib = st.q_ib;
+  } else {
+    const PrescribedAttitude::State p = profile_.at(t);
+    const Eigen::Vector4d s = y.head<4>() / Iw - W.transpose() * p.omega_b;
+    d.head<4>() = wheel_torque_vec(s);
+    d.segment<4>(4) = s;
+    q_ib = p.q_ib;
   }
-  const Eigen::Vector3d w = profile_.at(t).omega_b;
-  const Eigen::Vector4d s = y.head<4>() / Iw - W.transpose() * w;
-  d.head<4>() = wheel_torque_vec(s);
-  d.tail<4>() = s;
+  if (translating_) {  // Cowell (D-130): gravity of the orbit model plus the tick's thrust, body -> GCI by q_ib(t)
+    d.segment<3>(rv_) = v_eval_;
+    d.segment<3>(rv_ + 3) = j2_acceleration(r_eval_, gravity_) + (q_ib * thr_force_held_) / mass_at(t);
+  }
   return d;
 }
 
@@ -341,6 +432,29 @@ bool GroSim::update_held_inputs(double t0, double t1) {
   mta_dipole_held_ = cfg_.torques.magnetic ? mta_dipole_b() : Eigen::Vector3d::Zero();
   Eigen::Vector3d F;
   thr_.mean_force_torque(t0, t1, F, thr_torque_held_);
+  if (cfg_.thrust_translation) {
+    // propellant of this tick from the thrusters' exact impulse (D-131), held as a constant flow over the tick;
+    // what the tanks no longer hold is not thrust
+    prop_used0_ = prop_used_at(t0);
+    tick_t0_ = t0;
+    double dm = 0.0;
+    for (int i = 0; i < kGroThrusters; ++i)
+      dm += thr_.impulse_Ns(i, t0, t1) / (thr_.spec(i).isp_s * kGroThrusterG0);
+    const double left = std::max(0.0, cfg_.propellant_kg - prop_used0_);
+    if (dm > left) {
+      const double f = left / dm;
+      F *= f;
+      thr_torque_held_ *= f;
+      dm = left;
+    }
+    mdot_held_ = dm / dt;
+    thr_force_held_ = F;
+    if (!translating_ && (dm > 0.0 || F.squaredNorm() > 0.0)) start_translation(t0);
+    if (!mass_active_ && dm > 0.0) {
+      mass_active_ = true;
+      dyn_.set_inertia_function([this](double t) { return inertia_at(t); });
+    }
+  }
   if (!cfg_.torques.thrusters) thr_torque_held_.setZero();
   sunlit_held_ = env_.sunlit;
 
@@ -367,6 +481,12 @@ bool GroSim::update_held_inputs(double t0, double t1) {
     for (double b : profile_.boundaries())
       if (std::abs(b - t0) < 1e-9 && t0 > 0.0) at_boundary = 1.0;
   key[j++] = at_boundary;
+  if (translating_) {  // the force and the flow of this tick
+    key.conservativeResize(key.size() + 4);
+    key.segment<3>(j) = thr_force_held_;
+    j += 3;
+    key[j++] = mdot_held_;
+  }
   if (internal_) {  // the joint rates of this tick (L_INT, so w_B, jumps when they change)
     const GroJointRates& jr = internal_->rates();
     for (double v : {jr.sa1, jr.sa2, jr.hga_boom, jr.hga_az, jr.hga_el}) key[j++] = v;
@@ -389,11 +509,12 @@ void GroSim::integrate(double t0, double t1) {
   if (!started_) {
     amb_->restart(t0, y_);
     started_ = true;
-  } else if (std::abs(amb_->t() - t0) > 1e-9) {
+  } else if (std::abs(amb_->t() - t0) > 1e-9 || restart_needed_) {
     amb_->restart(t0, y_);
   } else if (changed) {
     amb_->rebase_derivative();
   }
+  restart_needed_ = false;
   // prescribed: profile boundaries strictly inside the tick (the rate jumps there): stop, restart
   if (cfg_.mode == GroAttitudeMode::kPrescribed) {
     for (double b : profile_.boundaries()) {
@@ -445,8 +566,9 @@ void GroSim::propagate(uint64_t t0_us, uint64_t t1_us) {
       step_drives(t1 - t0);
       internal_->set_motion(t0, q0, gro_joint_rates_between(q0, joints_now(), t1 - t0));
       mp_t_ = std::numeric_limits<double>::quiet_NaN();
-      thr_.set_cg_b(mass_props(t0).cm_sc_m - cfg_.cm_sc_m);
     }
+    // the thruster lever arms from the CM at the tick start (internal motion, propellant used, CM offset)
+    if (internal_ || mass_active_) thr_.set_cg_b(cm_at(t0) - cfg_.cm_sc_m);
   }
   {
     const AddElapsed timer{&cost_.integrate_s};

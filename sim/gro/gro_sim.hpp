@@ -64,9 +64,27 @@
 // Internal motion (GroSimConfig::internal_motion): arrays and HGA as moving parts (gro_internal.hpp) feed I_T(t),
 // CM(t) and L_SA + L_HGA into the dynamics (see the config comment). TDRS-E / TDRS-W positions (sim/env/tdrs.hpp) are
 // in the truth output.
-// Not modelled (say so): orbit changes by thrust, propellant use and mass-property changes; the HGA's TDRS tracking
-// law (2.2.7: the HGA moves only as commanded); Earth albedo on the CSS; the HGA gimbal angles in the surface model
-// (the boom stays at its reference angle; the dish surfaces do not turn with az/el).
+// Thrust on the orbit and the mass (issue 14, D-130..D-132): the analytic orbit (OrbitJ2) is the truth until the
+// first tick with thrust (a non-zero mean force or propellant use); from that tick on the state is augmented with
+// (r, v) (GCI J2000) and integrated by the same AMB alongside the attitude (Cowell):
+//   dr/dt = v,  dv/dt = g(r) + q_ib(t) F_b / m(t),
+// g = j2_acceleration with the orbit's mu, J2, Re (Kepler when orbit.j2_secular is false: the same gravity model
+// the analytic orbit uses), F_b = the thrusters' exact impulse of the tick as a mean body force (the zero-order
+// hold the torque already uses), rotated with the integrated truth attitude at every derivative evaluation.
+// The switch is continuous in (r, v) (the analytic state at that tick start). Everything that uses the position
+// or velocity (the environment at every tick: Sun, Moon, field, shadow, aberration; the torques in the
+// derivative: gravity gradient, field, aero, SRP; truth) then takes the integrated state. A run without thrust
+// never switches: it is bit for bit the analytic-orbit run. Not modelled on the orbit: drag and SRP forces,
+// third bodies (the analytic orbit has none either).
+// Propellant (D-131): dm/dt = -sum F_i / (Isp_i g0) from the thrusters' impulse of the tick (held as a constant
+// rate over it), m(0) = dry_mass_kg + propellant_kg (seed Sec 1.1.2); once propellant_kg is used the thrust stops
+// (force, torque and flow scaled to what is left). The used propellant leaves the tanks (tank_b_m, point masses,
+// drained equally) so the CM moves by -dm (tank centroid - CM) / m and the inertia about the new CM loses
+// sum dm/4 J(rho_k) + m J(d) (J(x) = |x|^2 E - x x^T). cm_offset_b_m is a truth CM displacement from the nominal
+// (Table 4-1 origin). Both enter the thruster lever arms (r_i - r_cm) x F_i and the surface torques.
+// Not modelled (say so): the HGA's TDRS tracking law (2.2.7: the HGA moves only as commanded); Earth albedo on the
+// CSS; the HGA gimbal angles in the surface model (the boom stays at its reference angle; the dish surfaces do not
+// turn with az/el); propellant slosh and the momentum the exhaust carries off.
 //
 // Frames and units: SI, rad (GRO-4.1.1-R11). q_ib body -> inertial (Hamilton; the seed's inertial -> body q1..q4 are
 // the same numbers in coeffs() order, D-049); v_b = conj(q_ib) * v_i. Body = BCS. Time: microseconds of simulation
@@ -150,6 +168,18 @@ struct GroSimConfig {
   OrbitJ2Config orbit;                     ///< mean elements at the epoch, J2000 GCI
   Eigen::Matrix3d inertia_b;               ///< I_T, body, kg m^2 (default: Table P-1)
   Eigen::Vector3d cm_sc_m = Eigen::Vector3d::Zero();  ///< CM in S/C coordinates (surfaces, thrusters)
+  // ---- mass and propellant (D-131; see the header comment)
+  double dry_mass_kg = 13555.0;    ///< seed Sec 1.1.2: total mass EOL, empty (29,820 lbm)
+  double propellant_kg = 1931.0;   ///< seed Sec 1.1.2: hydrazine load (4,248 lbm), all in the tanks at t = 0
+  /// Propellant tanks as point masses, Table 4-1 coordinates (origin = nominal CM), m [assumed, D-131: the seed
+  /// only says the OATs sit "between the fuel tanks" on the -Z_B underside]
+  std::array<Eigen::Vector3d, 4> tank_b_m{{Eigen::Vector3d(0.9, 0.9, -0.475), Eigen::Vector3d(-0.9, 0.9, -0.475),
+                                           Eigen::Vector3d(-0.9, -0.9, -0.475), Eigen::Vector3d(0.9, -0.9, -0.475)}};
+  /// Truth CM displacement from the nominal CM (Table 4-1 origin), body, m: thruster lever arms and surfaces
+  /// (seed Sec 1.2.1.8: 1.9 cm 3-sigma per axis)
+  Eigen::Vector3d cm_offset_b_m = Eigen::Vector3d::Zero();
+  bool thrust_translation = true;  ///< thrust moves the orbit and uses propellant (false: the force is dropped)
+  bool integrate_orbit_from_start = false;  ///< Cowell from t = 0 instead of from the first thrust (cross-checks)
   // ---- attitude and wheels at t = 0
   GroAttitudeMode mode = GroAttitudeMode::kDynamics;
   Eigen::Quaterniond q_ib0 = Eigen::Quaterniond::Identity();
@@ -204,6 +234,7 @@ struct GroFrameCounters {
   uint64_t applied = 0;   ///< actuator / hardware frames acted on
   uint64_t ignored = 0;   ///< from a node that does not own that drive electronics this tick
   uint64_t bad = 0;       ///< wrong DLC or an id the simulator does not know in its command / sensor bands
+  uint64_t rejected = 0;  ///< actuator / hardware frames with a field outside its gro.dbc range: never applied
   uint64_t foreign = 0;   ///< valid frames not addressed to the simulator (telemetry, node-to-node)
 };
 
@@ -265,6 +296,18 @@ class GroSim : public SimModel {
   GroJointState joint_state() const;
   /// The internal-motion model (nullptr when internal_motion is off).
   const GroInternalMotion* internal_motion() const { return internal_.get(); }
+  /// Spacecraft mass now (dry + propellant left), kg.
+  double mass_kg() const { return mass_at(t_s_); }
+  /// Propellant used since t = 0, kg.
+  double propellant_used_kg() const { return prop_used_at(t_s_); }
+  /// CM relative to the nominal CM (Table 4-1 origin), body, m: what the thruster lever arms are taken from.
+  Eigen::Vector3d cm_offset_b() const { return cm_at(t_s_) - cfg_.cm_sc_m; }
+  /// Position and velocity now (GCI J2000, m, m/s): the analytic orbit, or the integrated one after the first thrust.
+  void orbit_state(Eigen::Vector3d& r_m, Eigen::Vector3d& v_m_s) const { orbit_rv(t_s_, r_m, v_m_s); }
+  /// True from the first tick with thrust on: (r, v) are integrated (see the header comment).
+  bool orbit_integrated() const { return translating_; }
+  /// Mean thrust force of the last tick, body, N (zero when thrust_translation is off).
+  const Eigen::Vector3d& thrust_force_b() const { return thr_force_held_; }
   /// TDRS position (sim/env/tdrs.hpp), GCI J2000, m, at the current time.
   Eigen::Vector3d tdrs_gci(TdrsId id) const;
   /// SCLK seconds (with fraction) at t = 0.
@@ -328,11 +371,17 @@ class GroSim : public SimModel {
   const GroMassProperties& mass_props(double t) const; // cached per t
   GroArticulation articulation_at(double t) const;
   Eigen::Vector3d cm_at(double t) const;
+  // propellant and translation (D-130, D-131)
+  double prop_used_at(double t) const;                 // linear over the current tick
+  double mass_at(double t) const { return cfg_.dry_mass_kg + cfg_.propellant_kg - prop_used_at(t); }
+  Eigen::Matrix3d inertia_at(double t) const;          // I_T with the propellant taken out (mass_active_)
+  void orbit_rv(double t, Eigen::Vector3d& r, Eigen::Vector3d& v) const;
+  void start_translation(double t0);                   // augment the state with (r, v) at the tick start
   // state
   Kinematics kin() const;
   Kinematics kin_of(double t, const Eigen::VectorXd& y) const;
   /// The one torque assembly: each external torque apart (body, N m) at time t with attitude q_ib and the inputs held
-  /// over the current tick; sources orbit_.state_eci(t), field_gci(r, t), sun_moon(t). Torques::wheels is not set.
+  /// over the current tick; sources orbit_rv(t), field_gci(r, t), sun_moon(t). Torques::wheels is not set.
   Torques torques_at(double t, const Eigen::Quaterniond& q_ib) const;
   Eigen::Vector3d external_torque(double t, const GroAttitudeState& x) const;  // the sum, for the integrator
   Torques torques_now() const;                                                 // at t_s_ with the wheels, for truth
@@ -382,7 +431,18 @@ class GroSim : public SimModel {
   mutable double mp_t_ = std::numeric_limits<double>::quiet_NaN();
   mutable GroMassProperties mp_;
   // state
-  Eigen::VectorXd y_;  // dynamics: 11 + 3 + 4; prescribed: 4 + 4
+  Eigen::VectorXd y_;  // dynamics: 11 + 3 + 4; prescribed: 4 + 4; then (r, v) at rv_ once translating_
+  bool translating_ = false;
+  Eigen::Index rv_ = 0;
+  bool restart_needed_ = false;  // the state was augmented: the integrator restarts at the tick start
+  J2Field gravity_;
+  // the (r, v) of the derivative evaluation in progress (torques_at inside the integrator)
+  mutable bool rv_eval_ = false;
+  mutable Eigen::Vector3d r_eval_ = Eigen::Vector3d::Zero(), v_eval_ = Eigen::Vector3d::Zero();
+  // propellant: used up to the current tick start, flow held over the tick
+  double prop_used0_ = 0.0, mdot_held_ = 0.0, tick_t0_ = 0.0;
+  bool mass_active_ = false;  // some propellant used: the mass properties follow it
+  Eigen::Vector3d thr_force_held_ = Eigen::Vector3d::Zero();  // body, N, mean over the tick
   double t_s_ = 0.0;
   Env env_;            // at t_s_
   bool started_ = false;

@@ -98,6 +98,44 @@ bool known_not_for_sim(uint32_t id) {
   }
 }
 
+// Every field inside its gro.dbc range (the generated _is_in_range checks; the ACE frames have the OBC layout and
+// ranges). A frame that fails is counted as rejected and never applied (issue 14: RW and MTA counts beyond the
+// 12-bit +-2047 fit the int16 field but not the register).
+bool in_range(const gro_icd_obc_rw_t& m) {
+  return gro_icd_obc_rw_rw1_cmd_is_in_range(m.rw1_cmd) && gro_icd_obc_rw_rw2_cmd_is_in_range(m.rw2_cmd) &&
+         gro_icd_obc_rw_rw3_cmd_is_in_range(m.rw3_cmd) && gro_icd_obc_rw_rw4_cmd_is_in_range(m.rw4_cmd);
+}
+bool in_range(const gro_icd_obc_mta_t& m) {
+  return gro_icd_obc_mta_mtorq1_is_in_range(m.mtorq1) && gro_icd_obc_mta_mtorq2_is_in_range(m.mtorq2) &&
+         gro_icd_obc_mta_mtorq3_is_in_range(m.mtorq3) && gro_icd_obc_mta_mta_tde_side_is_in_range(m.mta_tde_side) &&
+         gro_icd_obc_mta_mta_zero_cmd_is_in_range(m.mta_zero_cmd) && gro_icd_obc_mta_mta_seq_is_in_range(m.mta_seq);
+}
+bool in_range(const gro_icd_obc_act_t& m) {
+  return gro_icd_obc_act_valve_mask_is_in_range(m.valve_mask) && gro_icd_obc_act_on_time_is_in_range(m.on_time) &&
+         gro_icd_obc_act_act_seq_is_in_range(m.act_seq) && gro_icd_obc_act_llt_en_is_in_range(m.llt_en) &&
+         gro_icd_obc_act_roll_dis_is_in_range(m.roll_dis) && gro_icd_obc_act_pitch_dis_is_in_range(m.pitch_dis) &&
+         gro_icd_obc_act_yaw_dis_is_in_range(m.yaw_dis) && gro_icd_obc_act_inhibit_is_in_range(m.inhibit) &&
+         gro_icd_obc_act_b_side_set_is_in_range(m.b_side_set) && gro_icd_obc_act_axis_code_is_in_range(m.axis_code);
+}
+bool in_range(const gro_icd_obc_oat_t& m) {
+  return gro_icd_obc_oat_icntl_is_in_range(m.icntl) && gro_icd_obc_oat_arm_is_in_range(m.arm) &&
+         gro_icd_obc_oat_bank1_is_in_range(m.bank1) && gro_icd_obc_oat_bank2_is_in_range(m.bank2) &&
+         gro_icd_obc_oat_oat_inhibit_is_in_range(m.oat_inhibit) && gro_icd_obc_oat_chl_is_in_range(m.chl) &&
+         gro_icd_obc_oat_timer_load_is_in_range(m.timer_load) && gro_icd_obc_oat_oat_seq_is_in_range(m.oat_seq);
+}
+bool in_range(const gro_icd_obc_sa_t& m) {
+  return gro_icd_obc_sa_sa1_mode_is_in_range(m.sa1_mode) && gro_icd_obc_sa_sa1_dir_neg_is_in_range(m.sa1_dir_neg) &&
+         gro_icd_obc_sa_sa1_per_code_is_in_range(m.sa1_per_code) && gro_icd_obc_sa_sa1_on_is_in_range(m.sa1_on) &&
+         gro_icd_obc_sa_sa2_mode_is_in_range(m.sa2_mode) && gro_icd_obc_sa_sa2_dir_neg_is_in_range(m.sa2_dir_neg) &&
+         gro_icd_obc_sa_sa2_per_code_is_in_range(m.sa2_per_code) && gro_icd_obc_sa_sa2_on_is_in_range(m.sa2_on) &&
+         gro_icd_obc_sa_sa1_target_is_in_range(m.sa1_target) && gro_icd_obc_sa_sa2_target_is_in_range(m.sa2_target) &&
+         gro_icd_obc_sa_sa_seq_is_in_range(m.sa_seq);
+}
+bool in_range(const gro_icd_obc_hga_t& m) {
+  return gro_icd_obc_hga_anaz_is_in_range(m.anaz) && gro_icd_obc_hga_anel_is_in_range(m.anel) &&
+         gro_icd_obc_hga_cmdant_is_in_range(m.cmdant) && gro_icd_obc_hga_hga_seq_is_in_range(m.hga_seq);
+}
+
 }  // namespace
 
 // ------------------------------------------------------------------------------------------ frames in
@@ -235,6 +273,10 @@ void GroSim::latch_commands(double t0, double) {
         gro_icd_obc_rw_t m{};
         static_assert(sizeof(gro_icd_obc_rw_t) == sizeof(gro_icd_ace_rw_t), "same layout");
         if (gro_icd_obc_rw_unpack(&m, f.data, f.dlc) != 0) break;
+        if (!in_range(m)) {
+          ++frames_.rejected;
+          continue;
+        }
         rwa_.command({m.rw1_cmd, m.rw2_cmd, m.rw3_cmd, m.rw4_cmd});
         ok = true;
         break;
@@ -247,6 +289,10 @@ void GroSim::latch_commands(double t0, double) {
         }
         gro_icd_obc_mta_t m{};
         if (gro_icd_obc_mta_unpack(&m, f.data, f.dlc) != 0) break;
+        if (!in_range(m)) {
+          ++frames_.rejected;
+          continue;
+        }
         const int side_before = mta_.tde_side();
         mta_.command({m.mtorq1, m.mtorq2, m.mtorq3}, m.mta_tde_side ? 1 : 0, m.mta_zero_cmd != 0);
         if (mta_.tde_side() != side_before) hw_changed_ = true;
@@ -261,6 +307,10 @@ void GroSim::latch_commands(double t0, double) {
         }
         gro_icd_obc_act_t m{};
         if (gro_icd_obc_act_unpack(&m, f.data, f.dlc) != 0) break;
+        if (!in_range(m)) {
+          ++frames_.rejected;
+          continue;
+        }
         GroActCommand c;
         c.valve_mask = m.valve_mask;
         c.on_time_ms = m.on_time;
@@ -278,6 +328,10 @@ void GroSim::latch_commands(double t0, double) {
       case GRO_ICD_ACE_OAT_FRAME_ID: {
         gro_icd_obc_oat_t m{};
         if (gro_icd_obc_oat_unpack(&m, f.data, f.dlc) != 0) break;
+        if (!in_range(m)) {
+          ++frames_.rejected;
+          continue;
+        }
         const bool off = !m.arm || m.oat_inhibit || m.icntl == 0;
         // digest I sec 3.2: only the owner fires; the ACE's "OAT off" frame is applied always
         if (!owns(sources_.pe_oat, id) && !(is_ace(id) && off)) {
@@ -309,6 +363,10 @@ void GroSim::latch_commands(double t0, double) {
         }
         gro_icd_obc_sa_t m{};
         if (gro_icd_obc_sa_unpack(&m, f.data, f.dlc) != 0) break;
+        if (!in_range(m)) {
+          ++frames_.rejected;
+          continue;
+        }
         const unsigned modes[2] = {m.sa1_mode, m.sa2_mode};
         const bool neg[2] = {m.sa1_dir_neg != 0, m.sa2_dir_neg != 0};
         const unsigned per[2] = {m.sa1_per_code, m.sa2_per_code};
@@ -334,6 +392,10 @@ void GroSim::latch_commands(double t0, double) {
         }
         gro_icd_obc_hga_t m{};
         if (gro_icd_obc_hga_unpack(&m, f.data, f.dlc) != 0) break;
+        if (!in_range(m)) {
+          ++frames_.rejected;
+          continue;
+        }
         const bool cmdant = m.cmdant != 0;
         hga_.command(cmdant ? m.anaz : 0, cmdant ? m.anel : 0, cmdant);
         ok = true;

@@ -28,7 +28,7 @@ Eigen::Vector3d GroSim::field_gci(const Eigen::Vector3d& r, double t) const {
 GroSim::Env GroSim::env_at(double t, bool with_moon) const {
   Env e;
   e.t = t;
-  orbit_.state_eci(t, e.r, e.v);
+  orbit_rv(t, e.r, e.v);  // analytic, or the integrated state once thrust acted (D-130)
   Eigen::Vector3d moon;
   e.sun_pos = sun_moon(t, moon);
   if (with_moon) e.moon_pos = moon;

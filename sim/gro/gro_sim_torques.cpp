@@ -2,7 +2,8 @@
 // the external torques (MTA m x B, residual dipole, gravity gradient 2-37, App. B aerodynamic and SRP, thrusters)
 // and the reaction-wheel torques N_mw (see gro_sim.hpp). One assembly, torques_at(): the integrator sums it
 // (external_torque, in the derivative) and the truth output reports it (torques_now), from the same sources:
-// position and velocity orbit_.state_eci(t), field field_gci(r, t), Sun sun_moon(t).
+// position and velocity orbit_rv(t) (the analytic orbit, or the integrated (r, v) of the state being evaluated
+// once thrust acted, D-130), field field_gci(r, t), Sun sun_moon(t).
 #include "gro/gro_sim.hpp"
 
 #include "env/gravity_gradient.hpp"
@@ -31,7 +32,7 @@ GroSim::Torques GroSim::torques_at(double t, const Eigen::Quaterniond& q_ib) con
   Torques tq;
   const GroTorqueSwitches& sw = cfg_.torques;
   Eigen::Vector3d r, v;
-  orbit_.state_eci(t, r, v);
+  orbit_rv(t, r, v);
   const Eigen::Quaterniond q_bi = q_ib.conjugate();
   if (sw.magnetic || sw.residual_dipole) {
     const Eigen::Vector3d B_b = q_bi * field_gci(r, t);

@@ -37,7 +37,17 @@ std::vector<std::string> GroSim::truth_columns() const {
           "tdrsw_x", "tdrsw_y", "tdrsw_z",                     // TDRS-West position, GCI (J2000), m
           "amb_steps", "amb_halvings", "amb_doublings", "amb_restarts", "amb_rebases", "amb_evaluations",
           "amb_halvings_refused", "amb_k",
-          "iru_b1", "iru_b2", "iru_b3", "iru_b4", "iru_b5", "iru_b6"};  // IRU channel drift at the last sample, rad/s
+          "iru_b1", "iru_b2", "iru_b3", "iru_b4", "iru_b5", "iru_b6",  // IRU channel drift at the last sample, rad/s
+          // issue 14 (D-130..D-133): appended, so every earlier column keeps its place
+          "mass_kg", "prop_used_kg",                           // spacecraft mass; propellant used since t = 0
+          "sma_m",                                             // osculating two-body semi-major axis from (r, v), m
+          "sma_energy_m",                                      // -mu / (2 E), E = specific energy in the orbit's
+                                                               //   gravity field (J2 or Kepler): constant without thrust
+                                                               //   once integrated, its change = the thrust's work
+          "cmo_x", "cmo_y", "cmo_z",                           // CM - nominal CM (Table 4-1 origin), body, m
+          "fthr_x", "fthr_y", "fthr_z",                        // thrust force, mean over the last tick, body, N
+          "orbit_integrated",                                  // 1 once (r, v) are integrated (first thrust)
+          "frames_bad", "frames_rejected"};                    // simulator frame counters (GroFrameCounters)
 }
 
 void GroSim::truth_row(std::vector<double>& row) const {
@@ -57,7 +67,7 @@ void GroSim::truth_row(std::vector<double>& row) const {
   };
   const AmbCounters c = integrator_counters();
   row.clear();
-  row.reserve(104);
+  row.reserve(120);
   auto v3 = [&](const Eigen::Vector3d& v) { row.insert(row.end(), {v.x(), v.y(), v.z()}); };
   auto v4 = [&](const Eigen::Vector4d& v) { row.insert(row.end(), {v[0], v[1], v[2], v[3]}); };
   row.insert(row.end(), {k.q_ib.w(), k.q_ib.x(), k.q_ib.y(), k.q_ib.z()});
@@ -99,6 +109,18 @@ void GroSim::truth_row(std::vector<double>& row) const {
                          double(c.rebases), double(c.evaluations), double(c.halvings_refused),
                          amb_ ? double(amb_->k()) : 0.0});
   row.insert(row.end(), iru_bias_last_.begin(), iru_bias_last_.end());
+  {
+    const double mu = cfg_.orbit.mu;
+    row.push_back(mass_kg());
+    row.push_back(propellant_used_kg());
+    row.push_back(1.0 / (2.0 / env_.r.norm() - env_.v.squaredNorm() / mu));
+    row.push_back(-mu / (2.0 * j2_specific_energy(env_.r, env_.v, gravity_)));
+    v3(cm_offset_b());
+    v3(thr_force_held_);
+    row.push_back(translating_ ? 1.0 : 0.0);
+    row.push_back(double(frames_.bad));
+    row.push_back(double(frames_.rejected));
+  }
 }
 
 }  // namespace sim
