@@ -112,7 +112,35 @@ void parse_sim(const json& sc, sim::GroSimConfig& cfg) {
   check_keys(s, "sim",
              {"inertia_kgm2", "cm_m", "igrf_degree", "field_bias_nT", "torques", "residual_dipole_Am2",
               "density_scale", "density_kg_m3", "corotating_atmosphere", "eclipse", "aberration", "profile_step_s",
-              "unit_errors", "noise", "iru_low_range", "sa_steps", "hga_steps", "amb", "internal_motion"});
+              "unit_errors", "noise", "iru_low_range", "sa_steps", "hga_steps", "amb", "internal_motion",
+              "wheel_inertia_kgm2", "cm_offset_m", "propellant_kg", "dry_mass_kg", "commands"});
+  if (s.contains("commands")) {  // the simulator's prescribed command schedule (GroSimConfig::command_schedule)
+    if (!s["commands"].is_array()) throw std::runtime_error("scenario: sim.commands must be a list");
+    std::size_t n = 0;
+    for (const auto& e : s["commands"]) {
+      const std::string w = "sim.commands[" + std::to_string(n++) + "]";
+      if (!e.is_object() || !e.contains("id") || !e["id"].is_number_unsigned() || !e.contains("data") ||
+          !e["data"].is_array())
+        throw std::runtime_error("scenario: " + w + " must be {t_s, id, data: [bytes]}");
+      const auto d = e.at("data").get<std::vector<int>>();
+      sim::CanFrame f;
+      f.id = e.at("id").get<uint32_t>();
+      if (d.size() > 8 || f.id > 0x7FFu) throw std::runtime_error("scenario: " + w + ": bad frame");
+      f.dlc = uint8_t(d.size());
+      for (std::size_t i = 0; i < d.size(); ++i) f.data[i] = uint8_t(d[i] & 0xFF);
+      cfg.command_schedule.emplace_back(uint64_t(std::llround(num(e, "t_s", 0.0, w) * 1e6)), f);
+    }
+  }
+  if (s.contains("wheel_inertia_kgm2")) {
+    const auto d = vec(s["wheel_inertia_kgm2"], "sim.wheel_inertia_kgm2", 4);
+    cfg.wheel_inertia_kgm2 = Eigen::Vector4d(d[0], d[1], d[2], d[3]);
+  }
+  if (s.contains("cm_offset_m")) {
+    const auto d = vec(s["cm_offset_m"], "sim.cm_offset_m", 3);
+    cfg.cm_offset_b_m = Eigen::Vector3d(d[0], d[1], d[2]);
+  }
+  cfg.propellant_kg = num(s, "propellant_kg", cfg.propellant_kg, "sim");
+  cfg.dry_mass_kg = num(s, "dry_mass_kg", cfg.dry_mass_kg, "sim");
   if (s.contains("inertia_kgm2")) {
     const auto d = vec(s["inertia_kgm2"], "sim.inertia_kgm2 [Ixx, Iyy, Izz, Ixy, Ixz, Iyz]", 6);
     cfg.inertia_b << d[0], d[3], d[4], d[3], d[1], d[5], d[4], d[5], d[2];
@@ -317,11 +345,11 @@ void parse_attitude(const json& sc, sim::GroSimConfig& cfg) {
     cfg.wheel_momentum0_Nms = Eigen::Vector4d(d[0], d[1], d[2], d[3]);
   } else if (att.contains("wheel_speed_rpm")) {
     const auto d = vec(att["wheel_speed_rpm"], "attitude.wheel_speed_rpm", 4);
-    const sim::GroWheelConfig wc = sim::gro_default_wheels();
+    const sim::GroWheelConfig wc = sim::gro_default_wheels();  // axes; the inertias are the truth wheels'
     Eigen::Vector3d w0 = cfg.omega_b0;
     if (cfg.mode == sim::GroAttitudeMode::kPrescribed) w0 = sim::PrescribedAttitude(cfg.q_ib0, cfg.prescribed).at(0).omega_b;
     for (int i = 0; i < 4; ++i)
-      cfg.wheel_momentum0_Nms[i] = wc.inertia_kgm2 * (d[std::size_t(i)] * kRpm + wc.axes_b[std::size_t(i)].dot(w0));
+      cfg.wheel_momentum0_Nms[i] = cfg.wheel_inertia_kgm2[i] * (d[std::size_t(i)] * kRpm + wc.axes_b[std::size_t(i)].dot(w0));
   }
 }
 

@@ -80,7 +80,8 @@ void usage(std::FILE* f) {
                "        corotating_atmosphere, eclipse: cylindrical|conical, aberration, profile_step_s (120),\n"
                "        unit_errors, noise, iru_low_range: [3 bools], sa_steps: [2], hga_steps: [2],\n"
                "        internal_motion (false: arrays and HGA as moving parts, I_T(t), CM(t), L_SA + L_HGA),\n"
-               "        amb: {rel_tol, abs_tol, k_initial, k_max}}\n"
+               "        amb: {rel_tol, abs_tol, k_initial, k_max}, wheel_inertia_kgm2: [4] (truth wheels, D-133),\n"
+               "        cm_offset_m: [3] (truth CM - nominal, D-131), propellant_kg (1931), dry_mass_kg (13555)}\n"
                "  faults: [{t_s, device: IRU1-6|FSS1-2|CSS1-4|TAM1-2|FHST1-2|TACH1-4|RW1-4|MTA1-3|ACT1-8|OAT1-4,\n"
                "           mode: none|stuck|dead|biased|noisy|intermittent|high_friction (RW), bias, sigma,\n"
                "           probability, axis (TAM)}]\n"
@@ -129,7 +130,13 @@ hil::RunRecord gro_record(hil::RunRecord rec, const hil::GroRunSetup& setup, con
   const Eigen::Matrix3d& I = model.config().inertia_b;
   hil::RunRecord c;
   c["inertia_kgm2"] = {n(I(0, 0)), n(I(1, 1)), n(I(2, 2)), n(I(0, 1)), n(I(0, 2)), n(I(1, 2))};
-  c["wheel_inertia_kgm2"] = n(model.rwa().config().inertia_kgm2);
+  {
+    const Eigen::Vector4d& iw = model.rwa().config().inertia_kgm2;
+    c["wheel_inertia_kgm2"] = {n(iw[0]), n(iw[1]), n(iw[2]), n(iw[3])};
+  }
+  c["cm_offset_m"] = {n(cfg.cm_offset_b_m.x()), n(cfg.cm_offset_b_m.y()), n(cfg.cm_offset_b_m.z())};
+  c["propellant_kg"] = n(cfg.propellant_kg);
+  c["dry_mass_kg"] = n(cfg.dry_mass_kg);
   c["igrf_degree"] = cfg.igrf_degree;
   c["torques"] = {{"gravity_gradient", cfg.torques.gravity_gradient}, {"aero", cfg.torques.aero},
                   {"srp", cfg.torques.srp},  {"residual_dipole", cfg.torques.residual_dipole},

@@ -61,7 +61,7 @@ GroRwaConfig::GroRwaConfig()
     : axis_b(gro_pyramid_axes(kGroRwPyramidAlphaDeg * kDegToRad, kGroRwPyramidBetaDeg * kDegToRad)) {}
 
 GroRwa::GroRwa(const GroRwaConfig& config) : config_(config) {
-  if (!(config_.inertia_kgm2 > 0.0)) throw std::invalid_argument("GroRwa: wheel inertia must be positive");
+  if (!(config_.inertia_kgm2.array() > 0.0).all()) throw std::invalid_argument("GroRwa: wheel inertia must be positive");
   if (config_.max_counts <= 0) throw std::invalid_argument("GroRwa: max_counts must be positive");
   if (!(config_.coulomb_Nm >= 0.0) || !(config_.viscous_Nms >= 0.0) || !(config_.high_friction_factor >= 0.0)) {
     throw std::invalid_argument("GroRwa: friction coefficients must be >= 0");
@@ -178,7 +178,7 @@ Eigen::Vector3d GroRwa::momentum_b() const {
 
 void GroRwa::update_trip(int wheel) {
   const std::size_t i = idx(wheel);
-  const double s = std::abs(h_[static_cast<Eigen::Index>(i)] / config_.inertia_kgm2);
+  const double s = std::abs(h_[static_cast<Eigen::Index>(i)] / config_.inertia_kgm2[static_cast<Eigen::Index>(i)]);
   if (!os_enabled_[i]) {
     os_tripped_[i] = false;
   } else if (s >= config_.overspeed_trip_radps) {
@@ -197,9 +197,9 @@ void GroRwa::propagate(double duration, int substeps) {
   if (substeps < 1) throw std::invalid_argument("GroRwa::propagate: substeps must be >= 1");
   if (!(duration >= 0.0)) throw std::invalid_argument("GroRwa::propagate: duration must be >= 0");
   const double dt = duration / substeps;
-  const double inv_i = 1.0 / config_.inertia_kgm2;
   for (int k = 0; k < substeps; ++k) {
     for (int i = 0; i < kGroRwaWheels; ++i) {
+      const double inv_i = 1.0 / config_.inertia_kgm2[i];
       update_trip(i);
       double h = h_[i];
       double remaining = dt;

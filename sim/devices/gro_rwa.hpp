@@ -80,7 +80,7 @@ std::array<Eigen::Vector3d, kGroRwaWheels> gro_pyramid_axes(double alpha_rad, do
 struct GroRwaConfig {
   GroRwaConfig();
   std::array<Eigen::Vector3d, kGroRwaWheels> axis_b;  ///< spin axes, body (normalised by the constructor)
-  double inertia_kgm2 = kGroRwInertiaKgm2;         ///< spin-axis inertia, every wheel
+  Eigen::Vector4d inertia_kgm2 = Eigen::Vector4d::Constant(kGroRwInertiaKgm2);  ///< spin-axis inertia per wheel
   int max_counts = kGroRwMaxCounts;                ///< command clamp (counts)
   /// Duty-cycle table (4-54): |I_CMD| nodes (counts, strictly increasing) and X (in [0, 1]).
   std::vector<double> duty_counts{0.0, static_cast<double>(kGroRwMaxCounts)};
@@ -137,7 +137,7 @@ class GroRwa {
 
   // ---------------------------------------------------------------------------------------- wheel state
   const Eigen::Vector4d& momentum() const { return h_; }  ///< h_i, N m s along w_i
-  Eigen::Vector4d speeds() const { return h_ / config_.inertia_kgm2; }
+  Eigen::Vector4d speeds() const { return h_.cwiseQuotient(config_.inertia_kgm2); }
   const Eigen::Vector4d& angles() const { return phi_; }  ///< accumulated wheel angle (rad), for the tachometer
   void set_momentum(const Eigen::Vector4d& h_Nms);       ///< also re-evaluates the overspeed trip
   void set_angles(const Eigen::Vector4d& phi_rad) { phi_ = phi_rad; }

@@ -33,7 +33,7 @@ GroWheelConfig gro_pyramid_wheels(double alpha_rad, double beta_rad, double iner
   w.axes_b[1] = Eigen::Vector3d(cb, sa * sb, ca * sb);
   w.axes_b[2] = Eigen::Vector3d(cb, -sa * sb, -ca * sb);
   w.axes_b[3] = Eigen::Vector3d(cb, ca * sb, -sa * sb);
-  w.inertia_kgm2 = inertia_kgm2;
+  w.inertia_kgm2 = Eigen::Vector4d::Constant(inertia_kgm2);
   return w;
 }
 
@@ -79,7 +79,7 @@ Eigen::Matrix4d gro_omega_matrix(const Eigen::Vector3d& w) {
 
 GroDynamics::GroDynamics(const Eigen::Matrix3d& inertia_b, const GroWheelConfig& wheels) : wheels_(wheels) {
   set_inertia(inertia_b);
-  if (!(wheels_.inertia_kgm2 > 0.0)) {
+  if (!(wheels_.inertia_kgm2.array() > 0.0).all()) {
     throw std::invalid_argument("GroDynamics: wheel inertia must be > 0");
   }
   for (int i = 0; i < kGroWheels; ++i) {
@@ -151,7 +151,7 @@ OdeFunction GroDynamics::ode() const {
 }
 
 Eigen::Vector4d GroDynamics::wheel_speeds(const GroAttitudeState& x) const {
-  return x.L_wheel / wheels_.inertia_kgm2;
+  return x.L_wheel.cwiseQuotient(wheels_.inertia_kgm2);
 }
 
 Eigen::Vector4d GroDynamics::wheel_speeds_relative(double t, const GroAttitudeState& x) const {
@@ -165,7 +165,7 @@ double GroDynamics::body_kinetic_energy(double t, const GroAttitudeState& x) con
 }
 
 double GroDynamics::kinetic_energy(double t, const GroAttitudeState& x) const {
-  return body_kinetic_energy(t, x) + x.L_wheel.squaredNorm() / (2.0 * wheels_.inertia_kgm2);
+  return body_kinetic_energy(t, x) + 0.5 * x.L_wheel.cwiseProduct(x.L_wheel).cwiseQuotient(wheels_.inertia_kgm2).sum();
 }
 
 Eigen::Vector3d GroDynamics::momentum_inertial(const GroAttitudeState& x) {

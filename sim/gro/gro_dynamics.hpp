@@ -52,7 +52,9 @@ constexpr double kGroWheelInertia = 0.62547892 * kSlugFt2ToKgM2;  ///< I_rw (see
 
 struct GroWheelConfig {
   std::array<Eigen::Vector3d, kGroWheels> axes_b;  ///< unit spin axes w_i, body frame
-  double inertia_kgm2 = kGroWheelInertia;          ///< I_mw, each wheel, about its spin axis
+  /// I_mw of each wheel about its spin axis (default the seed's nominal; GroSim passes its truth wheels'
+  /// inertias, GroSimConfig::wheel_inertia_kgm2)
+  Eigen::Vector4d inertia_kgm2 = Eigen::Vector4d::Constant(kGroWheelInertia);
 };
 
 /// The GRO pyramid (alpha = 45 deg, beta = 61 deg about +X_B).

@@ -22,14 +22,22 @@ using gro_sim_detail::kPi;
 
 namespace {
 
+GroWheelConfig truth_wheels(const GroSimConfig& c) {
+  GroWheelConfig w = gro_default_wheels();
+  w.inertia_kgm2 = c.wheel_inertia_kgm2;
+  return w;
+}
+
 GroSimConfig prepared(const GroSimConfig& in) {
   GroSimConfig c = in;
   if (c.tick_us == 0) throw std::invalid_argument("GroSim: tick_us must be positive");
   if (!c.q_ib0.coeffs().allFinite() || c.q_ib0.norm() < 1e-12)
     throw std::invalid_argument("GroSim: initial quaternion must be finite and non-zero");
   c.q_ib0.normalize();
-  // One wheel model (D-049 vs D-052): the dynamics' pyramid and the seed's 0.848035 kg m^2 for the RWA too.
-  const GroWheelConfig w = gro_default_wheels();
+  // One wheel model (D-049 vs D-052): the dynamics' pyramid and the truth wheel inertias (D-133) for the RWA too.
+  if (!(c.wheel_inertia_kgm2.array() > 0.0).all() || !c.wheel_inertia_kgm2.allFinite())
+    throw std::invalid_argument("GroSim: wheel inertias must be positive");
+  const GroWheelConfig w = truth_wheels(c);
   c.rwa.inertia_kgm2 = w.inertia_kgm2;
   c.rwa.axis_b = w.axes_b;
   if (c.unit_errors) {
@@ -54,6 +62,8 @@ GroSimConfig prepared(const GroSimConfig& in) {
   if (!c.cm_offset_b_m.allFinite()) throw std::invalid_argument("GroSim: CM offset must be finite");
   for (const auto& tk : c.tank_b_m)
     if (!tk.allFinite()) throw std::invalid_argument("GroSim: tank positions must be finite");
+  std::stable_sort(c.command_schedule.begin(), c.command_schedule.end(),
+                   [](const auto& a, const auto& b) { return a.first < b.first; });
   c.amb.frame_s = double(c.tick_us) / 1e6;
   c.amb.max_step_s = 0.0;
   if (c.internal_motion) {
@@ -119,7 +129,7 @@ GroSim::GroSim(const GroSimConfig& cfg)
       prec_(precession_j2000_to_date(cfg_.epoch_jd_tt)),
       eclipse_(cfg_.eclipse),
       surfaces_(SurfaceModel::load_csv(default_gro_surfaces_path())),
-      dyn_(cfg_.inertia_b, gro_default_wheels()),
+      dyn_(cfg_.inertia_b, truth_wheels(cfg_)),
       profile_(cfg_.q_ib0, cfg_.mode == GroAttitudeMode::kPrescribed ? cfg_.prescribed : std::vector<AttitudeSegment>{}),
       iru_(cfg_.iru, stream_of(cfg_, "gro.iru")),
       fss_(cfg_.fss, stream_of(cfg_, "gro.fss")),
@@ -178,7 +188,7 @@ GroSim::GroSim(const GroSimConfig& cfg)
   gravity_.include_j2 = cfg_.orbit.j2_secular;  // the analytic orbit's model: J2, or Kepler
 
   // initial state
-  const double Iw = dyn_.wheels().inertia_kgm2;
+  const Eigen::Vector4d& Iw = dyn_.wheels().inertia_kgm2;
   const Eigen::Matrix<double, 3, 4>& W = dyn_.wheel_matrix();
   Eigen::Vector3d w0 = cfg_.omega_b0;
   if (cfg_.mode == GroAttitudeMode::kDynamics) {
@@ -212,13 +222,13 @@ GroSim::GroSim(const GroSimConfig& cfg)
   if (cfg_.integrate_orbit_from_start) start_translation(0.0);
 
   // the devices ran before t = 0 at the initial rates: their first samples count one period
-  const Eigen::Vector4d s0 = cfg_.wheel_momentum0_Nms / Iw - W.transpose() * w0;
+  const Eigen::Vector4d s0 = cfg_.wheel_momentum0_Nms.cwiseQuotient(Iw) - W.transpose() * w0;
   iru_t_last_ = -tick_s_;
   iru_theta_last_ = -w0 * tick_s_;
   tach_t_last_ = -tick_s_;
   tach_phi_last_ = -s0 * tick_s_;
   fhst_t_last_ = -tick_s_;
-  rwa_.set_momentum(Iw * s0);
+  rwa_.set_momentum(Iw.cwiseProduct(s0));
   t_s_ = 0.0;
   env_ = env_at(0.0, true);
   sunlit_held_ = env_.sunlit;
@@ -341,7 +351,7 @@ Eigen::Vector4d GroSim::wheel_momenta() const { return kin().L_mw; }
 
 Eigen::Vector4d GroSim::wheel_speeds_relative() const {
   const Kinematics k = kin();
-  return k.L_mw / dyn_.wheels().inertia_kgm2 - dyn_.wheel_matrix().transpose() * k.omega_b;
+  return k.L_mw.cwiseQuotient(dyn_.wheels().inertia_kgm2) - dyn_.wheel_matrix().transpose() * k.omega_b;
 }
 
 Eigen::Vector3d GroSim::momentum_inertial() const {
@@ -367,7 +377,7 @@ Eigen::Vector3d GroSim::field_body() const { return attitude().conjugate() * env
 bool GroSim::in_shadow() const { return env_.sunlit < 0.5; }
 
 Eigen::VectorXd GroSim::derivative(double t, const Eigen::VectorXd& y) const {
-  const double Iw = dyn_.wheels().inertia_kgm2;
+  const Eigen::Vector4d& Iw = dyn_.wheels().inertia_kgm2;
   const Eigen::Matrix<double, 3, 4>& W = dyn_.wheel_matrix();
   Eigen::VectorXd d(y.size());
   // translating: the torques inside this evaluation see this state's (r, v)
@@ -387,11 +397,11 @@ Eigen::VectorXd GroSim::derivative(double t, const Eigen::VectorXd& y) const {
     const GroAttitudeState st = gro_unpack(x);
     const Eigen::Vector3d w = dyn_.body_rate(t, st);
     d.segment<3>(kGroStateSize) = w;
-    d.segment<4>(kGroStateSize + 3) = st.L_wheel / Iw - W.transpose() * w;
+    d.segment<4>(kGroStateSize + 3) = st.L_wheel.cwiseQuotient(Iw) - W.transpose() * w;
     q_ib = st.q_ib;
   } else {
     const PrescribedAttitude::State p = profile_.at(t);
-    const Eigen::Vector4d s = y.head<4>() / Iw - W.transpose() * p.omega_b;
+    const Eigen::Vector4d s = y.head<4>().cwiseQuotient(Iw) - W.transpose() * p.omega_b;
     d.head<4>() = wheel_torque_vec(s);
     d.segment<4>(4) = s;
     q_ib = p.q_ib;
@@ -406,23 +416,23 @@ Eigen::VectorXd GroSim::derivative(double t, const Eigen::VectorXd& y) const {
 // ------------------------------------------------------------------------------------------ propagation
 
 bool GroSim::update_held_inputs(double t0, double t1) {
-  const double Iw = dyn_.wheels().inertia_kgm2;
+  const Eigen::Vector4d& Iw = dyn_.wheels().inertia_kgm2;
   // per-tick actuator faults: noisy (a new draw each tick) and intermittent (dead this tick with probability p)
   draw_actuator_faults(t0);
 
   // wheels: relative speed now, overspeed trip, Coulomb sign held over the tick
   const Kinematics ks = kin();
-  const Eigen::Vector4d s = ks.L_mw / Iw - dyn_.wheel_matrix().transpose() * ks.omega_b;
-  rwa_.set_momentum(Iw * s);
+  const Eigen::Vector4d s = ks.L_mw.cwiseQuotient(Iw) - dyn_.wheel_matrix().transpose() * ks.omega_b;
+  rwa_.set_momentum(Iw.cwiseProduct(s));
   const GroRwaConfig& rc = rwa_.config();
   const double dt = t1 - t0;
   for (int i = 0; i < kGroRwaWheels; ++i) {
     const double scale = rwa_.fault(i) == GroRwaFault::kHighFriction ? rc.high_friction_factor : 1.0;
     const double nc = scale * rc.coulomb_Nm;
     const double m = rwa_.motor_torque(i, s[i]) + wheel_extra_torque_[i];
-    if (std::abs(s[i]) * Iw <= nc * dt && std::abs(m) <= nc) {
+    if (std::abs(s[i]) * Iw[i] <= nc * dt && std::abs(m) <= nc) {
       coulomb_sign_[i] = 0.0;  // friction would stop it within the tick and the drive cannot beat it: held
-    } else if (s[i] != 0.0 && (std::abs(s[i]) * Iw > nc * dt || (m > 0.0) == (s[i] > 0.0))) {
+    } else if (s[i] != 0.0 && (std::abs(s[i]) * Iw[i] > nc * dt || (m > 0.0) == (s[i] > 0.0))) {
       coulomb_sign_[i] = s[i] > 0.0 ? 1.0 : -1.0;
     } else {
       coulomb_sign_[i] = m > 0.0 ? 1.0 : -1.0;  // breaks away (or reverses) in the direction of the drive
@@ -557,6 +567,10 @@ void GroSim::propagate(uint64_t t0_us, uint64_t t1_us) {
   {
     const AddElapsed timer{&cost_.devices_s};
     apply_faults(t0_us);
+    while (schedule_pos_ < cfg_.command_schedule.size() && cfg_.command_schedule[schedule_pos_].first <= t0_us) {
+      on_frame(cfg_.command_schedule[schedule_pos_].second, t0_us);
+      ++schedule_pos_;
+    }
     latch_commands(t0, t1);
     if (internal_) {
       // the drives' motion over this tick is known at its start (the commands are latched): step them first and

@@ -180,6 +180,10 @@ struct GroSimConfig {
   Eigen::Vector3d cm_offset_b_m = Eigen::Vector3d::Zero();
   bool thrust_translation = true;  ///< thrust moves the orbit and uses propellant (false: the force is dropped)
   bool integrate_orbit_from_start = false;  ///< Cowell from t = 0 instead of from the first thrust (cross-checks)
+  /// A prescribed command schedule (issue 14: actuators without a flight node): each frame is received by the
+  /// simulator as if from the bus (on_frame, same counters and source rules) at the first propagate() starting at
+  /// or after its time, before that tick's frames are latched. Sorted by time on construction.
+  std::vector<std::pair<uint64_t, CanFrame>> command_schedule;  ///< (t_us, frame)
   // ---- attitude and wheels at t = 0
   GroAttitudeMode mode = GroAttitudeMode::kDynamics;
   Eigen::Quaterniond q_ib0 = Eigen::Quaterniond::Identity();
@@ -204,6 +208,10 @@ struct GroSimConfig {
   GroTamConfig tam;
   GroTachConfig tach;
   std::array<fhst::FhstConfig, 2> fhst;
+  /// Truth wheel spin-axis inertias, kg m^2 (D-133): the flight nominal 0.848035 (seed line 3093, the OBC's
+  /// TACPRO) x (1.010, 0.995, 1.005, 0.990), a +-1 % manufacturing spread inside the +-1.35 % by which the seed's
+  /// own figures disagree (540 N m s at 6000 rpm, Sec 1.2.1.7, against I_rw x 6000 rpm = 532.8 N m s)
+  Eigen::Vector4d wheel_inertia_kgm2{0.85651535, 0.84379483, 0.85227518, 0.83955465};
   GroRwaConfig rwa;              ///< inertia and axes are overwritten with the dynamics' (one wheel model)
   GroMtaConfig mta;
   GroThrusterConfig thrusters;
@@ -471,6 +479,7 @@ class GroSim : public SimModel {
   Eigen::Vector3d mta_extra_Am2_ = Eigen::Vector3d::Zero();  // per coil
   // commands
   std::vector<CanFrame> pending_;
+  std::size_t schedule_pos_ = 0;  // next cfg_.command_schedule entry
   GroFrameCounters frames_;
   bool auth_seen_ = false, auth_tcm_ = false, auth_comm_ = false;
   unsigned auth_control_ = 0;

@@ -54,7 +54,7 @@ void GroSim::truth_row(std::vector<double>& row) const {
   const Kinematics k = kin();
   const Eigen::Quaterniond q_bi = k.q_ib.conjugate();
   const Eigen::Vector3d H = momentum_inertial();
-  const Eigen::Vector4d ws = k.L_mw / dyn_.wheels().inertia_kgm2 - dyn_.wheel_matrix().transpose() * k.omega_b;
+  const Eigen::Vector4d ws = k.L_mw.cwiseQuotient(dyn_.wheels().inertia_kgm2) - dyn_.wheel_matrix().transpose() * k.omega_b;
   const Eigen::Vector3d sun_b = q_bi * env_.sun_app;
   const Eigen::Vector3d esun = env_.sun_pos.normalized();
   const Eigen::Vector3d moon_b = q_bi * (env_.moon_pos - env_.r).normalized();

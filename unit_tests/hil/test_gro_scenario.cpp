@@ -139,13 +139,23 @@ TEST(GroScenario, TargetAttitudePutsBodyZOnTheTarget) {
 }
 
 TEST(GroScenario, WheelSpeedsInRpmBecomeMomentumAlongEachAxis) {
-  // dynamics at rest: L_i = I_rw * (rpm * pi / 30); I_rw = 0.62547892 slug ft^2 (seed line 3093)
+  // dynamics at rest: L_i = I_i * (rpm * pi / 30), I_i the truth wheel inertias (D-133: the seed's I_rw =
+  // 0.848035 kg m^2 x 1.010, 0.995, 1.005, 0.990 by default; sim.wheel_inertia_kgm2)
   const auto s = setup(json::parse(R"({"attitude": {"wheel_speed_rpm": [1000, -500, 0, 250]}})"));
-  const double i_rw = 0.62547892 * 1.3558179483314004;  // slug ft^2 -> kg m^2
-  EXPECT_NEAR(s.sim.wheel_momentum0_Nms[0], i_rw * 1000.0 * M_PI / 30.0, 1e-9);
-  EXPECT_NEAR(s.sim.wheel_momentum0_Nms[1], i_rw * -500.0 * M_PI / 30.0, 1e-9);
+  EXPECT_NEAR(s.sim.wheel_momentum0_Nms[0], 0.85651535 * 1000.0 * M_PI / 30.0, 1e-9);
+  EXPECT_NEAR(s.sim.wheel_momentum0_Nms[1], 0.84379483 * -500.0 * M_PI / 30.0, 1e-9);
   EXPECT_EQ(s.sim.wheel_momentum0_Nms[2], 0.0);
-  EXPECT_NEAR(s.sim.wheel_momentum0_Nms[3], i_rw * 250.0 * M_PI / 30.0, 1e-9);
+  EXPECT_NEAR(s.sim.wheel_momentum0_Nms[3], 0.83955465 * 250.0 * M_PI / 30.0, 1e-9);
+  const auto sc = setup(json::parse(R"({"sim": {"commands": [{"t_s": 1.024, "id": 65, "data": [15, 247]}]}})"));
+  ASSERT_EQ(sc.sim.command_schedule.size(), 1u);
+  EXPECT_EQ(sc.sim.command_schedule[0].first, 1024000u);
+  EXPECT_EQ(sc.sim.command_schedule[0].second.id, 65u);
+  EXPECT_EQ(sc.sim.command_schedule[0].second.dlc, 2u);
+  EXPECT_EQ(sc.sim.command_schedule[0].second.data[1], 247u);
+  const auto w = setup(json::parse(
+      R"({"sim": {"wheel_inertia_kgm2": [1, 2, 3, 4]}, "attitude": {"wheel_speed_rpm": [30, 30, 30, 30]}})"));
+  EXPECT_EQ(w.sim.wheel_inertia_kgm2, Eigen::Vector4d(1, 2, 3, 4));
+  EXPECT_NEAR(w.sim.wheel_momentum0_Nms[3], 4.0 * M_PI, 1e-12);
   const auto h = setup(json::parse(R"({"attitude": {"wheel_momentum_Nms": [1, 2, 3, 4], "wheels": "held"}})"));
   EXPECT_EQ(h.sim.wheel_momentum0_Nms, Eigen::Vector4d(1, 2, 3, 4));
   EXPECT_TRUE(h.sim.wheels_held);

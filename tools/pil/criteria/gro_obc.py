@@ -11,7 +11,7 @@ from .core import column, metric, require, stat, time_mask
 from .gro_common import (ARCSEC, GRO_FHST_KST_RAD, GRO_FHST_MOUNT, GRO_FSS_MOUNT, align, att_body_error,
                          quat_rotate_inv, star_in_tracker, truth_vec)
 
-GRO_WHEEL_INERTIA = 0.848035            # kg m2 (D-052)
+GRO_WHEEL_INERTIA = 0.848035            # kg m2, the flight nominal I_rw (D-052; the truth wheels: D-133)
 GRO_PREFILTER_DELAY_S = 2.0 / (2.0 * math.pi * 0.1)  # two first-order 0.1 Hz stages (seed 5.2.1.1): 3.183 s
 
 
@@ -140,8 +140,10 @@ def gro_obc_field_error(ctx, c):
 
 @metric
 def gro_obc_wheel_error(ctx, c):
-    """OBC TACPRO wheel momenta HW (OBC_TLM_WHEEL, N m s) minus truth I_w x (speed relative to the body) (N m s),
-    max over the four wheels (I_w = 0.848035 kg m2, D-052)."""
+    """OBC TACPRO wheel momenta HW (OBC_TLM_WHEEL, N m s) minus I_rw x the truth speed relative to the body
+    (N m s), max over the four wheels, with I_rw = 0.848035 kg m2 the nominal that the flight KWS is built on:
+    GRO-5.2.1.4-R6's HW = KWS NW against the truth wheel angle. Not the truth momentum: the truth wheels have
+    their own inertias (D-133, +-1 %), a difference R6's equation cannot see."""
     tl, tr = ctx["telemetry"], ctx["truth"]
     cols = [f"OBC_TLM_WHEEL.HW{i}" for i in range(1, 5)]
     m, j = align(ctx, cols)

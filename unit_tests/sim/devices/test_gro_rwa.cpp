@@ -40,7 +40,7 @@ TEST(GroRwa, DefaultGeometryAndCapacity) {  // GRO-1.2.1-R1 (4 RW pyramid, 540 N
   }
   expect_vec_near(sum, Eigen::Vector3d::Zero(), 1e-15);  // null vector (1, -1, -1, 1), digest E
   // momentum at 6000 rpm: 0.8631 * 628.32 = 542.3 N m s, within 0.5 % of the Sec 1.2.1.7 540 N m s
-  EXPECT_NEAR(rwa.config().inertia_kgm2 * 6000.0 * kRpm, 540.0, 0.005 * 540.0);
+  EXPECT_NEAR(rwa.config().inertia_kgm2[0] * 6000.0 * kRpm, 540.0, 0.005 * 540.0);
   EXPECT_NEAR(sim::kGroRwMaxTorqueNm, 0.86498032, 1e-12);  // gro.dbc RWn_CMD range
 }
 

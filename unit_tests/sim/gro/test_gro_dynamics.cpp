@@ -83,7 +83,7 @@ TEST(GroAmbEom, PyramidMatchesSeedMomentumEquations) {
   EXPECT_LT((dyn.wheel_matrix() * h - expect).norm(), 1e-13);
   EXPECT_LT((dyn.wheel_matrix() * Vector4d(1, -1, -1, 1)).norm(), 1e-15);  // null vector
   EXPECT_NEAR(dyn.wheel_matrix()(0, 0), 0.48481, 5e-6);                    // CCBETA of Table 6-3
-  EXPECT_NEAR(dyn.wheels().inertia_kgm2, 0.848035, 1e-6);                  // 0.62547892 slug ft^2
+  EXPECT_NEAR(dyn.wheels().inertia_kgm2[0], 0.848035, 1e-6);                 // 0.62547892 slug ft^2
 }
 
 // GRO-4.2.1.6-R3..R5, GRO-4.2.1.6-R7 (V-EOM-3): constant motor torque N on wheel 1 only, body initially at rest

@@ -123,8 +123,8 @@ TEST(GroSim, ZeroRateHoldGivesConstantIruAndTachAtWheelSpeed) {
   sim::GroSimConfig c = quiet_config();
   c.mode = sim::GroAttitudeMode::kPrescribed;
   c.wheels_held = true;
-  const double Iw = 0.62547892 * 1.3558179483314004;  // seed line 3093, slug ft^2 -> kg m^2
-  c.wheel_momentum0_Nms = Eigen::Vector4d(Iw * 600.0 * kPi / 30.0, -Iw * 300.0 * kPi / 30.0, 0.0, 0.0);
+  const Eigen::Vector4d Iw = c.wheel_inertia_kgm2;  // the truth wheels' (D-133), not the seed's nominal I_rw
+  c.wheel_momentum0_Nms = Eigen::Vector4d(Iw[0] * 600.0 * kPi / 30.0, -Iw[1] * 300.0 * kPi / 30.0, 0.0, 0.0);
   sim::GroSim s(c);
   Stepper st{s};
   int m = 0;
@@ -210,8 +210,8 @@ TEST(GroSim, PrescribedSlewTurnsTheBodyAndTheIruCountsIt) {
 // dL1/dt = -(N_coul + f_v s) = -(0.071587 + 0.005) N m; with 1000 counts, +0.42256 N m more.
 TEST(GroSim, WheelCommandActsFromTheNextPropagate) {
   sim::GroSimConfig c = torque_free_dynamics();
-  const double Iw = 0.62547892 * 1.3558179483314004;
-  c.wheel_momentum0_Nms = Eigen::Vector4d(Iw * 100.0, 0.0, 0.0, 0.0);
+  const Eigen::Vector4d Iw = c.wheel_inertia_kgm2;  // the truth wheels' (D-133)
+  c.wheel_momentum0_Nms = Eigen::Vector4d(Iw[0] * 100.0, 0.0, 0.0, 0.0);
   sim::GroSim s(c);
   Stepper st{s};
   const double L0 = s.wheel_momenta()[0];
@@ -237,8 +237,8 @@ TEST(GroSim, WheelCommandActsFromTheNextPropagate) {
 // command is zeroed at the change.
 TEST(GroSim, AceAuthControlSelectsTheWheelSource) {
   sim::GroSimConfig c = torque_free_dynamics();
-  const double Iw = 0.62547892 * 1.3558179483314004;
-  c.wheel_momentum0_Nms = Eigen::Vector4d(Iw * 100.0, Iw * 100.0, 0.0, 0.0);
+  const Eigen::Vector4d Iw = c.wheel_inertia_kgm2;  // the truth wheels' (D-133)
+  c.wheel_momentum0_Nms = Eigen::Vector4d(Iw[0] * 100.0, Iw[1] * 100.0, 0.0, 0.0);
   sim::GroSim s(c);
   Stepper st{s};
   const double fr = kCoulomb + kViscous * 100.0;

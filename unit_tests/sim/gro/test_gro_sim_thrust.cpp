@@ -104,6 +104,18 @@ TEST(GroSimThrust, MassAfterBurnIsImpulseOverIspG0) {
   EXPECT_EQ(r.truth("orbit_integrated"), 1.0);
 }
 
+// The simulator's prescribed command schedule (no flight node): the same OBC_OAT frame at t = 0.128 s gives the
+// same propellant as the frame received from the bus, and it counts as received and applied.
+TEST(GroSimThrust, CommandScheduleFiresTheOatsWithoutANode) {
+  sim::GroSimConfig c = burn_config(false);
+  c.command_schedule = {{kTick, oat_frame(0xF, kBurnCounts, 1)}};
+  BurnRun r(c);
+  while (r.k * 0.128 < kValveOpenS + 1.2) r.tick();
+  EXPECT_NEAR(r.s.propellant_used_kg(), kPropUsed, 1e-9 * kPropUsed);
+  EXPECT_EQ(r.s.frame_counters().received, 1u);
+  EXPECT_EQ(r.s.frame_counters().applied, 1u);
+}
+
 // Gauss's equation for a circular orbit: a tangential Delta v changes a by Delta a = 2 a^2 v Delta v / mu, with
 // Delta v from the rocket equation, Isp g0 ln(m0 / m1). Kepler (orbit.j2 off): the osculating a is constant
 // after the burn. Tolerance 1e-3 of Delta a: the first-order equation leaves out 2.5 Delta v / v = 4.8e-4 of it
@@ -258,6 +270,30 @@ TEST(GroSimThrust, OutOfRangeActuatorFramesAreRejectedNotApplied) {
   EXPECT_EQ(r.s.frame_counters().rejected, 2u);
   EXPECT_EQ(r.s.frame_counters().applied, 1u);
   EXPECT_EQ(r.s.rwa().commanded_counts()[0], 2047);
+}
+
+// Truth wheel inertia (D-133): the default is not the flight nominal 0.848035 kg m^2 (seed line 3093, what the OBC's
+// TACPRO KWS is built on) but differs from it per wheel by 0.5 % to 1.35 %; the simulator's wheel speeds are
+// L_mw_i / I_i with those truth inertias (the tachs count them): 100 N m s on a wheel at rest body gives
+// 100 / 0.85651535 = 116.7522 rad/s on wheel 1, not 100 / 0.848035 = 117.9197.
+TEST(GroSimThrust, TruthWheelInertiaIsItsOwnParameterNotTheFlightNominal) {
+  const sim::GroSimConfig d;
+  for (int i = 0; i < 4; ++i) {
+    const double rel = std::abs(d.wheel_inertia_kgm2[i] / 0.848035 - 1.0);
+    EXPECT_GE(rel, 0.0049) << "wheel " << i + 1;  // 0.5 % (the literals are rounded to 1e-8)
+    EXPECT_LE(rel, 0.0135) << "wheel " << i + 1;
+  }
+  sim::GroSimConfig c = burn_config(false);
+  c.torques.thrusters = false;
+  c.wheels_held = true;
+  c.wheel_momentum0_Nms = Eigen::Vector4d::Constant(100.0);
+  c.wheel_inertia_kgm2 = Eigen::Vector4d(0.85651535, 0.84379483, 0.85227518, 0.83955465);
+  c.inertia_b = 1e12 * Eigen::Matrix3d::Identity();  // the body does not move: the wheel speed is L / I_i
+  sim::GroSim s(c);
+  const Eigen::Vector4d w = s.wheel_speeds_relative();
+  for (int i = 0; i < 4; ++i) EXPECT_NEAR(w[i], 100.0 / c.wheel_inertia_kgm2[i], 1e-6) << "wheel " << i + 1;
+  EXPECT_GT(std::abs(w[0] - 100.0 / 0.848035), 1.0);
+  EXPECT_EQ(s.rwa().config().inertia_kgm2, c.wheel_inertia_kgm2);
 }
 
 }  // namespace
