@@ -40,7 +40,7 @@ INPROC_SCENARIOS = ["hessi-acquisition", "hessi-acquisition-4dps", "hessi-comman
                     "hessi-prec-albedo-045", "hessi-mag-coupling", "hessi-spin-hold-eclipse",
                     "hessi-launch-prebalance", "hessi-spin-up-spec", "gro-sim-openloop", "gro-sim-orbit", "gro-obc-sensing",
                     "gro-obc-commands", "gro-attdet-hold", "gro-attdet-slew", "gro-attdet-faults",
-                    "gro-attdet-fss"]
+                    "gro-attdet-fss", "gro-sim-oat-burn"]
 # The sanitizer tier runs the unit tests and a short representative scenario per area on the ASan+UBSan
 # build: HESSI's command handlers with bad input and mode changes (hessi-commands), its sensing and
 # acquisition with a failed FSS (hessi-fss-failure); the GRO OBC with every ground command, malformed ones

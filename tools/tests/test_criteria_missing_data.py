@@ -1205,3 +1205,33 @@ case("gro_momentum_budget", "missing", mod(b_momentum, lambda ctx, c: ctx["truth
      "no external torque")
 case("gro_fhst_error", "missing", mod(b_fhst, crit_set(min_samples=121)), "tracked in only 120")
 case("gro_eclipse_timing", "missing", mod(b_eclipse, crit_set(min_transitions=3)), "truth has 2 shadow transitions")
+
+
+# ---- gro_burn_sma_change / gro_burn_mass (issue 14, D-130): a burn of 1 x 1000 N for 10 s, Isp 300 s, m0 1000 kg:
+# J = 10,000 N s, dm = J / (300 x 9.80665) = 3.399054 kg, dv = 300 x 9.80665 ln(1000 / (1000 - dm)) = 10.0171 m/s.
+# Truth: identity attitude (thrust axis +Z_B = GCI Z), velocity 7546 m/s along GCI Z (cos theta = 1), a_E = 7e6 m:
+# Delta a predicted = 2 a^2 v dv / mu, mu = 3.986004418e14.
+BURN = {"thrusters": 1, "thrust_N": 1000.0, "on_time_s": 10.0, "isp_s": 300.0, "mass0_kg": 1000.0}
+BURN_DM = 10000.0 / (300.0 * 9.80665)
+BURN_DV = 300.0 * 9.80665 * math.log(1000.0 / (1000.0 - BURN_DM))
+BURN_DA = 2.0 * 7e6 ** 2 * 7546.0 * BURN_DV / 3.986004418e14
+
+
+def b_burn(rel=0.001, mass_rel=1e-6, limit=0.002):
+    n = 4
+    tr = {"t_s": np.arange(float(n)), "v_x": np.zeros(n), "v_y": np.zeros(n), "v_z": np.full(n, 7546.0),
+          "sma_energy_m": np.array([7e6, 7e6, 7e6 + BURN_DA * (1 + rel), 7e6 + BURN_DA * (1 + rel)]),
+          "mass_kg": np.array([1000.0, 1000.0, 1000.0 - BURN_DM * (1 + mass_rel), 1000.0 - BURN_DM * (1 + mass_rel)])}
+    tr.update(_ident(n))
+    return {"truth": tr, "telemetry": {}, "run": {}}, {"t0_s": 1.0, "t1_s": 2.0, "burn": dict(BURN), "limit": limit}
+
+
+case("gro_burn_sma_change", "pass", b_burn, (0.001, 1e-9))
+case("gro_burn_sma_change", "fail", lambda: b_burn(rel=0.01), (0.01, 1e-9))
+case("gro_burn_sma_change", "missing", mod(b_burn, drop("truth", "sma_energy_m")), "sma_energy_m")
+case("gro_burn_sma_change", "missing", mod(b_burn, setv("truth", "sma_energy_m", 1, NAN)), "NaN")
+case("gro_burn_sma_change", "missing", mod(b_burn, crit_set(t1_s=10.0)), "does not cover")
+case("gro_burn_mass", "pass", lambda: b_burn(limit=1e-5), (1e-6, 1e-9))
+case("gro_burn_mass", "fail", lambda: b_burn(mass_rel=1e-4, limit=1e-5), (1e-4, 1e-9))
+case("gro_burn_mass", "missing", mod(lambda: b_burn(limit=1e-5), drop("truth", "mass_kg")), "mass_kg")
+case("gro_burn_mass", "missing", mod(lambda: b_burn(limit=1e-5), setv("truth", "mass_kg", 2, NAN)), "NaN")

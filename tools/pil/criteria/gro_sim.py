@@ -363,3 +363,67 @@ def gro_momentum_budget(ctx, c):
     if not norm > 0.0:  # no external torque at all: nothing to budget (and a ZeroDivisionError evaluate() missed)
         raise ValueError("no external torque in truth: the budget has no scale")
     return float(np.linalg.norm(dH - integral)) / norm
+
+
+# ----------------------------------------------------------------------------- thrust on the orbit (issue 14, D-130)
+G0 = 9.80665  # m/s2, the Isp convention
+
+
+def _burn_prediction(ctx, c):
+    """The impulse-predicted burn from the criterion's `burn` figures alone (not the run): `thrusters` x
+    `thrust_N` for `on_time_s` of open valve plus `ramp_s` (the trapezoid's (t_fall - t_rise) / 2), `isp_s`,
+    `mass0_kg`: impulse J, propellant J / (Isp g0), Delta v = Isp g0 ln(m0 / m1) (rocket equation)."""
+    b = c["burn"]
+    J = b["thrusters"] * b["thrust_N"] * (b["on_time_s"] + b.get("ramp_s", 0.0))
+    dm = J / (b["isp_s"] * G0)
+    m0 = b["mass0_kg"]
+    return J, dm, b["isp_s"] * G0 * math.log(m0 / (m0 - dm))
+
+
+@metric
+def gro_burn_sma_change(ctx, c):
+    """|Delta a_meas - Delta a_pred| / Delta a_pred for a burn from `t0_s` to `t1_s` (truth after the
+    thrust has ended). Delta a_meas: the change of truth `sma_energy_m` (-mu / 2E in the orbit's gravity field,
+    D-130) between the last sample at or before t0_s and the first at or after t1_s. Delta a_pred =
+    2 a^2 v Delta v cos(theta) / mu (Gauss, circular orbit), Delta v from the criterion's thrust, Isp, mass and
+    duration (_burn_prediction), a = sma_energy_m, v = |v| and theta the angle between the thrust axis
+    (burn `axis_b`, default +Z_B: the OATs) and the velocity, all at the burn start on truth. mu = the orbit's
+    (sim::kMuEarth, 3.986004418e14)."""
+    tr = ctx["truth"]
+    t = column(tr, "t_s")
+    i0 = np.nonzero(t <= c["t0_s"] + 1e-9)[0]
+    i1 = np.nonzero(t >= c["t1_s"] - 1e-9)[0]
+    if len(i0) == 0 or len(i1) == 0:
+        raise ValueError("truth does not cover the burn window")
+    i0, i1 = int(i0[-1]), int(i1[0])
+    a = require(column(tr, "sma_energy_m")[[i0, i1]], {}, "truth sma_energy_m", 2)
+    v = truth_vec(tr, ("v_x", "v_y", "v_z"), [i0])
+    q = truth_vec(tr, ("qw", "qx", "qy", "qz"), [i0])
+    q /= np.linalg.norm(q, axis=1, keepdims=True)
+    axis = quat_rotate(q, np.array([c["burn"].get("axis_b", [0.0, 0.0, 1.0])], dtype=float))[0]
+    vn = float(np.linalg.norm(v[0]))
+    cos_t = float(np.dot(axis, v[0]) / (np.linalg.norm(axis) * vn))
+    mu = 3.986004418e14
+    J, dm, dv = _burn_prediction(ctx, c)
+    pred = 2.0 * a[0] ** 2 * vn * dv * cos_t / mu
+    meas = a[1] - a[0]
+    ctx.setdefault("notes", []).append(f"impulse {J:.1f} N s, dv {dv:.4f} m/s, cos {cos_t:.6f}: "
+                                       f"Delta a predicted {pred:.2f} m, measured {meas:.2f} m")
+    return abs(meas - pred) / abs(pred)
+
+
+@metric
+def gro_burn_mass(ctx, c):
+    """|(m(t0_s) - m(t1_s)) - J / (Isp g0)| / (J / (Isp g0)): the truth mass drop over the burn against the
+    propellant the criterion's impulse needs (_burn_prediction)."""
+    tr = ctx["truth"]
+    t = column(tr, "t_s")
+    m = column(tr, "mass_kg")
+    i0 = np.nonzero(t <= c["t0_s"] + 1e-9)[0]
+    i1 = np.nonzero(t >= c["t1_s"] - 1e-9)[0]
+    if len(i0) == 0 or len(i1) == 0:
+        raise ValueError("truth does not cover the burn window")
+    drop = require(m[[int(i0[-1]), int(i1[0])]], {}, "truth mass_kg", 2)
+    _, dm, _ = _burn_prediction(ctx, c)
+    ctx.setdefault("notes", []).append(f"propellant predicted {dm:.6f} kg, truth {drop[0] - drop[1]:.6f} kg")
+    return abs((drop[0] - drop[1]) - dm) / dm
