@@ -27,7 +27,10 @@
 //                       wheel angle relative to the body (both integrated with the truth state); the first sample of
 //                       a device counts one period at the initial rate (the device was running before t = 0).
 //   on_frame(f)         every frame a node sends is kept (wrong DLC, or an unknown id in the simulator's command or
-//                       sensor bands: counted as bad, never fatal); nothing acts before the next propagate().
+//                       sensor bands: counted as bad, never fatal); nothing acts before the next propagate(). An
+//                       actuator frame with a field outside its gro.dbc range is counted as rejected at the latch
+//                       and never applied (D-132). GroSimConfig::command_schedule frames are received the same
+//                       way at the propagate() of their time (D-134: actuators without a flight node).
 //   propagate(t_k, t_k+1)  latches the frames of tick k: ACE_AUTH(k) (or the last one; after 3 silent ticks, or
 //                       before any ACE_AUTH, CONTROL = 0 = OBC) picks the source of each drive electronics with
 //                       gro_drive_sources(); frames of the other source are counted as ignored; a source change zeroes
@@ -82,6 +85,8 @@
 // drained equally) so the CM moves by -dm (tank centroid - CM) / m and the inertia about the new CM loses
 // sum dm/4 J(rho_k) + m J(d) (J(x) = |x|^2 E - x x^T). cm_offset_b_m is a truth CM displacement from the nominal
 // (Table 4-1 origin). Both enter the thruster lever arms (r_i - r_cm) x F_i and the surface torques.
+// Wheels (D-133): the truth wheel inertias are GroSimConfig::wheel_inertia_kgm2, per wheel, not the flight
+// nominal I_rw that the OBC's TACPRO uses.
 // Not modelled (say so): the HGA's TDRS tracking law (2.2.7: the HGA moves only as commanded); Earth albedo on the
 // CSS; the HGA gimbal angles in the surface model (the boom stays at its reference angle; the dish surfaces do not
 // turn with az/el); propellant slosh and the momentum the exhaust carries off.

@@ -128,7 +128,7 @@ TEST(GroSimThrust, TangentialBurnRaisesSemiMajorAxisByGauss) {
   const double v = std::sqrt(mu / a);
   EXPECT_NEAR(r.truth("sma_m"), a, 1e-6 * a);
   fire_burn(r);
-  const double dv = kOatIsp * kG0 * std::log(kMass0 / (kMass0 - kPropUsed));  // 1.4737 m/s
+  const double dv = kOatIsp * kG0 * std::log(kMass0 / (kMass0 - kPropUsed));  // 1.4740 m/s
   const double da = 2.0 * a * a * v * dv / mu;                                  // ~2,600 m
   const double a1 = r.truth("sma_m");
   EXPECT_NEAR(a1 - a, da, 1e-3 * da) << "dv " << dv;
