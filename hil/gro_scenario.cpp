@@ -349,7 +349,8 @@ void parse_attitude(const json& sc, sim::GroSimConfig& cfg) {
     Eigen::Vector3d w0 = cfg.omega_b0;
     if (cfg.mode == sim::GroAttitudeMode::kPrescribed) w0 = sim::PrescribedAttitude(cfg.q_ib0, cfg.prescribed).at(0).omega_b;
     for (int i = 0; i < 4; ++i)
-      cfg.wheel_momentum0_Nms[i] = cfg.wheel_inertia_kgm2[i] * (d[std::size_t(i)] * kRpm + wc.axes_b[std::size_t(i)].dot(w0));
+      cfg.wheel_momentum0_Nms[i] =
+          cfg.wheel_inertia_kgm2[i] * (d[std::size_t(i)] * kRpm + wc.axes_b[std::size_t(i)].dot(w0));
   }
 }
 

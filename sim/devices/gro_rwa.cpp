@@ -61,7 +61,8 @@ GroRwaConfig::GroRwaConfig()
     : axis_b(gro_pyramid_axes(kGroRwPyramidAlphaDeg * kDegToRad, kGroRwPyramidBetaDeg * kDegToRad)) {}
 
 GroRwa::GroRwa(const GroRwaConfig& config) : config_(config) {
-  if (!(config_.inertia_kgm2.array() > 0.0).all()) throw std::invalid_argument("GroRwa: wheel inertia must be positive");
+  if (!(config_.inertia_kgm2.array() > 0.0).all())
+    throw std::invalid_argument("GroRwa: wheel inertia must be positive");
   if (config_.max_counts <= 0) throw std::invalid_argument("GroRwa: max_counts must be positive");
   if (!(config_.coulomb_Nm >= 0.0) || !(config_.viscous_Nms >= 0.0) || !(config_.high_friction_factor >= 0.0)) {
     throw std::invalid_argument("GroRwa: friction coefficients must be >= 0");

@@ -295,7 +295,9 @@ Eigen::Matrix3d GroSim::inertia_at(double t) const {
   if (!mass_active_) return I;
   // I about the CM before the propellant left (c0), minus the point masses that left, moved to the new CM:
   //   I' = I - sum_k dm/4 J(rho_k) - m' J(d),  rho_k = tank_k - c0,  d = -dm (tank centroid - c0) / m'
-  auto J = [](const Eigen::Vector3d& x) { return Eigen::Matrix3d(x.squaredNorm() * Eigen::Matrix3d::Identity() - x * x.transpose()); };
+  auto J = [](const Eigen::Vector3d& x) {
+    return Eigen::Matrix3d(x.squaredNorm() * Eigen::Matrix3d::Identity() - x * x.transpose());
+  };
   Eigen::Vector3d c0 = (internal_ ? mass_props(t).cm_sc_m : cfg_.cm_sc_m) - cfg_.cm_sc_m;
   if ((cfg_.cm_offset_b_m.array() != 0.0).any()) c0 += cfg_.cm_offset_b_m;
   const double dm = prop_used_at(t), m1 = mass_at(t);

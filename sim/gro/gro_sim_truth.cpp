@@ -41,9 +41,10 @@ std::vector<std::string> GroSim::truth_columns() const {
           // issue 14 (D-130..D-133): appended, so every earlier column keeps its place
           "mass_kg", "prop_used_kg",                           // spacecraft mass; propellant used since t = 0
           "sma_m",                                             // osculating two-body semi-major axis from (r, v), m
-          "sma_energy_m",                                      // -mu / (2 E), E = specific energy in the orbit's
-                                                               //   gravity field (J2 or Kepler): constant without thrust
-                                                               //   once integrated, its change = the thrust's work
+          "sma_energy_m",                                      // -mu / (2 E), E = specific energy in the
+                                                               //   orbit's gravity field (J2 or Kepler): constant
+                                                               //   without thrust once integrated; its change =
+                                                               //   the thrust's work
           "cmo_x", "cmo_y", "cmo_z",                           // CM - nominal CM (Table 4-1 origin), body, m
           "fthr_x", "fthr_y", "fthr_z",                        // thrust force, mean over the last tick, body, N
           "orbit_integrated",                                  // 1 once (r, v) are integrated (first thrust)
@@ -54,7 +55,8 @@ void GroSim::truth_row(std::vector<double>& row) const {
   const Kinematics k = kin();
   const Eigen::Quaterniond q_bi = k.q_ib.conjugate();
   const Eigen::Vector3d H = momentum_inertial();
-  const Eigen::Vector4d ws = k.L_mw.cwiseQuotient(dyn_.wheels().inertia_kgm2) - dyn_.wheel_matrix().transpose() * k.omega_b;
+  const Eigen::Vector4d ws =
+      k.L_mw.cwiseQuotient(dyn_.wheels().inertia_kgm2) - dyn_.wheel_matrix().transpose() * k.omega_b;
   const Eigen::Vector3d sun_b = q_bi * env_.sun_app;
   const Eigen::Vector3d esun = env_.sun_pos.normalized();
   const Eigen::Vector3d moon_b = q_bi * (env_.moon_pos - env_.r).normalized();
