@@ -272,6 +272,22 @@ TEST(GroSimThrust, OutOfRangeActuatorFramesAreRejectedNotApplied) {
   EXPECT_EQ(r.s.rwa().commanded_counts()[0], 2047);
 }
 
+// Ownership (digest I sec 3.2): before any ACE_AUTH the OBC owns the OAT drive electronics; an ACE_OAT frame that
+// would fire is counted as ignored and moves nothing (no propellant, the orbit stays analytic). The same frame
+// from the OBC fires.
+TEST(GroSimThrust, OatFrameFromTheNonOwnerIsIgnoredAndMovesNothing) {
+  BurnRun r(burn_config(false));
+  sim::CanFrame f = oat_frame(0xF, kBurnCounts, 1);
+  f.id = GRO_ICD_ACE_OAT_FRAME_ID;  // same layout as OBC_OAT
+  for (int j = 0; j < 20; ++j) r.tick({f});
+  EXPECT_EQ(r.s.frame_counters().ignored, 20u);
+  EXPECT_EQ(r.s.propellant_used_kg(), 0.0);
+  EXPECT_EQ(r.truth("orbit_integrated"), 0.0);
+  r.tick({oat_frame(0xF, kBurnCounts, 1)});
+  EXPECT_GT(r.s.propellant_used_kg(), 0.0);
+  EXPECT_EQ(r.truth("orbit_integrated"), 1.0);
+}
+
 // Truth wheel inertia (D-133): the default is not the flight nominal 0.848035 kg m^2 (seed line 3093, what the OBC's
 // TACPRO KWS is built on) but differs from it per wheel by 0.5 % to 1.35 %; the simulator's wheel speeds are
 // L_mw_i / I_i with those truth inertias (the tachs count them): 100 N m s on a wheel at rest body gives
