@@ -24,7 +24,7 @@ set_source_files_properties(scenario_schema.cpp PROPERTIES COMPILE_DEFINITIONS
                             COMPILE_OPTIONS "-Wno-maybe-uninitialized")
 
 # Scenario -> run setup, one pure function per spacecraft (unit-tested in unit_tests/hil/).
-add_library(pil_hessi_setup STATIC hessi_scenario.cpp hessi_operator.cpp)
+add_library(pil_hessi_setup STATIC hessi_scenario.cpp hessi_operator.cpp hessi_balance.cpp)
 target_link_libraries(pil_hessi_setup PUBLIC pil_harness fsw_hessi sim)
 target_compile_options(pil_hessi_setup PRIVATE ${SIM_CXX_WARNINGS})
 add_library(pil_gro_setup STATIC gro_scenario.cpp)

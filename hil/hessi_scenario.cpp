@@ -97,10 +97,12 @@ void parse_sim_config(const json& sc, sim::Rng& ic, HessiRunSetup& setup) {
     cfg.inertia(1, 2) = cfg.inertia(2, 1) = d[2];
   }
   // IAD settings (seed sec 6.7): the +X / +Y array angles from the micrometer displacements
-  const sim::IadConfig iad;
+  const sim::IadConfig& iad = cfg.iad;
   if (s.contains("iad_displacement_m")) {
     const auto d = vec(s["iad_displacement_m"], "sim.iad_displacement_m [d_x, d_y] (m)", 2);
     cfg.inertia += sim::iad_inertia_delta(sim::iad_array_angle(d[0], iad), sim::iad_array_angle(d[1], iad), iad);
+    cfg.iad_initial_m[0] = d[0];
+    cfg.iad_initial_m[1] = d[1];
   }
   const std::string spin_about = scenario::str(init, "spin_about", "z", "initial");
   const bool about_principal = spin_about == "principal";
@@ -155,6 +157,30 @@ void parse_ground(const json& sc, HessiRunSetup& setup) {
   for (const auto& g : scenario::array(sc, "ground", "")) {
     const std::string where = scenario::index_path("ground", i++);
     if (!g.is_object()) throw std::runtime_error("scenario: " + where + " must be an object");
+    if (g.contains("balance")) {
+      // the sec 6.7 ground balance, a sequential step (D-141)
+      if (g.contains("t_s") || g.contains("cmd") || g.contains("value") || g.contains("param_id"))
+        throw std::runtime_error("scenario: " + where + ": a balance step is sequential (when_mode, delay_s) and "
+                                 "has no t_s, cmd, value or param_id");
+      const std::string bw = where + ".balance";
+      const json b = scenario::object(g, "balance", where);
+      HessiSequentialCommand q;
+      q.when_mode = number_as<int>(g, "when_mode", -1, where);
+      q.delay_us = uint64_t(std::llround(num(g, "delay_s", 0.0, where) * 1e6));
+      q.balance = true;
+      q.bal.measure_s = num(b, "measure_s", q.bal.measure_s, bw);
+      q.bal.settle_s = num(b, "settle_s", q.bal.settle_s, bw);
+      q.bal.max_wait_s = num(b, "max_wait_s", q.bal.max_wait_s, bw);
+      q.bal.iterations = number_as<int>(b, "iterations", q.bal.iterations, bw);
+      q.bal.tol_deg = num(b, "tol_deg", q.bal.tol_deg, bw);
+      if (!(q.bal.measure_s > 0) || !(q.bal.settle_s >= 0) || q.bal.iterations < 0 || !(q.bal.tol_deg > 0) ||
+          !(q.bal.max_wait_s >= q.bal.measure_s))
+        throw std::runtime_error("scenario: " + bw + ": measure_s > 0, settle_s >= 0, iterations >= 0, tol_deg > 0, "
+                                 "max_wait_s >= measure_s");
+      q.what = "balance (sec 6.7)";
+      setup.sequential.push_back(q);
+      continue;
+    }
     hessi_icd_param_set_t m{};
     if (!g.contains("param_id"))
       throw std::runtime_error("scenario: " + where + " has no param_id (run through ./pil, which resolves names)");
@@ -243,6 +269,7 @@ HessiRunSetup hessi_setup_from_scenario(const json& sc, const RunnerArgs& args) 
   rc.out_dir = args.out_dir;
   rc.step_id = HESSI_ICD_STEP_FRAME_ID;
   rc.ping_id = HESSI_ICD_PING_FRAME_ID;
+  rc.ground_to_model = true;  // IAD_CMD goes from the ground to the simulated IADs (sec 6.7)
   rc.stop_flag = HESSI_STEP_FLAG_STOP;
   rc.progress_every_s = num(sc, "progress_every_s", 0.0, "");
   parse_ground(sc, setup);

@@ -14,17 +14,33 @@
 #include <vector>
 
 #include "hessi/hessi_sim.hpp"
+#include "hessi_balance.hpp"
 #include "lockstep.hpp"
 #include "runner_args.hpp"
 
 namespace hil {
 
+/// The sec 6.7 balance as a sequential ground step (D-141): average measure_s of SAS data (8 pairs per 1-s packet;
+/// eclipse and no-solution pairs do not count, at most max_wait_s per pass), command the IADs (IAD_CMD), wait
+/// settle_s, and repeat until |b| <= tol_deg or `iterations` moves have been made.
+struct HessiBalanceSpec {
+  double measure_s = 120.0;  ///< s of valid SAS data averaged per pass (measure_s * 8 pairs)
+  double max_wait_s = 6000.0;///< s a pass may wait for them (one 96.7-min orbit: an eclipse of <= 36 min passes)
+  double settle_s = 60.0;    ///< s after an IAD move before the next measurement
+  int iterations = 5;        ///< at most this many IAD moves
+  double tol_deg = 0.0044;   ///< stop when |b| <= this (digest S-13: two IAD steps of 0.0022 deg)
+  BalanceGroundModel ground; ///< the ground's spacecraft model (P-08)
+};
+
 /// A ground command that waits for telemetry: sent once TLM_A.MODE shows `when_mode` (-1: at once) plus delay.
+/// With `balance` set it is the sec 6.7 procedure instead of one frame.
 struct HessiSequentialCommand {
   int when_mode = -1;
   uint64_t delay_us = 0;
   fsw_can_frame_t frame{};
   std::string what;  ///< "<cmd> = <value>", for the log and run.json
+  bool balance = false;
+  HessiBalanceSpec bal;
 };
 
 /// A scenario disturbance torque over [t0_us, t1_us) (t1_us = UINT64_MAX: to the end).

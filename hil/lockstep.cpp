@@ -324,11 +324,15 @@ RunResult run_lockstep(const RunConfig& cfg, sim::SimModel& model, Transport& bu
             for (auto& g : extra) {
                 log.write(t, g);
                 bus.send(g);
+                // the harness's own frames do not come back to it from the bus: a ground command addressed to a
+                // simulated device (HESSI's IAD_CMD) is handed to the model here
+                if (cfg.ground_to_model) model.on_frame(to_sim(g), t);
             }
         }
         while (ground_pos < cfg.ground.size() && cfg.ground[ground_pos].t_us <= t) {
             log.write(t, cfg.ground[ground_pos].frame);
             bus.send(cfg.ground[ground_pos].frame);
+            if (cfg.ground_to_model) model.on_frame(to_sim(cfg.ground[ground_pos].frame), t);
             ++ground_pos;
         }
         sensors.clear();
@@ -337,6 +341,7 @@ RunResult run_lockstep(const RunConfig& cfg, sim::SimModel& model, Transport& bu
             const fsw_can_frame_t f = to_fsw(s);
             log.write(t, f);
             bus.send(f);
+            if (cfg.observe_sim) cfg.observe_sim(f, t);
         }
         fsw_can_frame_t step{};
         step.id = cfg.step_id;

@@ -135,6 +135,11 @@ struct RunConfig {
     std::function<void(uint64_t tick, uint64_t t_us, std::vector<fsw_can_frame_t>& out)> ground_hook;
     /// Sees every frame received from the bus (telemetry for the ground operator).
     std::function<void(const fsw_can_frame_t& f, uint64_t t_us)> observe;
+    /// Sees every frame the simulator sends (raw sensor data a ground tool reads, e.g. HESSI's SAS packets).
+    std::function<void(const fsw_can_frame_t& f, uint64_t t_us)> observe_sim;
+    /// Also hand the ground frames (timed and ground_hook) to the model's on_frame: for ground commands to
+    /// simulated devices that no flight node relays (HESSI IAD_CMD, sec 6.7). Off for GRO.
+    bool ground_to_model = false;
 };
 
 struct NodeResult {

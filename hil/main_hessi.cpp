@@ -119,7 +119,11 @@ int main(int argc, char** argv) {
         rec["initial"] = initial_record(cfg);
         rec["mode_log"] = op.mode_log();
         rec["ground_operator"] = op.fired();
-        rec["sim"] = {{"tqr_frames", model.tqr_frames()}, {"bad_frames", model.bad_frames()}};
+        if (op.has_balance()) rec["balance"] = op.balance_record();
+        rec["sim"] = {{"tqr_frames", model.tqr_frames()}, {"bad_frames", model.bad_frames()},
+                      {"iad_frames", model.iad_frames()}, {"iad_refused", model.iad_refused()},
+                      {"iad_steps", {model.iad_steps(0), model.iad_steps(1)}},
+                      {"principal_tilt_deg", hil::rec_sig(model.principal_tilt_deg(), 6)}};
         if (t.inproc) {
             rec["fsw_cycle"] = {{"source", "inproc"},
                                 {"steps", t.inproc->steps()},

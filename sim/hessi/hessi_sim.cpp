@@ -35,7 +35,30 @@ HessiSim::HessiSim(const HessiSimConfig& cfg)
       }()),
       css_rng_(Rng::stream(cfg.seed, "hessi.css")),
       fss_rng_(Rng::stream(cfg.seed, "hessi.fss")),
-      sas_rng_(Rng::stream(cfg.seed, "hessi.sas")) {}
+      sas_rng_(Rng::stream(cfg.seed, "hessi.sas")) {
+    // the scenario's initial IAD setting is already in cfg.inertia: take it out once, so that an IAD_CMD
+    // position p gives design + delta(p) (sec 6.7, sim/devices/iad.hpp)
+    const double a0x = iad_array_angle(cfg.iad_initial_m[0], cfg.iad), a0y = iad_array_angle(cfg.iad_initial_m[1], cfg.iad);
+    inertia_design_ = cfg.inertia - iad_inertia_delta(a0x, a0y, cfg.iad);
+    for (int k = 0; k < 2; ++k) iad_steps_[k] = int(std::lround(cfg.iad_initial_m[k] / cfg.iad.step_m));
+}
+
+double HessiSim::principal_tilt_deg() const { return principal_axis_tilt(body_.inertia()) * 180.0 / M_PI; }
+
+void HessiSim::apply_iad(int steps_x, int steps_y) {
+    // The micrometers move slowly against the spinning body: an internal motion, so the angular momentum is
+    // conserved and the body rate follows w = I_new^-1 H (the transient of the move itself is not modelled).
+    const Eigen::Vector3d h_b = body_.inertia() * body_.state().omega_b;
+    const Eigen::Matrix3d I = inertia_design_ + iad_inertia_delta(iad_array_angle(steps_x * cfg_.iad.step_m, cfg_.iad),
+                                                                  iad_array_angle(steps_y * cfg_.iad.step_m, cfg_.iad),
+                                                                  cfg_.iad);
+    body_.set_inertia(I);
+    RigidBodyState x = body_.state();
+    x.omega_b = body_.inertia_inverse() * h_b;
+    body_.set_state(x);
+    iad_steps_[0] = steps_x;
+    iad_steps_[1] = steps_y;
+}
 
 Eigen::Vector3d HessiSim::sun_body(double t_s, const RigidBodyState& x) const {
     return x.q_ib.conjugate() * sun_.direction_from(orbit_.position_eci(t_s), t_s);
@@ -171,6 +194,21 @@ void HessiSim::sensor_frames(uint64_t t_us, std::vector<CanFrame>& out) {
 }
 
 void HessiSim::on_frame(const CanFrame& f, uint64_t) {
+    if (f.id == HESSI_ICD_IAD_CMD_FRAME_ID) {  // ground -> IAD micrometers (sec 6.7)
+        hessi_icd_iad_cmd_t m{};
+        if (f.dlc != HESSI_ICD_IAD_CMD_LENGTH || hessi_icd_iad_cmd_unpack(&m, f.data, f.dlc) != 0) {
+            ++bad_frames_;
+            return;
+        }
+        if (!hessi_icd_iad_cmd_iad_x_steps_is_in_range(m.iad_x_steps) ||
+            !hessi_icd_iad_cmd_iad_y_steps_is_in_range(m.iad_y_steps)) {
+            ++iad_refused_;  // beyond the micrometer travel: not applied
+            return;
+        }
+        apply_iad(m.iad_x_steps, m.iad_y_steps);
+        ++iad_frames_;
+        return;
+    }
     if (f.id != HESSI_ICD_TQR_CMD_FRAME_ID) return;  // telemetry and acks are not for the sim
     hessi_icd_tqr_cmd_t m{};
     if (f.dlc != HESSI_ICD_TQR_CMD_LENGTH || hessi_icd_tqr_cmd_unpack(&m, f.data, f.dlc) != 0) {
@@ -220,7 +258,9 @@ std::vector<std::string> HessiSim::truth_columns() const {
             "sun_bx", "sun_by", "sun_bz",                 // Sun direction in body
             "sunlit",                                     // 1 sunlit, 0 umbra (fraction if conical)
             "sun_angle_deg",                              // angle between +Z_B and the Sun (pointing error)
-            "h_sun_angle_deg"};                           // angle between H and the Sun
+            "h_sun_angle_deg",                            // angle between H and the Sun
+            "iad_x_steps", "iad_y_steps",                 // IAD micrometer positions (sec 6.7), steps
+            "principal_tilt_deg"};                        // +Z_B to the nearest principal axis, deg
 }
 
 void HessiSim::truth_row(std::vector<double>& row) const {
@@ -246,7 +286,8 @@ void HessiSim::truth_row(std::vector<double>& row) const {
            last_torque_dist_.x(), last_torque_dist_.y(), last_torque_dist_.z(),
            r.x(), r.y(), r.z(),
            S.x(), S.y(), S.z(), lit, std::acos(std::max(-1.0, std::min(1.0, S.z()))) * 180.0 / M_PI,
-           std::acos(ch) * 180.0 / M_PI};
+           std::acos(ch) * 180.0 / M_PI,
+           double(iad_steps_[0]), double(iad_steps_[1]), principal_tilt_deg()};
 }
 
 }  // namespace sim

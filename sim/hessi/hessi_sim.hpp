@@ -19,6 +19,7 @@
 #include "core/sim_model.hpp"
 #include "devices/css.hpp"
 #include "devices/fss.hpp"
+#include "devices/iad.hpp"
 #include "devices/magnetometer.hpp"
 #include "devices/sas.hpp"
 #include "devices/torque_rod.hpp"
@@ -47,6 +48,8 @@ struct HessiSimConfig {
     int substeps = 4;                 ///< RK4 steps per 125 ms tick
     uint32_t sc_time_epoch_ticks = 0; ///< SC_time at simulation t = 0, 1/8-s ticks
     uint64_t seed = 0;
+    IadConfig iad;                    ///< IAD geometry (sec 6.7, P-08)
+    double iad_initial_m[2] = {0.0, 0.0}; ///< IAD micrometer positions at t = 0 (already in `inertia`), m
 };
 
 class HessiSim : public SimModel {
@@ -73,6 +76,12 @@ public:
     Eigen::Vector3d disturbance_torque(double t_s, const RigidBodyState& x) const;
     Eigen::Vector3d sun_body(double t_s, const RigidBodyState& x) const;
     uint64_t bad_frames() const { return bad_frames_; }
+    /// IAD_CMD frames applied / refused (out of travel); the IAD positions now, steps from as-built (sec 6.7).
+    uint64_t iad_frames() const { return iad_frames_; }
+    uint64_t iad_refused() const { return iad_refused_; }
+    int iad_steps(int axis) const { return iad_steps_[axis & 1]; }
+    /// Angle between +Z_B and the principal axis nearest it, deg (the imbalance the balance removes).
+    double principal_tilt_deg() const;
 
 private:
     HessiSimConfig cfg_;
@@ -110,6 +119,11 @@ private:
     uint8_t fss_seq_ = 0;
     uint64_t tqr_frames_ = 0;
     uint64_t bad_frames_ = 0;
+    uint64_t iad_frames_ = 0;
+    uint64_t iad_refused_ = 0;
+    int iad_steps_[2] = {0, 0};          ///< IAD micrometer positions, steps of cfg_.iad.step_m (IAD_CMD)
+    Eigen::Matrix3d inertia_design_;     ///< the inertia with both IADs at 0 (arrays in the X-Y plane)
+    void apply_iad(int steps_x, int steps_y);
     Eigen::Vector3d last_torque_tqr_ = Eigen::Vector3d::Zero();
     Eigen::Vector3d last_torque_gg_ = Eigen::Vector3d::Zero();
 };

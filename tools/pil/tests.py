@@ -38,7 +38,7 @@ INPROC_SCENARIOS = ["hessi-acquisition", "hessi-acquisition-4dps", "hessi-comman
                     "hessi-reboot", "hessi-reboot-spec", "hessi-launch", "hessi-spin-up", "hessi-idle-trip-beta",
                     "hessi-idle-trip-rate", "hessi-eclipse", "hessi-bad-commands", "hessi-balance", "hessi-spin-hold",
                     "hessi-prec-albedo-045", "hessi-mag-coupling", "hessi-spin-hold-eclipse",
-                    "hessi-launch-prebalance", "hessi-spin-up-spec", "hessi-idle-trip-beta-spec", "gro-sim-openloop", "gro-sim-orbit", "gro-obc-sensing",
+                    "hessi-launch-prebalance", "hessi-spin-up-spec", "hessi-idle-trip-beta-spec", "hessi-launch-balance", "gro-sim-openloop", "gro-sim-orbit", "gro-obc-sensing",
                     "gro-obc-commands", "gro-attdet-hold", "gro-attdet-slew", "gro-attdet-faults",
                     "gro-attdet-fss"]
 # The sanitizer tier runs the unit tests and a short representative scenario per area on the ASan+UBSan
@@ -75,6 +75,9 @@ KNOWN_FINDINGS = {
                                    "Normal never reached") for i in
                                 ("HESSI-5.4-R1", "HESSI-5.4-R1", "HESSI-5.3-R1", "HESSI-6.4.2-R1", "HESSI-3.2-R3",
                                  "HESSI-3.2-R2", "HESSI-3.2-R4", "DERIVED-3.2-R4-WINDOWS")],
+    ("hessi-launch-balance", 1): [("HESSI-6.7-R3", "D-141, D-043: the first IAD move removes 79 %, not the digest S-13 "
+                                                   "90 % (the spec's lumped-mass formula against the distributed "
+                                                   "array); met from the second move on")],
     ("hessi-reboot", 3): [("HESSI-3.2-R3", "D-093: the reboot's pointing settles onto the 0.2 deg bound itself "
                                            "(3 of 20 seeds 0.2001-0.2059 deg)")],
 }

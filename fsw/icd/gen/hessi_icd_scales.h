@@ -352,6 +352,26 @@
 #define HESSI_ICD_PARAM_SET_PARAM_VALUE_MIN (-3.4e+38) /* - */
 #define HESSI_ICD_PARAM_SET_PARAM_VALUE_MAX (3.4e+38) /* - */
 
+/* IAD_CMD (0x122, 8 bytes, sent by GND) */
+#define HESSI_ICD_IAD_CMD_IAD_X_STEPS_SCALE (1.0) /* step per count */
+#define HESSI_ICD_IAD_CMD_IAD_X_STEPS_OFFSET (0.0) /* step */
+#define HESSI_ICD_IAD_CMD_IAD_X_STEPS_BITS (16u)
+#define HESSI_ICD_IAD_CMD_IAD_X_STEPS_SIGNED (1)
+#define HESSI_ICD_IAD_CMD_IAD_X_STEPS_MIN (-2000.0) /* step */
+#define HESSI_ICD_IAD_CMD_IAD_X_STEPS_MAX (2000.0) /* step */
+#define HESSI_ICD_IAD_CMD_IAD_Y_STEPS_SCALE (1.0) /* step per count */
+#define HESSI_ICD_IAD_CMD_IAD_Y_STEPS_OFFSET (0.0) /* step */
+#define HESSI_ICD_IAD_CMD_IAD_Y_STEPS_BITS (16u)
+#define HESSI_ICD_IAD_CMD_IAD_Y_STEPS_SIGNED (1)
+#define HESSI_ICD_IAD_CMD_IAD_Y_STEPS_MIN (-2000.0) /* step */
+#define HESSI_ICD_IAD_CMD_IAD_Y_STEPS_MAX (2000.0) /* step */
+#define HESSI_ICD_IAD_CMD_IAD_SEQ_SCALE (1.0) /* - per count */
+#define HESSI_ICD_IAD_CMD_IAD_SEQ_OFFSET (0.0) /* - */
+#define HESSI_ICD_IAD_CMD_IAD_SEQ_BITS (8u)
+#define HESSI_ICD_IAD_CMD_IAD_SEQ_SIGNED (0)
+#define HESSI_ICD_IAD_CMD_IAD_SEQ_MIN (0.0) /* - */
+#define HESSI_ICD_IAD_CMD_IAD_SEQ_MAX (255.0) /* - */
+
 /* TQR_CMD (0x180, 8 bytes, sent by ACS) */
 #define HESSI_ICD_TQR_CMD_IX_SCALE (7.629627368999298e-06) /* A per count */
 #define HESSI_ICD_TQR_CMD_IX_OFFSET (0.0) /* A */
