@@ -88,6 +88,7 @@ void HessiGroundOperator::install(RunConfig& rc) const {
     hessi_icd_tlm_a_t m{};
     if (hessi_icd_tlm_a_unpack(&m, f.data, f.dlc) != 0) return;
     op->mode = m.mode;
+    op->flag = m.to_idle_flag;
     if (modes->empty() || modes->back().mode != m.mode || modes->back().flag != m.to_idle_flag)
       modes->push_back(ModeChange{double(t) / 1e6, m.mode, m.to_idle_flag});
   };
@@ -116,6 +117,7 @@ void HessiGroundOperator::install(RunConfig& rc) const {
         const HessiSequentialCommand& q = (*sequential)[op->pos];
         if (!op->armed) {
           if (q.when_mode >= 0 && op->mode != q.when_mode) return;
+          if (q.when_flag >= 0 && op->flag != q.when_flag) return;
           op->armed = true;
           op->armed_us = t;
         }

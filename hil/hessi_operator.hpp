@@ -55,6 +55,7 @@ class HessiGroundOperator {
   struct OperatorState {
     std::size_t pos = 0;
     int mode = -1;
+    int flag = -1;  ///< TLM_A.TO_IDLE_FLAG of the last tick
     bool armed = false;
     uint64_t armed_us = 0;
     std::vector<std::pair<double, std::string>> fired;

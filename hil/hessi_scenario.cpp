@@ -166,6 +166,9 @@ void parse_ground(const json& sc, HessiRunSetup& setup) {
       const json b = scenario::object(g, "balance", where);
       HessiSequentialCommand q;
       q.when_mode = number_as<int>(g, "when_mode", -1, where);
+      q.when_flag = number_as<int>(g, "when_flag", -1, where);
+      if (q.when_flag >= 0 && q.when_mode < 0)
+        throw std::runtime_error("scenario: " + where + ": when_flag needs when_mode");
       q.delay_us = uint64_t(std::llround(num(g, "delay_s", 0.0, where) * 1e6));
       q.balance = true;
       q.bal.measure_s = num(b, "measure_s", q.bal.measure_s, bw);
@@ -202,6 +205,9 @@ void parse_ground(const json& sc, HessiRunSetup& setup) {
     } else {
       HessiSequentialCommand q;
       q.when_mode = number_as<int>(g, "when_mode", -1, where);
+      q.when_flag = number_as<int>(g, "when_flag", -1, where);
+      if (q.when_flag >= 0 && q.when_mode < 0)
+        throw std::runtime_error("scenario: " + where + ": when_flag needs when_mode");
       q.delay_us = uint64_t(std::llround(num(g, "delay_s", 0.0, where) * 1e6));
       q.frame = fr;
       q.what = scenario::str(g, "cmd", std::string("id ") + std::to_string(m.param_id), where) + " = " +

@@ -32,10 +32,12 @@ struct HessiBalanceSpec {
   BalanceGroundModel ground; ///< the ground's spacecraft model (P-08)
 };
 
-/// A ground command that waits for telemetry: sent once TLM_A.MODE shows `when_mode` (-1: at once) plus delay.
+/// A ground command that waits for telemetry: sent once TLM_A.MODE shows `when_mode` (-1: at once) and, if
+/// `when_flag` >= 0, TLM_A.TO_IDLE_FLAG shows it too (Table 7-4: e.g. Idle entered by flag 5), plus delay.
 /// With `balance` set it is the sec 6.7 procedure instead of one frame.
 struct HessiSequentialCommand {
   int when_mode = -1;
+  int when_flag = -1;
   uint64_t delay_us = 0;
   fsw_can_frame_t frame{};
   std::string what;  ///< "<cmd> = <value>", for the log and run.json

@@ -123,7 +123,16 @@ TEST(HessiBalance, ScenarioBalanceStep) {
   EXPECT_EQ(s.sequential[0].bal.iterations, 5);
   EXPECT_EQ(s.sequential[0].bal.tol_deg, 0.0044);
   EXPECT_TRUE(s.run.ground_to_model);
-  for (const char* bad : {R"({"ground": [{"t_s": 1, "balance": {}}]})",
+  // when_flag (D-142): a sequential command that waits for Idle entered with a given Table 7-4 flag
+  const auto f = hil::hessi_setup_from_scenario(
+      json::parse(R"({"ground": [{"when_mode": 5, "when_flag": 5, "delay_s": 60, "param_id": 100, "value": 2}]})"),
+      hil::RunnerArgs{});
+  ASSERT_EQ(f.sequential.size(), 1u);
+  EXPECT_EQ(f.sequential[0].when_mode, 5);
+  EXPECT_EQ(f.sequential[0].when_flag, 5);
+  EXPECT_EQ(s.sequential[0].when_flag, -1);
+  for (const char* bad : {R"({"ground": [{"when_flag": 5, "param_id": 100, "value": 2}]})",
+                          R"({"ground": [{"t_s": 1, "balance": {}}]})",
                           R"({"ground": [{"balance": {"measure_s": 0}}]})",
                           R"({"ground": [{"balance": {"tol_deg": -1}}]})"}) {
     EXPECT_THROW(hil::hessi_setup_from_scenario(json::parse(bad), hil::RunnerArgs{}), std::runtime_error) << bad;
