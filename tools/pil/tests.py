@@ -38,7 +38,8 @@ INPROC_SCENARIOS = ["hessi-acquisition", "hessi-acquisition-4dps", "hessi-comman
                     "hessi-reboot", "hessi-reboot-spec", "hessi-launch", "hessi-spin-up", "hessi-idle-trip-beta",
                     "hessi-idle-trip-rate", "hessi-eclipse", "hessi-bad-commands", "hessi-balance", "hessi-spin-hold",
                     "hessi-prec-albedo-045", "hessi-mag-coupling", "hessi-spin-hold-eclipse",
-                    "hessi-launch-prebalance", "hessi-spin-up-spec", "hessi-idle-trip-beta-spec", "hessi-launch-balance", "gro-sim-openloop", "gro-sim-orbit", "gro-obc-sensing",
+                    "hessi-launch-prebalance", "hessi-spin-up-spec", "hessi-idle-trip-beta-spec", "hessi-launch-balance",
+                    "gro-sim-openloop", "gro-sim-orbit", "gro-obc-sensing",
                     "gro-obc-commands", "gro-attdet-hold", "gro-attdet-slew", "gro-attdet-faults",
                     "gro-attdet-fss", "gro-mode-matrix", "gro-sim-oat-burn"]
 # The sanitizer tier runs the unit tests and a short representative scenario per area on the ASan+UBSan
@@ -52,7 +53,9 @@ PLOT_SCENARIOS = ("hessi-acquisition", "hessi-launch", "gro-sim-openloop", "gro-
 # the launch sweep's sample in the tier (seed 1 runs above; `./pil sweep` runs the full 50)
 LAUNCH_SAMPLE_SEEDS = [2, 3]
 # extra seeds run in the scenarios tier (sunlit and eclipse reboot starts; the spec case starts in eclipse)
-SCENARIO_SEEDS = {"hessi-reboot": [1, 2, 3, 4, 5], "hessi-reboot-spec": [2]}
+SCENARIO_SEEDS = {"hessi-reboot": [1, 2, 3, 4, 5], "hessi-reboot-spec": [2],
+                  # the spec's Spin law fails on 14 of 20 seeds, seed 1 not among them (D-100, D-140)
+                  "hessi-spin-up-spec": [3]}
 # Recorded findings (issue 13): scenarios whose criteria are at the seed's figures and which the flight design does
 # not meet yet, each failure explained in docs/decisions.md. The limit stays the seed's; the tier checks that such a
 # scenario fails exactly these criteria (criterion ids, with multiplicity) - no other criterion, and none of these
@@ -71,8 +74,8 @@ KNOWN_FINDINGS = {
     ("hessi-idle-trip-beta-spec", 1): [("HESSI-3.2-R3", "D-096: TIME_BETA_PERSIST = 0 (the spec's one-cycle "
                                                         "test): Prec->Normal on one FSS sample, Normal entered "
                                                         "above 0.2 deg (D-140 fixes it)")],
-    ("hessi-spin-up-spec", 1): [(i, "D-042 at 0 (the spec's Spin law): Spin ends in Idle with flag 5 at 19234 s, "
-                                   "Normal never reached") for i in
+    ("hessi-spin-up-spec", 3): [(i, "D-042 at 0 (the spec's Spin law): Spin ends in Idle with flag 5 at 19752 s, the "
+                                   "ground's Precession ends in Idle flag 2 3 s later (14 of 20 seeds fail)") for i in
                                 ("HESSI-5.4-R1", "HESSI-5.4-R1", "HESSI-5.3-R1", "HESSI-6.4.2-R1", "HESSI-3.2-R3",
                                  "HESSI-3.2-R2", "HESSI-3.2-R4", "DERIVED-3.2-R4-WINDOWS")],
     ("hessi-launch-balance", 1): [("HESSI-6.7-R3", "D-141, D-043: the first IAD move removes 79 %, not the digest S-13 "
