@@ -38,7 +38,10 @@ INPROC_SCENARIOS = ["hessi-acquisition", "hessi-acquisition-4dps", "hessi-comman
                     "hessi-reboot", "hessi-reboot-spec", "hessi-launch", "hessi-spin-up", "hessi-idle-trip-beta",
                     "hessi-idle-trip-rate", "hessi-eclipse", "hessi-bad-commands", "hessi-balance", "hessi-spin-hold",
                     "hessi-prec-albedo-045", "hessi-mag-coupling", "hessi-spin-hold-eclipse",
-                    "hessi-launch-prebalance", "hessi-spin-up-spec", "hessi-idle-trip-beta-spec", "hessi-launch-balance",
+                    "hessi-spin-up-spec", "hessi-idle-trip-beta-spec",
+                    # hessi-launch-balance judges the pre-balance Normal too, so hessi-launch-prebalance (the same
+                    # launch without the balance) is left to ./pil sweep
+                    "hessi-launch-balance",
                     "gro-sim-openloop", "gro-sim-orbit", "gro-obc-sensing",
                     "gro-obc-commands", "gro-attdet-hold", "gro-attdet-slew", "gro-attdet-faults",
                     "gro-attdet-fss", "gro-mode-matrix", "gro-sim-oat-burn"]
