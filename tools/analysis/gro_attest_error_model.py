@@ -112,6 +112,12 @@ def report(a, t, sig, err):
     print(f"attitude rms per run while updates come in: median {np.median(rms):.2f}, 97.5 / 99.5 % "
           f"{np.percentile(rms, 97.5):.2f} / {np.percentile(rms, 99.5):.2f}, max {rms.max():.2f} arcsec; with the "
           f"occultations: median {np.median(rms_all):.2f}, 99.5 % {np.percentile(rms_all, 99.5):.2f} arcsec")
+    wd = t >= a.drift_from
+    if wd.any():
+        # the DERIVED-ATTDET-DRIFT statistic: per run, max over axes and cycles of |drift error| from drift_from
+        dmax = np.max(np.abs(err[wd][:, :, 3:]), axis=(0, 2)) / AS
+        print(f"drift error max per run from {a.drift_from:.0f} s: median {np.median(dmax):.5f}, 97.5 / 99.5 % "
+              f"{np.percentile(dmax, 97.5):.5f} / {np.percentile(dmax, 99.5):.5f}, max {dmax.max():.5f} arcsec/s")
     print(f"filter sigma at the end: attitude {(sig[-1, :3] / AS).round(2).tolist()} arcsec, drift "
           f"{(sig[-1, 3:] / AS).round(5).tolist()} arcsec/s")
 
@@ -130,12 +136,16 @@ def main():
     ap.add_argument("--gap0", type=float, default=4060.0, help="slew: both trackers blind from here to the end")
     ap.add_argument("--tau-att", type=float, default=1200.0)
     ap.add_argument("--tau-drift", type=float, default=6800.0)
+    ap.add_argument("--drift-from", type=float, default=None,
+                    help="window start of the drift max statistic (s; default hold 1800, slew 4550)")
     a = ap.parse_args()
     if a.case == "hold":
         a.duration, a.t0 = 17024.0, 600.0
+        a.drift_from = 1800.0 if a.drift_from is None else a.drift_from
         a.gap_list = [tuple(float(x) for x in g.split(":")) for g in a.gaps.split(",") if g]
     else:
         a.duration, a.t0 = 5504.0, 3000.0
+        a.drift_from = 4550.0 if a.drift_from is None else a.drift_from
         a.gap_list = [(a.gap0, 1e9)]
     report(a, *simulate(a))
 
