@@ -51,6 +51,7 @@ void gro_obc_init(gro_obc_t *obc)
         (void)gro_attmeas_load(&obc->attm, &cm);
     }
     gro_atterr_init(&obc->aerr);
+    gro_obc_thrust_init(obc);
     obc->qoa[3] = 1.0; /* ACAD = observatory axes until a misalignment is loaded */
     memcpy(obc->epa, obc->kin.epa, sizeof(obc->epa));
     gro_modecon_init(&obc->mc); /* GRO-5.2.4.6-R4: the first MODECON cycle enters SM */
@@ -473,7 +474,8 @@ static void run_staravg(gro_obc_t *obc, uint32_t k)
     }
 }
 
-/* ATTERR against the commanded attitude D = DCMD1..4 with QOA (GRO-5.2.3.3; D-069). */
+/* ATTERR against the commanded attitude D = DCMD1..4 (modes 1-5) or THRUSTR's DTCP (modes 6, 7) with QOA
+ * (GRO-5.2.3.3-R3; D-069, D-152). */
 static void run_atterr(gro_obc_t *obc, uint8_t mode)
 {
     double d[4];
@@ -481,11 +483,11 @@ static void run_atterr(gro_obc_t *obc, uint8_t mode)
     for (i = 0u; i < 4u; ++i) {
         d[i] = (double)obc->v.dcmd[i];
     }
-    (void)gro_atterr_step(&obc->aerr, mode, d, NULL, obc->qoa, obc->epa);
+    (void)gro_atterr_step(&obc->aerr, mode, d, gro_obc_thrust_dtcp(obc), obc->qoa, obc->epa);
 }
 
 /* Table 5-5 row f, due in minor frame k in ACAD mode `mode` (seed Sec 5.1, Table 5-5; D-059, D-069).
- * Rows of later issues (THRUSTR, HLTCON, LLTCON, MAGCON, ANTCON, WHECON, SAFECON) do nothing yet. */
+ * THRUSTR and LLTCON are in gro_obc_thrust.c; the rows of HLTCON, MAGCON, ANTCON, WHECON, SAFECON do nothing yet. */
 static void run_row(gro_obc_t *obc, enum gro_func f, uint8_t mode, uint32_t k)
 {
     switch (f) {
@@ -546,8 +548,12 @@ static void run_row(gro_obc_t *obc, enum gro_func f, uint8_t mode, uint32_t k)
         run_atterr(obc, mode);
         break;
     case GRO_F_THRUSTR:
-    case GRO_F_HLTCON:
+        gro_obc_run_thrustr(obc);
+        break;
     case GRO_F_LLTCON:
+        gro_obc_run_lltcon(obc, mode);
+        break;
+    case GRO_F_HLTCON:
     case GRO_F_MAGCON:
     case GRO_F_ANTCON:
     case GRO_F_WHECON:

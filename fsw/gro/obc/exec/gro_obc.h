@@ -50,6 +50,7 @@
 #include "gro_fssproc.h"
 #include "gro_gyro.h"
 #include "gro_kinint.h"
+#include "gro_lltcon.h"
 #include "gro_magproc.h"
 #include "gro_modecon.h"
 #include "gro_occult.h"
@@ -57,6 +58,7 @@
 #include "gro_staravg.h"
 #include "gro_stardat.h"
 #include "gro_tacpro.h"
+#include "gro_thrustr.h"
 
 #ifdef __cplusplus
 extern "C" {
@@ -152,6 +154,12 @@ typedef struct {
     uint8_t pe_b_side;       /* "use B-side low-level thrusters": OBC_ACT B_SIDE_SET */
     uint8_t mta_tde_side;    /* OBC_MTA TDE side in use (0 = A) */
     uint8_t seq_act, seq_oat, seq_mta, seq_hw, seq_ace_mode; /* frame sequence counters */
+
+    /* thruster laws (issue 14, gro_obc_thrust.c, D-150..D-153): THRUSTR's DTCP is ATTERR's command in modes
+     * 6 and 7; LLTCON's command goes out as OBC_ACT in the same cycle */
+    gro_thrustr_state_t thr;
+    gro_lltcon_state_t llt;
+    uint32_t n_llt_act_sent; /* OBC_ACT frames carrying an LLTCON command */
 
     /* executive */
     uint8_t acadmd;          /* ACAD mode: 0 pre-init, 1 SM .. 7 VCM (= mc.acadmd after each MODECON cycle) */

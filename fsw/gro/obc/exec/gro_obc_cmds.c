@@ -238,8 +238,10 @@ void gro_obc_apply_variables(gro_obc_t *obc)
         }
     }
     apply_attest_variables(obc);
+    gro_obc_thrust_apply_variables(obc); /* Q1..Q4 as THRUSTR's DINIT, WCX..Z, TTURN, TCPON/OFF, CSLX..Z */
     if (memcmp(v->dinit, a->dinit, sizeof(v->dinit)) != 0) { /* a Q1..Q4 command arrived */
-        /* Q1..Q4 load the attitude estimate; a non-unit set is refused and counted by KININT */
+        /* Q1..Q4 also load the attitude estimate, the ground's only attitude uplink until the estimate has
+         * a load command of its own (D-150); a non-unit set is refused and counted by KININT */
         (void)gro_kinint_set_attitude_f(&obc->kin, v->dinit);
         memcpy(obc->epa, obc->kin.epa, sizeof(obc->epa));
     }

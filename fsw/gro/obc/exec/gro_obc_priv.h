@@ -6,6 +6,7 @@
  *                   and its bus commands
  *   gro_obc_rx.c    bus receive: frames into the input structs, lengths, STEP, PING
  *   gro_obc_cmds.c  App. D command variables pushed into the functions, the DBC patch, CMD_ACK
+ *   gro_obc_thrust.c the thruster laws THRUSTR and LLTCON in the executive, OBC_ACT (issue 14)
  *   gro_obc_tlm.c   telemetry packing (every OBC_TLM_* frame), OBC_FHSTn_CMD, DONE_OBC, the transmit queue
  */
 #ifndef GRO_OBC_PRIV_H
@@ -33,6 +34,24 @@ void gro_obc_command(gro_obc_t *obc, const fsw_can_frame_t *frame);
 /* Push the command variables that changed since the last frame into the functions through their
  * validated loads (App. D; D-059, D-069, D-070). Once per minor frame, before the functions run. */
 void gro_obc_apply_variables(gro_obc_t *obc);
+
+/* ---------------------------------------------------------------- thruster laws (gro_obc_thrust.c) */
+
+/* Power-on state of THRUSTR and LLTCON (their defaults; TCPINIT = 1, LLTINIT = 1). */
+void gro_obc_thrust_init(gro_obc_t *obc);
+
+/* Q1..Q4 (DINIT), WCX/Y/Z, TTURN, TCPON/TCPOFF, CSLX/Y/Z that changed since the last frame, through the
+ * modules' validated setters (refused values counted there, state unchanged; D-150). */
+void gro_obc_thrust_apply_variables(gro_obc_t *obc);
+
+/* Table 5-5 rows THRUSTR and LLTCON (every 256 ms in modes 6 and 7): THRUSTR's step at TF = SCLK seconds of
+ * the day (D-151); LLTCON's step with ATTERR's E, GYROCOMP's W, THRUSTR's WC and MODECON's flags, one OBC_ACT
+ * per issued command while the OBC owns the actuators (D-152). */
+void gro_obc_run_thrustr(gro_obc_t *obc);
+void gro_obc_run_lltcon(gro_obc_t *obc, uint8_t mode);
+
+/* THRUSTR's DTCP for ATTERR in modes 6 and 7, NULL before its first step (ATTERR then refuses and counts). */
+const double *gro_obc_thrust_dtcp(const gro_obc_t *obc);
 
 /* ---------------------------------------------------------------- transmit (gro_obc_tlm.c) */
 
