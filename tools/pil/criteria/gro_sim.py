@@ -9,7 +9,7 @@ import os
 import numpy as np
 
 from .. import icd
-from .core import column, metric, require, stat
+from .core import column, metric, require, stat, window_end, window_start
 from .gro_common import (ARCSEC, GRO_FHST_COUNT_LIMIT, GRO_FHST_KST_RAD, GRO_FSS_MOUNT, GRO_IRU_AXIS,
                          GRO_IRU_GYRO, GRO_IRU_LSB_RAD, GRO_IRU_MODULUS, GRO_SCLK_EPOCH_JD, GRO_TACH_MODULUS,
                          GRO_TACH_PERIOD_S, GRO_TACH_RAD_PER_COUNT, GRO_TICK_S, align, quat_rotate, quat_rotate_inv,
@@ -427,3 +427,45 @@ def gro_burn_mass(ctx, c):
     _, dm, _ = _burn_prediction(ctx, c)
     ctx.setdefault("notes", []).append(f"propellant predicted {dm:.6f} kg, truth {drop[0] - drop[1]:.6f} kg")
     return abs((drop[0] - drop[1]) - dm) / dm
+
+
+# ----------------------------------------------------------------------------- thruster control on truth
+def _truth_attitude_offset_deg(tr):
+    """Per-axis rotation of the truth attitude from its first sample, 2 vec(conj(q0) q) in body axes of the
+    first sample (deg; the small-angle rotation vector, exact in direction, 2 sin(phi/2) in size), and the
+    truth time."""
+    q = np.stack([column(tr, n) for n in ("qw", "qx", "qy", "qz")], axis=1)
+    q0 = q[0] * np.array([1.0, -1.0, -1.0, -1.0])  # conjugate of the first attitude
+    w0, v0 = q0[0], q0[1:]
+    w, v = q[:, 0], q[:, 1:]
+    # vector part of q0 (x) q = w0 v + w v0 + v0 x v; the sign of the scalar fixes the short way round
+    vec = w0 * v + w[:, None] * v0[None, :] + np.cross(v0[None, :], v)
+    sca = w0 * w - v @ v0
+    vec = np.where((sca < 0.0)[:, None], -vec, vec)
+    return column(tr, "t_s"), 2.0 * vec * 180.0 / math.pi
+
+
+@metric
+def gro_truth_attitude_offset(ctx, c):
+    """max |rotation of the truth attitude from its t = 0 attitude| about body axis `axis` (0 X, 1 Y, 2 Z) over
+    [t0, t1], in deg (2 vec(conj(q0) q), the small-angle rotation vector). For a hold of the initial attitude
+    (THRUSTR's DTCP = DINIT = the uplinked initial attitude, WC = 0) this is the truth pointing error."""
+    tr = ctx["truth"]
+    t, off = _truth_attitude_offset_deg(tr)
+    t0, t1 = window_start(ctx, c), window_end(ctx, c, t[-1])
+    m = (t >= t0) & (t <= t1)
+    x = require(off[m, int(c["axis"])], c, "attitude offset", window=(t0, t1))
+    return float(np.max(np.abs(x)))
+
+
+@metric
+def gro_truth_first_time_inside(ctx, c):
+    """First truth time >= t0 at which |truth[column]| * scale < threshold (the first entry into a band, e.g. the
+    body rate into the thruster law's rate dead band); inf if never. Fails on an empty window or a NaN sample."""
+    tr = ctx["truth"]
+    t = column(tr, "t_s")
+    t0, t1 = window_start(ctx, c), window_end(ctx, c, t[-1])
+    m = (t >= t0) & (t <= t1)
+    x = np.abs(require(column(tr, c["column"])[m], c, c["column"], window=(t0, t1))) * c.get("scale", 1.0)
+    inside = np.nonzero(x < c["threshold"])[0]
+    return float(t[m][inside[0]]) if len(inside) else math.inf

@@ -284,6 +284,7 @@ static void run_modecon(gro_obc_t *obc)
     obc->v.acadmdg = 0; /* R14: the ground request is consumed */
     if (obc->mc.out.entered != 0u) {
         apply_entry_flags(obc);
+        gro_obc_thrust_mode_entry(obc); /* prefilter off in TMM / VCM (D-153) */
     }
     send_mode_commands(obc);
 }

@@ -246,7 +246,7 @@ void gro_obc_apply_variables(gro_obc_t *obc)
         memcpy(obc->epa, obc->kin.epa, sizeof(obc->epa));
     }
     if (v->fltron != a->fltron) {
-        (void)gro_gyro_set_prefilter(&obc->gyro, v->fltron ? 1u : 0u);
+        (void)gro_gyro_set_prefilter(&obc->gyro, gro_obc_prefilter_wanted(obc)); /* bypassed in TMM/VCM (D-153) */
     }
     if (v->selmag != a->selmag || v->magfig != a->magfig) {
         (void)gro_magproc_select(&obc->mag, (uint8_t)v->selmag, (uint8_t)v->magfig);

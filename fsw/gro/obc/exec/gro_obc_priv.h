@@ -50,6 +50,11 @@ void gro_obc_thrust_apply_variables(gro_obc_t *obc);
 void gro_obc_run_thrustr(gro_obc_t *obc);
 void gro_obc_run_lltcon(gro_obc_t *obc, uint8_t mode);
 
+/* The gyro prefilter flag in effect: the ground's FLTRON outside TMM and VCM, 0 (bypass) in them (seed Sec 5.2.3:
+ * the prefilter is disabled in the thruster modes; D-153). mode_entry applies it on every MODECON entry. */
+uint8_t gro_obc_prefilter_wanted(const gro_obc_t *obc);
+void gro_obc_thrust_mode_entry(gro_obc_t *obc);
+
 /* THRUSTR's DTCP for ATTERR in modes 6 and 7, NULL before its first step (ATTERR then refuses and counts). */
 const double *gro_obc_thrust_dtcp(const gro_obc_t *obc);
 

@@ -8,7 +8,9 @@
  * a new ACT_SEQ (the PE restarts the pulse on a new seq), the command's valve mask, on-time and axis code and the
  * PE levels MODECON's Table 5-8 commands set (LLT_EN, ROLL_DIS, PITCH_DIS, B side). Nothing goes out while the
  * OBC does not own the actuators (SRPM, SHM: gro_obc_commands_actuators) or outside modes 6 and 7 (Table 5-5).
- * HLTCON (OBC_OAT) is not wired yet (D-153).
+ * The gyro prefilter is bypassed in TMM and VCM (seed Sec 5.2.3, "During thruster maneuver mode ... The gyro data
+ * prefilter is disabled", the same for VCM; D-153): its 0.1 Hz two-stage low pass delays the rate by ~3 s, which
+ * the 256-ms thruster loops cannot tolerate. HLTCON (OBC_OAT) is not wired yet (D-154).
  */
 #include <math.h>
 #include <string.h>
@@ -72,6 +74,17 @@ static double thrust_tf(const gro_obc_t *obc)
 void gro_obc_run_thrustr(gro_obc_t *obc)
 {
     (void)gro_thrustr_step(&obc->thr, thrust_tf(obc));
+}
+
+uint8_t gro_obc_prefilter_wanted(const gro_obc_t *obc)
+{
+    const int thruster_mode = (obc->acadmd == GRO_MODE_TMM || obc->acadmd == GRO_MODE_VCM) ? 1 : 0;
+    return (obc->v.fltron && !thruster_mode) ? 1u : 0u;
+}
+
+void gro_obc_thrust_mode_entry(gro_obc_t *obc)
+{
+    (void)gro_gyro_set_prefilter(&obc->gyro, gro_obc_prefilter_wanted(obc));
 }
 
 const double *gro_obc_thrust_dtcp(const gro_obc_t *obc)

@@ -143,6 +143,32 @@ TEST(GroObcThrust, R14_TmmSendsTheLltconCommandEveryCycle)
     EXPECT_EQ(n.obc->n_llt_act_sent, uint32_t(n_cmd));
 }
 
+// Seed Sec 5.2.3 ("During thruster maneuver mode ... The gyro data prefilter is disabled"; the same for VCM), D-153:
+// the prefilter is bypassed on TMM entry and the ground's FLTRON (App. D default on) is back on SM entry.
+TEST(GroObcThrust, D153_PrefilterBypassedInTmm)
+{
+    Node n;
+    n.iru(0, 0);
+    n.step(0);
+    EXPECT_EQ(n.obc->gyro.cfg.fltron, 1u);
+    Cmd(n, 162, 1);  // THRMAN
+    n.iru(1, 0);
+    n.step(1);
+    n.iru(2, 0);
+    n.step(2);
+    ASSERT_EQ(n.obc->acadmd, 6u);
+    EXPECT_EQ(n.obc->gyro.cfg.fltron, 0u);
+    Cmd(n, 28, 2, 2);  // FLTRON (L*1) in TMM: recorded, the prefilter stays bypassed
+    n.iru(3, 0);
+    n.step(3);
+    EXPECT_EQ(n.obc->gyro.cfg.fltron, 0u);
+    Cmd(n, 153, 3);  // STAND
+    n.iru(4, 0);
+    n.step(4);
+    ASSERT_EQ(n.obc->acadmd, 1u);
+    EXPECT_EQ(n.obc->gyro.cfg.fltron, 1u);
+}
+
 // GRO-5.2.4.6-R1, Table 5-5 (no LLTCON row in SM): the same rate in Standby sends no valve command, ever.
 TEST(GroObcThrust, R1_NoActCommandInStandby)
 {
