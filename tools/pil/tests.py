@@ -41,7 +41,7 @@ INPROC_SCENARIOS = ["hessi-acquisition", "hessi-acquisition-4dps", "hessi-comman
                     "hessi-launch-prebalance", "hessi-spin-up-spec", "hessi-idle-trip-beta-spec", "hessi-launch-balance",
                     "gro-sim-openloop", "gro-sim-orbit", "gro-obc-sensing",
                     "gro-obc-commands", "gro-attdet-hold", "gro-attdet-slew", "gro-attdet-faults",
-                    "gro-attdet-fss", "gro-mode-matrix", "gro-sim-oat-burn"]
+                    "gro-attdet-fss", "gro-mode-matrix", "gro-sim-oat-burn", "gro-tmm"]
 # The sanitizer tier runs the unit tests and a short representative scenario per area on the ASan+UBSan
 # build: HESSI's command handlers with bad input and mode changes (hessi-commands), its sensing and
 # acquisition with a failed FSS (hessi-fss-failure); the GRO OBC with every ground command, malformed ones
@@ -55,7 +55,9 @@ LAUNCH_SAMPLE_SEEDS = [2, 3]
 # extra seeds run in the scenarios tier (sunlit and eclipse reboot starts; the spec case starts in eclipse)
 SCENARIO_SEEDS = {"hessi-reboot": [1, 2, 3, 4, 5], "hessi-reboot-spec": [2],
                   # the spec's Spin law fails on 14 of 20 seeds, seed 1 not among them (D-100, D-140)
-                  "hessi-spin-up-spec": [3]}
+                  "hessi-spin-up-spec": [3],
+                  # seed 1 meets every D-114 figure; seed 20 is the recorded high-range gyro drift finding (D-155)
+                  "gro-tmm": [1, 20]}
 # Recorded findings (issue 13): scenarios whose criteria are at the seed's figures and which the flight design does
 # not meet yet, each failure explained in docs/decisions.md. The limit stays the seed's; the tier checks that such a
 # scenario fails exactly these criteria (criterion ids, with multiplicity) - no other criterion, and none of these
@@ -81,6 +83,10 @@ KNOWN_FINDINGS = {
     ("hessi-launch-balance", 1): [("HESSI-6.7-R3", "D-141, D-043: the first IAD move removes 79 %, not the digest S-13 "
                                                    "90 % (the spec's lumped-mass formula against the distributed "
                                                    "array); met from the second move on")],
+    ("gro-tmm", 20): [("D114-TMM-LIMIT-CYCLE-E-X", "D-155: the law holds E in 0.44 deg, the truth limit cycle "
+                                                   "is 0.88 deg: high-range gyro drift (6.4 arcsec/s on X) "
+                                                   "integrated without ATTEST in TMM (13 of 20 seeds fail a truth "
+                                                   "limit-cycle or the Z rate-band criterion)")],
     ("hessi-reboot", 3): [("HESSI-3.2-R3", "D-093: the reboot's pointing settles onto the 0.2 deg bound itself "
                                            "(3 of 20 seeds 0.2001-0.2059 deg)")],
 }

@@ -1246,3 +1246,46 @@ case("gro_burn_mass", "pass", lambda: b_burn(limit=1e-5), (1e-6, 1e-9))
 case("gro_burn_mass", "fail", lambda: b_burn(mass_rel=1e-4, limit=1e-5), (1e-4, 1e-9))
 case("gro_burn_mass", "missing", mod(lambda: b_burn(limit=1e-5), drop("truth", "mass_kg")), "mass_kg")
 case("gro_burn_mass", "missing", mod(lambda: b_burn(limit=1e-5), setv("truth", "mass_kg", 2, NAN)), "NaN")
+
+
+# ---- gro_truth_attitude_offset / gro_truth_first_time_inside / gro_obc_aerr_max (issue 14 gro-tmm, D-155)
+def b_att_offset(limit=1.0):
+    # identity at t = 0, then a rotation of 0.01 rad about body X: q = (cos 0.005, sin 0.005, 0, 0); the metric's
+    # 2 vec(conj(q0) q) = 2 sin(0.005) rad about X = 0.57295541 deg (2 sin(0.005) = 0.0099999583)
+    a = 0.01
+    tr = {"t_s": np.array([0.0, 1.0, 2.0]), "qw": np.array([1.0, math.cos(a / 2), math.cos(a / 2)]),
+          "qx": np.array([0.0, math.sin(a / 2), math.sin(a / 2)]), "qy": np.zeros(3), "qz": np.zeros(3)}
+    return {"truth": tr, "telemetry": {}, "run": {}}, {"axis": 0, "limit": limit}
+
+
+case("gro_truth_attitude_offset", "pass", b_att_offset, 2.0 * math.sin(0.005) * 180.0 / math.pi)
+case("gro_truth_attitude_offset", "fail", lambda: b_att_offset(0.5), 2.0 * math.sin(0.005) * 180.0 / math.pi)
+case("gro_truth_attitude_offset", "missing", mod(b_att_offset, drop("truth", "qx")), "qx")
+case("gro_truth_attitude_offset", "missing", mod(b_att_offset, setv("truth", "qw", 2, NAN)), "NaN")
+case("gro_truth_attitude_offset", "missing", mod(b_att_offset, crit_set(t0_s=10.0)), "0 samples")
+
+
+def b_first_inside(limit=3.5):
+    # |wx| = 5, 4, 3, 2, 1 at t = 0..4 s: first sample below 2.5 is t = 3 s
+    tr = {"t_s": np.arange(5.0), "wx": np.array([5.0, -4.0, 3.0, -2.0, 1.0])}
+    return {"truth": tr, "telemetry": {}, "run": {}}, {"column": "wx", "threshold": 2.5, "limit": limit}
+
+
+case("gro_truth_first_time_inside", "pass", b_first_inside, 3.0)
+case("gro_truth_first_time_inside", "fail", lambda: b_first_inside(2.5), 3.0)
+case("gro_truth_first_time_inside", "missing", mod(b_first_inside, drop("truth", "wx")), "wx")
+case("gro_truth_first_time_inside", "missing", mod(b_first_inside, setv("truth", "wx", 1, NAN)), "NaN")
+
+
+def b_aerr(limit=0.2):
+    # AERR_X 0.001, -0.002, 0.0015 rad, all valid: max 0.002 rad = 0.11459156 deg
+    tl = {"t_s": np.array([0.0, 2.048, 4.096]), "OBC_TLM_AERR.AERR_X": np.array([0.001, -0.002, 0.0015]),
+          "OBC_TLM_AERR.AERR_VALID": np.ones(3)}
+    return {"truth": {}, "telemetry": tl, "run": {}}, {"axis": 0, "limit": limit}
+
+
+case("gro_obc_aerr_max", "pass", b_aerr, 0.002 * 180.0 / math.pi)
+case("gro_obc_aerr_max", "fail", lambda: b_aerr(0.1), 0.002 * 180.0 / math.pi)
+case("gro_obc_aerr_max", "missing", mod(b_aerr, drop("telemetry", "OBC_TLM_AERR.AERR_X")), "AERR_X")
+case("gro_obc_aerr_max", "missing", mod(b_aerr, setv("telemetry", "OBC_TLM_AERR.AERR_VALID", slice(None), 0.0)),
+     "0 samples")

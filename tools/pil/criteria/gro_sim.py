@@ -469,3 +469,18 @@ def gro_truth_first_time_inside(ctx, c):
     x = np.abs(require(column(tr, c["column"])[m], c, c["column"], window=(t0, t1))) * c.get("scale", 1.0)
     inside = np.nonzero(x < c["threshold"])[0]
     return float(t[m][inside[0]]) if len(inside) else math.inf
+
+
+@metric
+def gro_obc_aerr_max(ctx, c):
+    """max |OBC_TLM_AERR.AERR_<axis>| (ATTERR's E, commanded minus the OBC's estimated attitude) over [t0, t1] in
+    deg, AERR_VALID samples only: the thruster law's own attitude error (what the law's limit-cycle prediction is
+    about), next to the truth criteria that add the estimate's error."""
+    tl = ctx["telemetry"]
+    ax = "XYZ"[int(c["axis"])]
+    t = column(tl, "t_s")
+    x = column(tl, f"OBC_TLM_AERR.AERR_{ax}")
+    ok = column(tl, "OBC_TLM_AERR.AERR_VALID") > 0.5
+    t0, t1 = window_start(ctx, c), window_end(ctx, c, t[-1])
+    m = ~np.isnan(x) & ok & (t >= t0) & (t <= t1)
+    return float(np.max(np.abs(require(x[m], c, f"AERR_{ax}", window=(t0, t1))))) * 180.0 / math.pi
