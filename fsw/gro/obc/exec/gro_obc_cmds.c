@@ -238,13 +238,15 @@ void gro_obc_apply_variables(gro_obc_t *obc)
         }
     }
     apply_attest_variables(obc);
+    gro_obc_thrust_apply_variables(obc); /* Q1..Q4 as THRUSTR's DINIT, WCX..Z, TTURN, TCPON/OFF, CSLX..Z */
     if (memcmp(v->dinit, a->dinit, sizeof(v->dinit)) != 0) { /* a Q1..Q4 command arrived */
-        /* Q1..Q4 load the attitude estimate; a non-unit set is refused and counted by KININT */
+        /* Q1..Q4 also load the attitude estimate, the ground's only attitude uplink until the estimate has
+         * a load command of its own (D-150); a non-unit set is refused and counted by KININT */
         (void)gro_kinint_set_attitude_f(&obc->kin, v->dinit);
         memcpy(obc->epa, obc->kin.epa, sizeof(obc->epa));
     }
     if (v->fltron != a->fltron) {
-        (void)gro_gyro_set_prefilter(&obc->gyro, v->fltron ? 1u : 0u);
+        (void)gro_gyro_set_prefilter(&obc->gyro, gro_obc_prefilter_wanted(obc)); /* bypassed in TMM/VCM (D-153) */
     }
     if (v->selmag != a->selmag || v->magfig != a->magfig) {
         (void)gro_magproc_select(&obc->mag, (uint8_t)v->selmag, (uint8_t)v->magfig);
