@@ -54,6 +54,7 @@ void gro_obc_init(gro_obc_t *obc)
     obc->qoa[3] = 1.0; /* ACAD = observatory axes until a misalignment is loaded */
     memcpy(obc->epa, obc->kin.epa, sizeof(obc->epa));
     gro_modecon_init(&obc->mc); /* GRO-5.2.4.6-R4: the first MODECON cycle enters SM */
+    gro_obc_wheels_init(obc);
     obc->acadmd = obc->mc.acadmd;
     obc->stardat_last = 1u;
     gro_obc_tlm_init(obc);
@@ -263,8 +264,8 @@ static void apply_entry_flags(gro_obc_t *obc)
 }
 
 /* MODECON (GRO-5.2.4.6): the cycle, then the Table 5-6 flags and the Table 5-8 commands of an entry. The
- * DW matrices are WHECON's DBC (not wired yet: NULL, so an SRPM hand-over with a failed wheel carries no
- * TRWD and is counted in mc.n_no_dw). SAFECON and HLTCON request through gro_modecon_request. */
+ * DW matrices of the TRWD hand-over are WHECON's loaded DBC. SAFECON and HLTCON request through
+ * gro_modecon_request. */
 static void run_modecon(gro_obc_t *obc)
 {
     gro_modecon_input_t in;
@@ -277,12 +278,13 @@ static void run_modecon(gro_obc_t *obc)
     for (i = 0u; i < GRO_MC_AXES; ++i) {
         in.igy[i] = obc->v.igy[i];
     }
-    in.dw = NULL;
+    in.dw = gro_obc_wheels_dw(obc);
     gro_modecon_step(&obc->mc, &in);
     obc->acadmd = obc->mc.acadmd;
     obc->v.acadmdg = 0; /* R14: the ground request is consumed */
     if (obc->mc.out.entered != 0u) {
         apply_entry_flags(obc);
+        gro_obc_wheels_mode_entry(obc); /* WHECON table, CMDWHE / CMDMAG, WHEINIT / MAGINIT */
     }
     send_mode_commands(obc);
 }
@@ -485,7 +487,8 @@ static void run_atterr(gro_obc_t *obc, uint8_t mode)
 }
 
 /* Table 5-5 row f, due in minor frame k in ACAD mode `mode` (seed Sec 5.1, Table 5-5; D-059, D-069).
- * Rows of later issues (THRUSTR, HLTCON, LLTCON, MAGCON, ANTCON, WHECON, SAFECON) do nothing yet. */
+ * Rows of later issues (THRUSTR, HLTCON, LLTCON, ANTCON, SAFECON) do nothing yet; WHECON and MAGCON are
+ * in gro_obc_wheels.c. */
 static void run_row(gro_obc_t *obc, enum gro_func f, uint8_t mode, uint32_t k)
 {
     switch (f) {
@@ -545,12 +548,16 @@ static void run_row(gro_obc_t *obc, enum gro_func f, uint8_t mode, uint32_t k)
     case GRO_F_ATTERR:
         run_atterr(obc, mode);
         break;
+    case GRO_F_MAGCON:
+        gro_obc_run_magcon(obc);
+        break;
+    case GRO_F_WHECON:
+        gro_obc_run_whecon(obc);
+        break;
     case GRO_F_THRUSTR:
     case GRO_F_HLTCON:
     case GRO_F_LLTCON:
-    case GRO_F_MAGCON:
     case GRO_F_ANTCON:
-    case GRO_F_WHECON:
     case GRO_F_SAFECON:
     case GRO_F_COUNT:
     default:

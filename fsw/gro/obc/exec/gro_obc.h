@@ -50,6 +50,7 @@
 #include "gro_fssproc.h"
 #include "gro_gyro.h"
 #include "gro_kinint.h"
+#include "gro_magcon.h"
 #include "gro_magproc.h"
 #include "gro_modecon.h"
 #include "gro_occult.h"
@@ -57,6 +58,7 @@
 #include "gro_staravg.h"
 #include "gro_stardat.h"
 #include "gro_tacpro.h"
+#include "gro_whecon.h"
 
 #ifdef __cplusplus
 extern "C" {
@@ -82,6 +84,11 @@ extern "C" {
 #define GRO_OBC_PATCH_HRFOV 621   /* 621..630: HRFOV(i, j), id = 621 + 5 (i - 1) + (j - 1), KST counts */
 #define GRO_OBC_PATCH_VRFOV 631   /* 631..640: VRFOV(i, j) */
 #define GRO_STEP_FLAG_STOP 0x01u
+
+/* WHECON tables the OBC keeps (D-102, D-143): NPM (hold, the module default) and NMM (slew). */
+#define GRO_OBC_WHE_TAB_NPM 0u
+#define GRO_OBC_WHE_TAB_NMM 1u
+#define GRO_OBC_WHE_TABS 2u
 
 /* Bus and executive error counters (telemetry OBC_TLM_ERR1). */
 typedef struct {
@@ -152,6 +159,15 @@ typedef struct {
     uint8_t pe_b_side;       /* "use B-side low-level thrusters": OBC_ACT B_SIDE_SET */
     uint8_t mta_tde_side;    /* OBC_MTA TDE side in use (0 = A) */
     uint8_t seq_act, seq_oat, seq_mta, seq_hw, seq_ace_mode; /* frame sequence counters */
+
+    /* wheel and magnetic control (gro_obc_wheels.c; D-143) */
+    gro_whecon_state_t whe;
+    gro_magcon_state_t magc;
+    gro_whecon_cfg_t whe_tab[GRO_OBC_WHE_TABS]; /* stored WHECON tables (NPM, NMM), loaded on entry */
+    uint8_t whe_tab_active;  /* GRO_OBC_WHE_TAB_* last loaded into whe */
+    uint8_t rw_sending;      /* 1 = the last WHECON cycle sent an OBC_RW frame */
+    uint8_t mta_sending;     /* 1 = the last MAGCON cycle sent an OBC_MTA frame */
+    uint32_t n_rw_frames, n_mta_frames; /* OBC_RW / OBC_MTA frames sent by the laws */
 
     /* executive */
     uint8_t acadmd;          /* ACAD mode: 0 pre-init, 1 SM .. 7 VCM (= mc.acadmd after each MODECON cycle) */

@@ -25,6 +25,23 @@ void gro_obc_cycle(gro_obc_t *obc, uint32_t k);
 /* OBC_HW_CMD: discrete `group` (gro.dbc VAL_ 72), the units in `mask` set to the bits of `value`. */
 void gro_obc_send_hw_cmd(gro_obc_t *obc, uint8_t group, uint8_t mask, uint8_t value);
 
+/* ---------------------------------------------------------------- wheels (gro_obc_wheels.c) */
+
+/* Power-on: WHECON and MAGCON with their default tables, the stored NPM / NMM WHECON tables. */
+void gro_obc_wheels_init(gro_obc_t *obc);
+
+/* A MODECON mode entry (mc.out.entered != 0): the WHECON table of NPM / NMM, CMDWHE / CMDMAG from Table 5-6,
+ * WHEINIT / MAGINIT to the laws (flags cleared). Called after the entry's other flags. */
+void gro_obc_wheels_mode_entry(gro_obc_t *obc);
+
+/* The Table 5-5 rows WHECON and MAGCON: one law cycle and, when CMDxxx = 1 and the OBC owns the actuators,
+ * the OBC_RW / OBC_MTA frame. */
+void gro_obc_run_whecon(gro_obc_t *obc);
+void gro_obc_run_magcon(gro_obc_t *obc);
+
+/* WHECON's DW_0..4 for MODECON's TRWD hand-over (gro_modecon_input_t.dw). */
+const double (*gro_obc_wheels_dw(const gro_obc_t *obc))[GRO_MC_WHEELS][GRO_MC_AXES];
+
 /* ---------------------------------------------------------------- commands (gro_obc_cmds.c) */
 
 /* GND_CMD: App. D decode and the acknowledgement OBC_CMD_ACK (GRO-D-R7). */

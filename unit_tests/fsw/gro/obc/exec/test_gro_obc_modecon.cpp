@@ -3,6 +3,7 @@
 // meanings, by hand; App. D defaults: B1ON = T, B2ON = F, IGY = 0, FAILW = 0.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstdint>
 #include <vector>
 
@@ -100,13 +101,19 @@ TEST(GroObcModecon, R17_BootStandbyCommandsOnTheBus)
     ASSERT_EQ(md.size(), 1u);
     EXPECT_EQ(md[0].mode_acadmd, 1u);
     EXPECT_EQ(md[0].mode_modex, 0u);
-    // Table 5-6: the flags of existing functions were handed over, the others wait for their control laws
+    // Table 5-6: the flags of existing functions were handed over (MAGINIT, WHEINIT to MAGCON / WHECON, D-143),
+    // the others wait for their control laws
     EXPECT_EQ(n.obc->mc.f.gyrinit, 0u);
     EXPECT_EQ(n.obc->mc.f.fltinit, 0u);
     EXPECT_EQ(n.obc->mc.f.mominit, 0u);
-    EXPECT_EQ(n.obc->mc.f.maginit, 1u);
-    EXPECT_EQ(n.obc->mc.f.wheinit, 1u);
+    EXPECT_EQ(n.obc->mc.f.maginit, 0u);
+    EXPECT_EQ(n.obc->mc.f.wheinit, 0u);
     EXPECT_EQ(n.obc->mc.f.scminit, 1u);
+    // SM: CMDWHE = CMDMAG = 0 (Table 5-6): the laws ran in frame 0 but only MODECON's zero frames went out
+    EXPECT_FALSE(n.obc->v.cmdwhe);
+    EXPECT_FALSE(n.obc->v.cmdmag);
+    EXPECT_EQ(n.obc->whe.n_step, 1u);
+    EXPECT_EQ(n.obc->magc.n_step, 1u);
     // no re-entry: the next cycle sends no Table 5-8 frame
     n.out.clear();
     Tick(n, 1);
@@ -226,8 +233,9 @@ TEST(GroObcModecon, D127_GyroRangeCommandsReachTheIru)
 
 // GRO-5.2.4.6-R2, R25, R26, R27 on the bus: SRPM entry with FAILW = 3 (A005) and IGY = (1, 0, 0) (XCHANB):
 // C.RWON 1, 2, 4 as OBC_HW_CMD group 3 (mask = value = 0b1011), then OBC_ACE_MODE with BMC 1 (C.FWSRP), ILATCH 0
-// (C.FWRWS), IGF = (0, 0, 0, 1, 0, 0) -> bits 0b001000, FAILW 3; no DW matrix is handed to MODECON yet, so no TRWD
-// frame and TRWD_VALID 0 (D-126).
+// (C.FWRWS), IGF = (0, 0, 0, 1, 0, 0) -> bits 0b001000, FAILW 3; WHECON's DW_3 goes to MODECON (D-143): TRWD_VALID 1
+// and OBC_ACE_TRWD_X/Y/Z with TRWD(j, k) = DW_3(j, k), checked on the pyramid axes of gro_wheel_geom.h written out
+// here (alpha 45 deg, beta 61 deg): wheel 3 carries nothing and sum_j a_j TRWD(j, k) = -e_k (A DW = -I).
 TEST(GroObcModecon, R25_SrpmHandoverWithFailedWheel)
 {
     Node n;
@@ -265,9 +273,28 @@ TEST(GroObcModecon, R25_SrpmHandoverWithFailedWheel)
     EXPECT_EQ(ace[0].igf_valid, 1u);
     EXPECT_EQ(ace[0].igf_req, 0x08u);
     EXPECT_EQ(ace[0].failw_req, 3u);
-    EXPECT_EQ(ace[0].trwd_valid, 0u);
-    EXPECT_TRUE(n.frames(GRO_ICD_OBC_ACE_TRWD_X_FRAME_ID).empty());
-    EXPECT_EQ(n.obc->mc.n_no_dw, 1u);
+    EXPECT_EQ(ace[0].trwd_valid, 1u);
+    EXPECT_EQ(n.obc->mc.n_no_dw, 0u);
+    {
+        const double ca = std::cos(45.0 * M_PI / 180.0), sa = std::sin(45.0 * M_PI / 180.0);
+        const double cb = std::cos(61.0 * M_PI / 180.0), sb = std::sin(61.0 * M_PI / 180.0);
+        const double a[4][3] = {{cb, -ca * sb, sa * sb}, {cb, sa * sb, ca * sb}, {cb, -sa * sb, -ca * sb},
+                                {cb, ca * sb, -sa * sb}};
+        const uint32_t ids[3] = {GRO_ICD_OBC_ACE_TRWD_X_FRAME_ID, GRO_ICD_OBC_ACE_TRWD_Y_FRAME_ID,
+                                 GRO_ICD_OBC_ACE_TRWD_Z_FRAME_ID};
+        for (int k = 0; k < 3; ++k) {
+            const auto t = Frames<gro_icd_obc_ace_trwd_x_t>(n, ids[k], gro_icd_obc_ace_trwd_x_unpack);
+            ASSERT_EQ(t.size(), 1u) << "axis " << k;
+            const double lsb = GRO_ICD_OBC_ACE_TRWD_X_TRWD1_SCALE;
+            const double d[4] = {t[0].trwd1 * lsb, t[0].trwd2 * lsb, t[0].trwd3 * lsb, t[0].trwd4 * lsb};
+            EXPECT_EQ(t[0].trwd3, 0) << "axis " << k;
+            for (int i = 0; i < 3; ++i) {
+                double s = 0.0;
+                for (int j = 0; j < 4; ++j) s += a[j][i] * d[j];
+                EXPECT_NEAR(s, (i == k) ? -1.0 : 0.0, 4.0 * lsb) << "axis " << k << " row " << i;
+            }
+        }
+    }
     // the hand-over frames follow the C.RWON frame (digest I sec 3.1 order)
     size_t i_hw = 0, i_ace = 0;
     for (size_t i = 0; i < n.out.size(); ++i) {
