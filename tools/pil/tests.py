@@ -41,7 +41,7 @@ INPROC_SCENARIOS = ["hessi-acquisition", "hessi-acquisition-4dps", "hessi-comman
                     "hessi-launch-prebalance", "hessi-spin-up-spec", "hessi-idle-trip-beta-spec", "hessi-launch-balance",
                     "gro-sim-openloop", "gro-sim-orbit", "gro-obc-sensing",
                     "gro-obc-commands", "gro-attdet-hold", "gro-attdet-slew", "gro-attdet-faults",
-                    "gro-attdet-fss", "gro-mode-matrix", "gro-sim-oat-burn"]
+                    "gro-attdet-fss", "gro-mode-matrix", "gro-sim-oat-burn", "gro-npm-hold", "gro-npm-hold-nomag"]
 # The sanitizer tier runs the unit tests and a short representative scenario per area on the ASan+UBSan
 # build: HESSI's command handlers with bad input and mode changes (hessi-commands), its sensing and
 # acquisition with a failed FSS (hessi-fss-failure); the GRO OBC with every ground command, malformed ones
@@ -62,6 +62,9 @@ SCENARIO_SEEDS = {"hessi-reboot": [1, 2, 3, 4, 5], "hessi-reboot-spec": [2],
 # passes unnoticed: a fixed finding fails the check until its entry here is removed. Key: (scenario, seed);
 # value: [(criterion id, why)], one pair per failing criterion.
 KNOWN_FINDINGS = {
+    ("gro-npm-hold", 1): [("DERIVED-NPM-MOMENTUM", "D-145: the orbit-mean body momentum still moves 2.2 N m s per "
+                                                   "orbit in orbits 3-5 (MAGCON's HCENT centering, tau 3 orbits, "
+                                                   "left out of the limit's derivation)")],
     ("hessi-acquisition", 1): [("HESSI-3.2-R6", "D-095: 6 deg/s tip-off not damped to 0.05 deg/s within 2.5 h")],
     ("hessi-mag-coupling", 1): [("HESSI-3.2-R6", "D-095, D-099: as hessi-acquisition; a 3 % TQR_COMP residual "
                                                  "triples the residual rate")],

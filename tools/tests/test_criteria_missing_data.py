@@ -1246,3 +1246,69 @@ case("gro_burn_mass", "pass", lambda: b_burn(limit=1e-5), (1e-6, 1e-9))
 case("gro_burn_mass", "fail", lambda: b_burn(mass_rel=1e-4, limit=1e-5), (1e-4, 1e-9))
 case("gro_burn_mass", "missing", mod(lambda: b_burn(limit=1e-5), drop("truth", "mass_kg")), "mass_kg")
 case("gro_burn_mass", "missing", mod(lambda: b_burn(limit=1e-5), setv("truth", "mass_kg", 2, NAN)), "NaN")
+
+
+# ---- gro_pointing_axis_error (issue 14, D-144): truth = target (x) dq, dq a 10 arcsec rotation about Y_B, so the body
+# error 2 vec(conj(target) (x) truth) = 2 vec(dq) = (0, 2 sin(5"), 0) = 10 arcsec (to 1e-10) on Y, 0 on X and Z.
+PT_TARGET = [0.410575753, 0.690115795, -0.304709978, -0.512171426]
+
+
+def _qmul(a, b):
+    aw, ax, ay, az = a
+    bw, bx, by, bz = b
+    return [aw * bw - ax * bx - ay * by - az * bz, aw * bx + ax * bw + ay * bz - az * by,
+            aw * by - ax * bz + ay * bw + az * bx, aw * bz + ax * by - ay * bx + az * bw]
+
+
+def b_point(use_dcmd=False):
+    n = 5
+    tq = np.array(PT_TARGET) / np.linalg.norm(PT_TARGET)
+    th = 10.0 * ARCSEC
+    q = _qmul(tq, [math.cos(th / 2), 0.0, math.sin(th / 2), 0.0])
+    tr = {"t_s": np.arange(float(n)), "qw": np.full(n, q[0]), "qx": np.full(n, q[1]), "qy": np.full(n, q[2]),
+          "qz": np.full(n, q[3])}
+    c = {"axis": 1, "limit": 12.0}
+    sc = {"ground": []}
+    if use_dcmd:  # the target as the ground sent it (float32 on the wire, 1e-8 rad: < 0.01 arcsec)
+        sc["ground"] = [{"t_s": 0.0, "cmd": f"DCMD{i + 1}", "value": float(tq[(i + 1) % 4])} for i in range(4)]
+    else:
+        c["target_q_ib"] = list(tq)
+    return {"truth": tr, "telemetry": {}, "run": {}, "scenario": sc}, c
+
+
+case("gro_pointing_axis_error", "pass", b_point, (10.0, 1e-6))
+case("gro_pointing_axis_error", "pass", lambda: b_point(use_dcmd=True), (10.0, 0.01))
+case("gro_pointing_axis_error", "pass", mod(b_point, crit_set(axis=0)), (0.0, 1e-6))
+case("gro_pointing_axis_error", "fail", mod(b_point, crit_set(limit=5.0)), (10.0, 1e-6))
+case("gro_pointing_axis_error", "missing", mod(b_point, drop("truth", "qw")), "qw")
+case("gro_pointing_axis_error", "missing", mod(b_point, setv("truth", "qx", 2, NAN)), "NaN")
+case("gro_pointing_axis_error", "missing", mod(b_point, crit_set(from_s=10.0)), "0 samples")
+case("gro_pointing_axis_error", "missing", mod(b_point, lambda ctx, c: c.pop("target_q_ib")), "no target_q_ib")
+
+
+# ---- gro_wheel_body_momentum (issue 14, D-144): wheel momenta hw = A^T (A A^T)^-1 H for a chosen body H, with the
+# pyramid written out here (alpha 45 deg, beta 61 deg: A A^T = diag(4 cb^2, 2 sb^2, 2 sb^2)). H = (0.5 t / P, -3, 0)
+# over 3 periods P = 10 s: max |H_i| = 3 (H_X reaches 1.5 - 0.05); secular: the means of the first and the last
+# period differ by 0.5 x 2 = 1.0 N m s over 2 P: 0.5 N m s per period.
+def b_mom(quantity="max", limit=4.0):
+    ca = cs = math.sqrt(0.5)
+    cb, sb = math.cos(math.radians(61.0)), math.sin(math.radians(61.0))
+    a = np.array([[cb, -ca * sb, cs * sb], [cb, cs * sb, ca * sb], [cb, -cs * sb, -ca * sb], [cb, ca * sb, -cs * sb]]).T
+    t = np.arange(0.0, 30.0, 0.1)
+    h = np.stack([0.5 * t / 10.0, np.full(len(t), -3.0), np.zeros(len(t))], axis=1)
+    hw = h @ np.diag([1 / (4 * cb * cb), 1 / (2 * sb * sb), 1 / (2 * sb * sb)]) @ a  # N x 4 = (A^T (A A^T)^-1 H)^T
+    tr = {"t_s": t}
+    tr.update({f"hw{j + 1}": hw[:, j] for j in range(4)})
+    c = {"quantity": quantity, "limit": limit}
+    if quantity == "secular":
+        c.update(period_s=10.0, axis=0)
+    return {"truth": tr, "telemetry": {}, "run": {}}, c
+
+
+case("gro_wheel_body_momentum", "pass", b_mom, (3.0, 1e-9))
+case("gro_wheel_body_momentum", "fail", lambda: b_mom(limit=2.0), (3.0, 1e-9))
+case("gro_wheel_body_momentum", "pass", lambda: b_mom("secular", 1.0), (0.5, 1e-9))
+case("gro_wheel_body_momentum", "fail", lambda: b_mom("secular", 0.1), (0.5, 1e-9))
+case("gro_wheel_body_momentum", "missing", mod(b_mom, drop("truth", "hw3")), "hw3")
+case("gro_wheel_body_momentum", "missing", mod(b_mom, setv("truth", "hw2", 5, NAN)), "NaN")
+case("gro_wheel_body_momentum", "missing", mod(lambda: b_mom("secular", 1.0), crit_set(from_s=15.0)), "two periods")
