@@ -20,9 +20,9 @@
  *    request ACADMDG checked against Table 5-7 when it arrives: a refused one is acknowledged
  *    NOT_ALLOWED (value in effect = the request still pending, or 0) and counted by MODECON; an accepted
  *    one takes effect in the next MODECON cycle. On every mode entry the Table 5-6 flags reach the
- *    functions that exist (GYRINIT, FLTINIT, MOMINIT, ISTCNT/STRAVG, TFSCAN); the others (MAGINIT,
- *    WHEINIT, ANTINIT, LLTINIT, HLTINIT, SCMINIT, CMDxxx, LLF, the selected constants) wait in
- *    obc->mc.f for their control laws. The Table 5-8 commands go on the bus as actuator/PE frames
+ *    functions that exist (GYRINIT, FLTINIT, MOMINIT, ISTCNT/STRAVG, TFSCAN, WHEINIT, MAGINIT, CMDWHE,
+ *    CMDMAG); the others (ANTINIT, LLTINIT, HLTINIT, SCMINIT, CMDANT, LLF, the selected constants) wait
+ *    in obc->mc.f for their control laws. The Table 5-8 commands go on the bus as actuator/PE frames
  *    (OBC_ACT, OBC_OAT, OBC_RW, OBC_MTA), OBC_HW_CMD (C.GHR, C.RWON_i) and OBC_ACE_MODE (C.FWRWS/
  *    C.FWTHR as ILATCH, the SRPM/SHM hand-over with IGF, FAILW, TRWD); OBC_TLM_MODE reports MODECON.
  *    In SRPM and SHM the OBC commands no actuator (gro_obc_commands_actuators).
@@ -33,7 +33,10 @@
  *    onboard catalogue (or compensates the FSS) and hands the two scalar measurements to the
  *    filter. The next KININT applies SE1..3 to EPA and SE4..6 to THETB, which GYROCOMP uses from
  *    then on. ATTERR computes E against the commanded attitude D (DCMD1..4) with QOA every 512 ms.
- *  - Not implemented yet (later issues): the control laws, SAFECON, ANTCON.
+ *  - Wheel and magnetic control (issue 14, gro_obc_wheels.c, D-143): WHECON and MAGCON every 512 ms with
+ *    ATTERR's E, the gyro rates, TACPRO's HW, MAGPROC's BE and FAILW; OBC_RW / OBC_MTA when CMDWHE / CMDMAG
+ *    and the OBC owns the actuators; the NPM / NMM WHECON tables on entry; control-law DBC patches (D-146).
+ *  - Not implemented yet (later issues): the thruster laws, SAFECON, ANTCON.
  */
 #ifndef GRO_OBC_H
 #define GRO_OBC_H
@@ -83,6 +86,15 @@ extern "C" {
 #define GRO_OBC_PATCH_TFSCAN 617  /* 617, 618: TFSCAN_1,2 (0/1) */
 #define GRO_OBC_PATCH_HRFOV 621   /* 621..630: HRFOV(i, j), id = 621 + 5 (i - 1) + (j - 1), KST counts */
 #define GRO_OBC_PATCH_VRFOV 631   /* 631..640: VRFOV(i, j) */
+/* Control-law DBC patch items (D-146), applied when the DBCPATCH command arrives through the validated load of
+ * the owning table; a value that makes the table invalid is refused (CMD_ACK OUT_OF_RANGE, the value in effect),
+ * counted in n_ctl_patch_rejected, nothing changed. WHECON items id = base + k, k: 0..2 WKP_X..Z [ft lbf/rad],
+ * 3..5 WKR [ft lbf/(rad/s)], 6..8 WKI [ft lbf/(rad s)], 9..11 TL [ft lbf], 12..15 WTL_1..4 [ft lbf]. */
+#define GRO_OBC_PATCH_WHE_NPM 701 /* 701..716: the NPM WHECON table (active in NPM and the other modes) */
+#define GRO_OBC_PATCH_WHE_NMM 751 /* 751..766: the NMM WHECON table */
+#define GRO_OBC_PATCH_WHE_N 16
+#define GRO_OBC_PATCH_MAG_KM 781  /* 781..783: MAGCON KM_1..3 [1/(s G T)] */
+#define GRO_OBC_PATCH_MAG_KMD 784 /* MAGCON KMD [counts], an integer 1..2047 */
 #define GRO_STEP_FLAG_STOP 0x01u
 
 /* WHECON tables the OBC keeps (D-102, D-143): NPM (hold, the module default) and NMM (slew). */
@@ -168,6 +180,7 @@ typedef struct {
     uint8_t rw_sending;      /* 1 = the last WHECON cycle sent an OBC_RW frame */
     uint8_t mta_sending;     /* 1 = the last MAGCON cycle sent an OBC_MTA frame */
     uint32_t n_rw_frames, n_mta_frames; /* OBC_RW / OBC_MTA frames sent by the laws */
+    uint32_t n_ctl_patch_rejected;      /* control-law DBC patches refused (D-146) */
 
     /* executive */
     uint8_t acadmd;          /* ACAD mode: 0 pre-init, 1 SM .. 7 VCM (= mc.acadmd after each MODECON cycle) */

@@ -63,6 +63,30 @@ static void gyro_range(gro_obc_t *obc)
     }
 }
 
+/* DBCPATCH of a control-law item (D-146): applied now through the owning table's validated load, so that an
+ * invalid value is refused in this command's acknowledgement (OUT_OF_RANGE, the value in effect) and counted. */
+static void control_patch(gro_obc_t *obc)
+{
+    const gro_cmd_desc_t *d = gro_cmd_desc(obc->cmd.ack.opcode);
+    gro_cmd_vars_t *v = &obc->v;
+    double in_effect = 0.0;
+    float f;
+    uint32_t bits;
+    if (d == NULL || d->offset != (uint16_t)offsetof(gro_cmd_vars_t, dbc_patch_value) ||
+        obc->cmd.ack.status != (uint8_t)GRO_CMD_ST_ACCEPTED || !gro_obc_wheels_patch_owns(v->dbc_patch_id)) {
+        return;
+    }
+    v->dbc_patch_pend = false; /* handled here, not by apply_dbc_patch */
+    if (gro_obc_wheels_patch(obc, v->dbc_patch_id, (double)v->dbc_patch_value, &in_effect) == -1) {
+        f = (float)in_effect;
+        v->dbc_patch_value = f;
+        memcpy(&bits, &f, sizeof(bits));
+        (void)gro_cmd_refuse_last(&obc->cmd, GRO_CMD_ST_OUT_OF_RANGE, bits);
+    }
+    obc->applied.dbc_patch_value = v->dbc_patch_value;
+    obc->applied.dbc_patch_pend = false;
+}
+
 /* GRO-D-R7: every GND_CMD frame, whatever its length, is decoded and acknowledged. */
 void gro_obc_command(gro_obc_t *obc, const fsw_can_frame_t *frame)
 {
@@ -71,6 +95,7 @@ void gro_obc_command(gro_obc_t *obc, const fsw_can_frame_t *frame)
     if (obc->cmd.ack_count != obc->cmd_ack_sent) {
         mode_request(obc, acadmdg);
         gyro_range(obc);
+        control_patch(obc);
         send_ack(obc);
     }
 }

@@ -39,6 +39,13 @@ void gro_obc_wheels_mode_entry(gro_obc_t *obc);
 void gro_obc_run_whecon(gro_obc_t *obc);
 void gro_obc_run_magcon(gro_obc_t *obc);
 
+/* The control-law DBC patch (D-146, gro_obc.h GRO_OBC_PATCH_WHE_* / _MAG_*): owns() 1 for an item id of WHECON /
+ * MAGCON; patch() sets item id to x in a copy of its table and loads it only if the whole table validates
+ * (gro_whecon_cfg_check / gro_magcon_load). Returns 0 (applied), -1 (refused, counted, nothing changed) or -2 (not an
+ * item); *in_effect = the item's value now in effect. */
+int gro_obc_wheels_patch_owns(int32_t id);
+int gro_obc_wheels_patch(gro_obc_t *obc, int32_t id, double x, double *in_effect);
+
 /* WHECON's DW_0..4 for MODECON's TRWD hand-over (gro_modecon_input_t.dw). */
 const double (*gro_obc_wheels_dw(const gro_obc_t *obc))[GRO_MC_WHEELS][GRO_MC_AXES];
 

@@ -154,3 +154,82 @@ const double (*gro_obc_wheels_dw(const gro_obc_t *obc))[GRO_MC_WHEELS][GRO_MC_AX
 {
     return (const double (*)[GRO_MC_WHEELS][GRO_MC_AXES])obc->whe.cfg.dw;
 }
+
+/* ---------------------------------------------------------------- control-law DBC patch (D-146) */
+
+/* One item of a control-law table: the address of the double (or int32) in a copy of the table. */
+static double *whe_item(gro_whecon_cfg_t *c, int32_t k)
+{
+    /* k = id - base: 0..2 WKP, 3..5 WKR, 6..8 WKI, 9..11 TL, 12..15 WTL */
+    if (k >= 0 && k < 3) {
+        return &c->wkp[k];
+    }
+    if (k >= 3 && k < 6) {
+        return &c->wkr[k - 3];
+    }
+    if (k >= 6 && k < 9) {
+        return &c->wki[k - 6];
+    }
+    if (k >= 9 && k < 12) {
+        return &c->tl[k - 9];
+    }
+    if (k >= 12 && k < 16) {
+        return &c->wtl[k - 12];
+    }
+    return NULL;
+}
+
+int gro_obc_wheels_patch_owns(int32_t id)
+{
+    return ((id >= GRO_OBC_PATCH_WHE_NPM && id < GRO_OBC_PATCH_WHE_NPM + GRO_OBC_PATCH_WHE_N) ||
+            (id >= GRO_OBC_PATCH_WHE_NMM && id < GRO_OBC_PATCH_WHE_NMM + GRO_OBC_PATCH_WHE_N) ||
+            (id >= GRO_OBC_PATCH_MAG_KM && id < GRO_OBC_PATCH_MAG_KM + 3) || id == GRO_OBC_PATCH_MAG_KMD)
+               ? 1
+               : 0;
+}
+
+int gro_obc_wheels_patch(gro_obc_t *obc, int32_t id, double x, double *in_effect)
+{
+    if (id == GRO_OBC_PATCH_MAG_KMD || (id >= GRO_OBC_PATCH_MAG_KM && id < GRO_OBC_PATCH_MAG_KM + 3)) {
+        gro_magcon_cfg_t c = obc->magc.cfg;
+        if (id == GRO_OBC_PATCH_MAG_KMD) {
+            *in_effect = (double)c.kmd;
+            if (!isfinite(x) || floor(x) < x || x < 1.0 || x > (double)GRO_MAGCON_KMD_REG) {
+                obc->n_ctl_patch_rejected++;
+                return -1; /* a count limit is an integer in the register's range */
+            }
+            c.kmd = (int32_t)x;
+        } else {
+            *in_effect = c.km[id - GRO_OBC_PATCH_MAG_KM];
+            c.km[id - GRO_OBC_PATCH_MAG_KM] = x;
+        }
+        if (gro_magcon_load(&obc->magc, &c) != GRO_MAGCON_OK) {
+            obc->n_ctl_patch_rejected++;
+            return -1;
+        }
+        *in_effect = x;
+        return 0;
+    }
+    {
+        const unsigned t = (id >= GRO_OBC_PATCH_WHE_NMM) ? GRO_OBC_WHE_TAB_NMM : GRO_OBC_WHE_TAB_NPM;
+        const int32_t base = (t == GRO_OBC_WHE_TAB_NMM) ? GRO_OBC_PATCH_WHE_NMM : GRO_OBC_PATCH_WHE_NPM;
+        gro_whecon_cfg_t c = obc->whe_tab[t];
+        double *p = whe_item(&c, id - base);
+        if (p == NULL) {
+            return -2;
+        }
+        *in_effect = *p;
+        *p = x;
+        if (gro_whecon_cfg_check(&c) != GRO_WHECON_OK) {
+            obc->n_ctl_patch_rejected++;
+            return -1;
+        }
+        if (obc->whe_tab_active == t && gro_whecon_load(&obc->whe, &c) != GRO_WHECON_OK) {
+            obc->n_ctl_patch_rejected++; /* not reached: the same check */
+            return -1;
+        }
+        obc->whe_tab[t] = c;
+        *in_effect = x;
+        return 0;
+    }
+}

@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <cstdint>
+#include <cstring>
 #include <vector>
 
 #include "fsw/gro/obc/gro_obc_test_node.hpp"
@@ -213,4 +214,129 @@ TEST(GroObcWheels, NmmAndNpmEntriesLoadTheirWheconTables)
     EXPECT_EQ(n.obc->whe.cfg.wkp[0], npm.wkp[0]);
     EXPECT_EQ(n.obc->whe.cfg.wki[1], npm.wki[1]);
     EXPECT_EQ(n.obc->whe.cfg.vel[2], npm.vel[2]);
+}
+
+namespace {
+
+uint32_t FloatBits(float f)
+{
+    uint32_t b;
+    std::memcpy(&b, &f, sizeof(b));
+    return b;
+}
+
+// DBCSEL id (A063, I*4) then DBCPATCH x (A064, R*4); returns the DBCPATCH acknowledgement
+gro_icd_obc_cmd_ack_t Patch(Node& n, int32_t id, float x, uint8_t& seq)
+{
+    Cmd(n, 263, seq++, 3, uint32_t(id));
+    Cmd(n, 264, seq++, 4, FloatBits(x));
+    const auto a = n.frames(GRO_ICD_OBC_CMD_ACK_FRAME_ID);
+    gro_icd_obc_cmd_ack_t r{};
+    if (!a.empty()) gro_icd_obc_cmd_ack_unpack(&r, a.back().data, 8);
+    return r;
+}
+
+}  // namespace
+
+// GRO-D-R5, GRO-D-R7, D-146: a control-law gain patched from the ground takes effect through the validated load:
+// WKP_X (item 701) doubled in NPM changes the next OBC_RW counts to those of a reference WHECON given the same
+// table change at the same cycle (and away from those of one without it).
+TEST(GroObcWheels, D146_GainPatchChangesTheNextWheelCommand)
+{
+    Node n;
+    gro_whecon_state_t ref, unpatched;
+    gro_whecon_init(&ref);
+    uint8_t seq = 1;
+    int differ = 0, compared = 0;
+    for (uint32_t k = 0; k < 160; ++k) {
+        if (k == 8) Cmd(n, 74, seq++);  // NORPNT
+        if (k == 81) {                  // between two WHECON cycles (80, 84)
+            unpatched = ref;
+            gro_whecon_cfg_t c = ref.cfg;
+            const float x = float(2.0 * c.wkp[0]);
+            const auto a = Patch(n, 701, x, seq);
+            EXPECT_EQ(a.ack_opcode, 264u);
+            EXPECT_EQ(a.ack_status, 0u);
+            EXPECT_EQ(n.obc->whe.cfg.wkp[0], double(x));
+            EXPECT_EQ(n.obc->whe_tab[GRO_OBC_WHE_TAB_NPM].wkp[0], double(x));
+            c.wkp[0] = double(x);
+            ASSERT_EQ(gro_whecon_load(&ref, &c), GRO_WHECON_OK);
+        }
+        n.out.clear();
+        Tick(n, k);
+        if (k % 2u == 0u && n.obc->mc.out.entered == 2u) gro_whecon_request_init(&ref);
+        if (k % 4u != 0u) continue;
+        gro_whecon_input_t in{};
+        for (int i = 0; i < 3; ++i) {
+            in.e[i] = n.obc->aerr.e[i];
+            in.w[i] = n.obc->gyro.w[i];
+        }
+        for (int j = 0; j < 4; ++j) in.hw[j] = n.obc->tach.hw[j];
+        in.cmdwhe = n.obc->acadmd == 2u ? 1 : 0;
+        in.acsint_ms = 512;
+        ASSERT_EQ(gro_whecon_step(&ref, &in), GRO_WHECON_OK);
+        if (k > 81) {
+            ASSERT_EQ(gro_whecon_step(&unpatched, &in), GRO_WHECON_OK);
+            const auto rw = Frames<gro_icd_obc_rw_t>(n.out, GRO_ICD_OBC_RW_FRAME_ID, gro_icd_obc_rw_unpack);
+            ASSERT_EQ(rw.size(), 1u) << "k " << k;
+            EXPECT_EQ(rw[0].rw1_cmd, ref.cnt[0]) << "k " << k;
+            EXPECT_EQ(rw[0].rw2_cmd, ref.cnt[1]) << "k " << k;
+            EXPECT_EQ(rw[0].rw3_cmd, ref.cnt[2]) << "k " << k;
+            EXPECT_EQ(rw[0].rw4_cmd, ref.cnt[3]) << "k " << k;
+            ++compared;
+            if (rw[0].rw1_cmd != unpatched.cnt[0] || rw[0].rw2_cmd != unpatched.cnt[1]) ++differ;
+        }
+    }
+    EXPECT_GE(compared, 19);
+    EXPECT_GT(differ, 0);  // the gain reached the command
+}
+
+// GRO-D-R5, D-146 bad input: a patch that makes the table invalid is refused in its acknowledgement (OUT_OF_RANGE 2,
+// the value in effect as the ack value), counted, and changes nothing: WKP_X = -1 (WKP > 0), TL_Z = 2 ft lbf (<= 1),
+// KMD 3000 and 10.5 counts (integer 1..2047), KM_2 = 0 (> 0). Valid ones take effect: KMD 1000, an NMM-table item
+// (751) stored and loaded on the next NMM entry only.
+TEST(GroObcWheels, D146_InvalidPatchesRefusedAndCounted)
+{
+    Node n;
+    uint8_t seq = 1;
+    for (uint32_t k = 0; k < 4; ++k) Tick(n, k);
+    const gro_whecon_cfg_t before = n.obc->whe.cfg;
+    const gro_magcon_cfg_t mbefore = n.obc->magc.cfg;
+    struct Bad {
+        int32_t id;
+        float x;
+        double in_effect;
+    } bad[] = {{701, -1.0f, before.wkp[0]},
+               {711, 2.0f, before.tl[2]},
+               {784, 3000.0f, double(mbefore.kmd)},
+               {784, 10.5f, double(mbefore.kmd)},
+               {782, 0.0f, mbefore.km[1]}};
+    uint32_t nrej = 0;
+    for (const auto& b : bad) {
+        const auto a = Patch(n, b.id, b.x, seq);
+        EXPECT_EQ(a.ack_status, 2u) << "item " << b.id;
+        EXPECT_EQ(a.ack_value, FloatBits(float(b.in_effect))) << "item " << b.id;
+        EXPECT_EQ(n.obc->n_ctl_patch_rejected, ++nrej);
+    }
+    EXPECT_EQ(std::memcmp(&n.obc->whe.cfg, &before, sizeof(before)), 0);
+    EXPECT_EQ(std::memcmp(&n.obc->whe_tab[GRO_OBC_WHE_TAB_NPM], &before, sizeof(before)), 0);
+    EXPECT_EQ(std::memcmp(&n.obc->magc.cfg, &mbefore, sizeof(mbefore)), 0);
+    EXPECT_EQ(n.obc->err.dbc_patch_unknown, 0u);
+    // valid: KMD 1000
+    auto a = Patch(n, 784, 1000.0f, seq);
+    EXPECT_EQ(a.ack_status, 0u);
+    EXPECT_EQ(n.obc->magc.cfg.kmd, 1000);
+    // NMM table WKP_Y (752): stored, the active (NPM) table untouched, loaded on NMM entry
+    gro_whecon_cfg_t nmm;
+    gro_whecon_cfg_nmm(&nmm);
+    a = Patch(n, 752, float(0.5 * nmm.wkp[1]), seq);
+    EXPECT_EQ(a.ack_status, 0u);
+    EXPECT_EQ(n.obc->whe_tab[GRO_OBC_WHE_TAB_NMM].wkp[1], double(float(0.5 * nmm.wkp[1])));
+    EXPECT_EQ(n.obc->whe.cfg.wkp[1], before.wkp[1]);
+    Cmd(n, 73, seq++);  // NORMAN
+    for (uint32_t k = 4; k < 12; ++k) Tick(n, k);
+    ASSERT_EQ(n.obc->acadmd, 3u);
+    EXPECT_EQ(n.obc->whe.cfg.wkp[1], double(float(0.5 * nmm.wkp[1])));
+    EXPECT_EQ(n.obc->whe.cfg.wkp[0], nmm.wkp[0]);
+    EXPECT_EQ(n.obc->n_ctl_patch_rejected, nrej);
 }
