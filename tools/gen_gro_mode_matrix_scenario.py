@@ -13,8 +13,9 @@ written out again from the seed's printed tables) predicts:
   - the Table 5-8 commands on the bus: the PE level of every entry (OBC_ACT LLT_EN: C.LLTE in TMM/VCM, C.LLTD
     otherwise; PITCH_DIS: C.LLTDP on VCM entry with App. D's B1ON = T), C.FWRWS / C.FWTHR (OBC_ACE_MODE ILATCH),
     the BMC request (0 release for an OBC mode, 1 C.FWSRP, 4 C.FWSH: with RECREQ = 0 the hand-over is in the entry
-    cycle), and the frame counts of C.HLTD (OBC_OAT), C.MGTZ (OBC_MTA), C.GHR (OBC_HW_CMD) and the entries
-    (OBC_ACT, OBC_ACE_MODE) through their sequence counters;
+    cycle), and the frame counts of C.HLTD (OBC_OAT), C.GHR (OBC_HW_CMD) and the entries (OBC_ACT, OBC_ACE_MODE)
+    through their sequence counters, C.MGTZ as the OBC_MTA frames with the zero-command marker (MAGCON's own
+    frames in NPM share the MTA sequence, D-143);
   - a Table 5-6 flag on the bus: CMDWHE (OBC_TLM_MODE) per entry.
 Epoch, orbit, attitude and sensor settings are copied from gro-obc-sensing.json.
 
@@ -170,7 +171,9 @@ def build():
              "op": "==", "units": ""},
             final("OBC_ACT.ACT_SEQ", len(entries), "C.LLTD / C.LLTE (OBC_ACT)"),
             final("OBC_OAT.OAT_SEQ", count["HLTD"], "C.HLTD (OBC_OAT)"),
-            final("OBC_MTA.MTA_SEQ", count["MGTZ"], "C.MGTZ (OBC_MTA)"),
+            {"id": "GRO-5.2.4.6-R17", "description": f"C.MGTZ (OBC_MTA): frames with MTA_ZERO_CMD = 1 = Table 5-8's "
+             f"entries ({count['MGTZ']}; MAGCON's own frames in NPM carry 0, D-143)", "metric": "telemetry_rows_where",
+             "where": {"OBC_MTA.MTA_ZERO_CMD": 1}, "limit": count["MGTZ"], "op": "==", "units": "frames"},
             final("OBC_HW_CMD.HW_SEQ", count["GHR"], "C.GHR (OBC_HW_CMD)"),
             final("OBC_ACE_MODE.MODE_SEQ", count["FWRWS"] + count["FWTHR"], "C.FWRWS / C.FWTHR (OBC_ACE_MODE)"),
             {"id": "GRO-D-R7", "description": "OBC_CMD_ACK frames minus GND_CMD frames sent (one ack per frame)",

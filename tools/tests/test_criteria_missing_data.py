@@ -1312,3 +1312,16 @@ case("gro_wheel_body_momentum", "fail", lambda: b_mom("secular", 0.1), (0.5, 1e-
 case("gro_wheel_body_momentum", "missing", mod(b_mom, drop("truth", "hw3")), "hw3")
 case("gro_wheel_body_momentum", "missing", mod(b_mom, setv("truth", "hw2", 5, NAN)), "NaN")
 case("gro_wheel_body_momentum", "missing", mod(lambda: b_mom("secular", 1.0), crit_set(from_s=15.0)), "two periods")
+
+
+# ---- telemetry_rows_where (issue 14, D-143): six OBC_MTA rows with MTA_ZERO_CMD 1, 0, 0, 1, 0, 1 and a row without
+# the frame (NaN): 3 rows match; from_s = 2.5 leaves rows 3..5 (and the NaN row 6): 2.
+def b_rows():
+    tl = {"t_s": np.arange(7.0), "OBC_MTA.MTA_ZERO_CMD": np.array([1, 0, 0, 1, 0, 1, NAN])}
+    return {"truth": {}, "telemetry": tl, "run": {}}, {"where": {"OBC_MTA.MTA_ZERO_CMD": 1}, "op": "==", "limit": 3}
+
+
+case("telemetry_rows_where", "pass", b_rows, 3.0)
+case("telemetry_rows_where", "fail", mod(b_rows, crit_set(from_s=2.5)), 2.0)
+case("telemetry_rows_where", "missing", mod(b_rows, drop("telemetry", "OBC_MTA.MTA_ZERO_CMD")), "MTA_ZERO_CMD")
+case("telemetry_rows_where", "missing", mod(b_rows, crit_set(from_s=6.5)), "0 samples")

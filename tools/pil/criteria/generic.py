@@ -4,7 +4,7 @@ import math
 
 import numpy as np
 
-from .core import column, held, in_window, metric, require, window_end, window_start
+from .core import column, held, in_window, metric, require, time_mask, window_end, window_start
 
 
 def truth_window(ctx, c):
@@ -181,6 +181,25 @@ def telemetry_seq_gaps(ctx, c):
         d = np.diff(x) % 256
         lost += int(np.sum(d[d > 0] - 1)) + int(np.count_nonzero(d == 0))
     return float(lost)
+
+
+@metric
+def telemetry_rows_where(ctx, c):
+    """Telemetry rows inside [from_s, until_s] on which every column of `where` ({column: value or [values]}) is
+    reported with that value, e.g. the OBC_MTA frames with MTA_ZERO_CMD = 1 (C.MGTZ) among the law's own frames.
+    Fails (require) when the first `where` column reported nothing in the window: no frames is not zero frames."""
+    tl = ctx["telemetry"]
+    t = column(tl, "t_s")
+    w = c["where"]
+    if not w:
+        raise ValueError("telemetry_rows_where: no where columns")
+    m = time_mask(c, t)
+    first = column(tl, next(iter(w)))
+    require(first[m & ~np.isnan(first)], c, next(iter(w)), window=(c.get("from_s", "start"), c.get("until_s", "end")))
+    for col, v in w.items():
+        x = column(tl, col)
+        m &= np.isin(np.nan_to_num(x, nan=-1e300), v if isinstance(v, list) else [v])
+    return float(np.count_nonzero(m))
 
 
 @metric
