@@ -26,6 +26,30 @@ void gro_obc_cycle(gro_obc_t *obc, uint32_t k);
 /* OBC_HW_CMD: discrete `group` (gro.dbc VAL_ 72), the units in `mask` set to the bits of `value`. */
 void gro_obc_send_hw_cmd(gro_obc_t *obc, uint8_t group, uint8_t mask, uint8_t value);
 
+/* ---------------------------------------------------------------- wheels (gro_obc_wheels.c) */
+
+/* Power-on: WHECON and MAGCON with their default tables, the stored NPM / NMM WHECON tables. */
+void gro_obc_wheels_init(gro_obc_t *obc);
+
+/* A MODECON mode entry (mc.out.entered != 0): the WHECON table of NPM / NMM, CMDWHE / CMDMAG from Table 5-6,
+ * WHEINIT / MAGINIT to the laws (flags cleared). Called after the entry's other flags. */
+void gro_obc_wheels_mode_entry(gro_obc_t *obc);
+
+/* The Table 5-5 rows WHECON and MAGCON: one law cycle and, when CMDxxx = 1 and the OBC owns the actuators,
+ * the OBC_RW / OBC_MTA frame. */
+void gro_obc_run_whecon(gro_obc_t *obc);
+void gro_obc_run_magcon(gro_obc_t *obc);
+
+/* The control-law DBC patch (D-146, gro_obc.h GRO_OBC_PATCH_WHE_* / _MAG_*): owns() 1 for an item id of WHECON /
+ * MAGCON; patch() sets item id to x in a copy of its table and loads it only if the whole table validates
+ * (gro_whecon_cfg_check / gro_magcon_load). Returns 0 (applied), -1 (refused, counted, nothing changed) or -2 (not an
+ * item); *in_effect = the item's value now in effect. */
+int gro_obc_wheels_patch_owns(int32_t id);
+int gro_obc_wheels_patch(gro_obc_t *obc, int32_t id, double x, double *in_effect);
+
+/* WHECON's DW_0..4 for MODECON's TRWD hand-over (gro_modecon_input_t.dw). */
+const double (*gro_obc_wheels_dw(const gro_obc_t *obc))[GRO_MC_WHEELS][GRO_MC_AXES];
+
 /* ---------------------------------------------------------------- commands (gro_obc_cmds.c) */
 
 /* GND_CMD: App. D decode and the acknowledgement OBC_CMD_ACK (GRO-D-R7). */
