@@ -28,6 +28,7 @@ import sys
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 sys.path.insert(0, ROOT)
+from tools import gen_gro_cmd_test_scenario  # noqa: E402
 from tools.pil import icd  # noqa: E402
 
 BASE = os.path.join(ROOT, "hil", "scenarios", "gro-obc-sensing.json")
@@ -186,23 +187,8 @@ def build():
     }
 
 
-def dumps(sc):
-    """JSON with one line per ground entry and per expected ack."""
-    def lines(items, ind):
-        return "[\n" + ",\n".join(ind + "  " + json.dumps(x, separators=(", ", ": ")) for x in items) + "\n" + ind + "]"
-    parts = []
-    for k, v in sc.items():
-        if k == "ground":
-            parts.append(f' "{k}": ' + lines(v, " "))
-        elif k == "criteria":
-            cs = []
-            for c in v:
-                items = [f'   "{ck}": ' + (lines(cv, "   ") if ck == "expect" else json.dumps(cv)) for ck, cv in c.items()]
-                cs.append("  {\n" + ",\n".join(items) + "\n  }")
-            parts.append(f' "{k}": [\n' + ",\n".join(cs) + "\n ]")
-        else:
-            parts.append(f' "{k}": ' + json.dumps(v, indent=1).replace("\n", "\n "))
-    return "{\n" + ",\n".join(parts) + "\n}\n"
+# the same one-line-per-entry JSON layout as the command test scenario (one writer for both files)
+dumps = gen_gro_cmd_test_scenario.dumps
 
 
 def main():
