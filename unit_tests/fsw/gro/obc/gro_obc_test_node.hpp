@@ -1,6 +1,6 @@
 // Test harness shared by the GRO OBC node tests: one gro_obc_t on a simulated bus. rx() delivers a frame and
-// collects everything the node transmits into `out`; step() sends STEP(k); iru() the IRU_A/IRU_B pair of a
-// tick with every channel at n*k counts (mod 65536).
+// collects everything the node transmits into `out`; step() sends STEP(k); gnd_cmd() one GND_CMD frame; iru()
+// the IRU_A/IRU_B pair of a tick with every channel at n*k counts (mod 65536).
 #pragma once
 
 #include <cstdint>
@@ -25,6 +25,18 @@ struct GroObcTestNode {
     gro_obc_rx(obc.get(), &f);
     fsw_can_frame_t o;
     while (gro_obc_tx_pop(obc.get(), &o)) out.push_back(o);
+  }
+  // one GND_CMD frame (App. D opcode, CMD_SEQ, CMD_TYPE: 3 = I*4, the fixed-value commands; value bits), the
+  // first `len` bytes of it (a short frame tests BAD_LENGTH)
+  void gnd_cmd(uint16_t op, uint8_t seq, uint8_t type = 3, uint32_t value = 0, int len = 8) {
+    gro_icd_gnd_cmd_t c{};
+    c.cmd_opcode = op;
+    c.cmd_seq = seq;
+    c.cmd_type = type;
+    c.cmd_value = value;
+    uint8_t b[8];
+    gro_icd_gnd_cmd_pack(b, &c, 8);
+    rx(GRO_ICD_GND_CMD_FRAME_ID, b, len);
   }
   void step(uint32_t k) {
     gro_icd_step_t s{};

@@ -100,19 +100,9 @@ TEST(GroObcNode, CounterWrapIsInvisible) {
 // an unknown opcode is acknowledged UNKNOWN_OPCODE; a short frame BAD_LENGTH; MAGPROC then reads TAM 2.
 TEST(GroObcNode, GroundCommandsAreAcknowledgedAndApplied) {
   Node n;
-  auto cmd = [&](uint16_t op, uint8_t seq, uint8_t type, uint32_t value, int len = 8) {
-    gro_icd_gnd_cmd_t c{};
-    c.cmd_opcode = op;
-    c.cmd_seq = seq;
-    c.cmd_type = type;
-    c.cmd_value = value;
-    uint8_t b[8];
-    gro_icd_gnd_cmd_pack(b, &c, 8);
-    n.rx(GRO_ICD_GND_CMD_FRAME_ID, b, len);
-  };
-  cmd(156, 7, 3, 0);    // TAM2
-  cmd(999, 8, 3, 0);    // no such opcode
-  cmd(155, 9, 3, 0, 5); // TAM1, truncated
+  n.gnd_cmd(156, 7, 3, 0);    // TAM2
+  n.gnd_cmd(999, 8, 3, 0);    // no such opcode
+  n.gnd_cmd(155, 9, 3, 0, 5); // TAM1, truncated
   const auto acks = n.frames(GRO_ICD_OBC_CMD_ACK_FRAME_ID);
   ASSERT_EQ(acks.size(), 3u);
   gro_icd_obc_cmd_ack_t a{};

@@ -68,16 +68,7 @@ struct Node : GroObcTestNode {
   void run(uint32_t from, uint32_t to) {  // ticks from..to-1
     for (uint32_t k = from; k < to; ++k) tick(k);
   }
-  void cmd(uint16_t op, uint8_t type, uint32_t value) {
-    gro_icd_gnd_cmd_t c{};
-    c.cmd_opcode = op;
-    c.cmd_seq = seq++;
-    c.cmd_type = type;
-    c.cmd_value = value;
-    uint8_t b[8];
-    gro_icd_gnd_cmd_pack(b, &c, 8);
-    rx(GRO_ICD_GND_CMD_FRAME_ID, b, 8);
-  }
+  void cmd(uint16_t op, uint8_t type, uint32_t value) { gnd_cmd(op, seq++, type, value); }
   void cmdFixed(uint16_t op, uint8_t wire) { cmd(op, wire, 0u); }
   void cmdR4(uint16_t op, float v) { cmd(op, kR4, f32bits(v)); }
   void cmdR8(uint16_t op, double v) {

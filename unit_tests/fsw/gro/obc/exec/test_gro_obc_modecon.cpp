@@ -18,17 +18,6 @@ namespace {
 
 using Node = GroObcTestNode;
 
-void Cmd(Node& n, uint16_t op, uint8_t seq)  // a fixed-value I*4 / L*1 command: CMD_TYPE from the dictionary
-{
-    gro_icd_gnd_cmd_t c{};
-    c.cmd_opcode = op;
-    c.cmd_seq = seq;
-    c.cmd_type = 3;  // I*4 (the mode commands, GYnHI/LO)
-    c.cmd_value = 0;
-    uint8_t b[8];
-    gro_icd_gnd_cmd_pack(b, &c, 8);
-    n.rx(GRO_ICD_GND_CMD_FRAME_ID, b, 8);
-}
 
 gro_icd_obc_cmd_ack_t LastAck(const Node& n)
 {
@@ -130,13 +119,13 @@ TEST(GroObcModecon, R8_GroundModeCommandsTakeEffectOrAreRefused)
 {
     Node n;
     Tick(n, 0);
-    Cmd(n, 170, 1);  // VELCON
+    n.gnd_cmd(170, 1);  // VELCON
     auto a = LastAck(n);
     EXPECT_EQ(a.ack_opcode, 170u);
     EXPECT_EQ(a.ack_status, 7u);  // NOT_ALLOWED
     EXPECT_EQ(a.ack_value, 0u);
     EXPECT_EQ(n.obc->v.acadmdg, 0);
-    Cmd(n, 162, 2);  // THRMAN
+    n.gnd_cmd(162, 2);  // THRMAN
     a = LastAck(n);
     EXPECT_EQ(a.ack_status, 0u);
     EXPECT_EQ(a.ack_value, 6u);
@@ -166,7 +155,7 @@ TEST(GroObcModecon, R8_GroundModeCommandsTakeEffectOrAreRefused)
     EXPECT_EQ(md[0].mode_rej_reason, 3u);  // INVALID
     EXPECT_EQ(md[0].mode_rej_src, 0u);     // ground
 
-    Cmd(n, 170, 3);  // VELCON from TMM
+    n.gnd_cmd(170, 3);  // VELCON from TMM
     EXPECT_EQ(LastAck(n).ack_status, 0u);
     n.out.clear();
     Tick(n, 3);
@@ -181,7 +170,7 @@ TEST(GroObcModecon, R8_GroundModeCommandsTakeEffectOrAreRefused)
     EXPECT_EQ(n.obc->mc.f.hltinit, 1u);
     EXPECT_EQ(n.obc->mc.f.llf[1], 0u);
 
-    Cmd(n, 129, 4);  // SAFEH from VCM
+    n.gnd_cmd(129, 4);  // SAFEH from VCM
     EXPECT_EQ(LastAck(n).ack_status, 0u);
     n.out.clear();
     Tick(n, 5);
@@ -201,10 +190,10 @@ TEST(GroObcModecon, R8_GroundModeCommandsTakeEffectOrAreRefused)
     ASSERT_EQ(act.size(), 1u);
     EXPECT_EQ(act[0].llt_en, 0u);  // C.LLTD
     EXPECT_EQ(act[0].pitch_dis, 0u);
-    Cmd(n, 129, 5);  // SAFEH in SHM: the current mode
+    n.gnd_cmd(129, 5);  // SAFEH in SHM: the current mode
     EXPECT_EQ(LastAck(n).ack_status, 7u);
     EXPECT_EQ(n.obc->mc.n_reason[GRO_MC_RSN_SAME], 1u);
-    Cmd(n, 161, 6);  // THRCOM: not a MODECON mode (D-121)
+    n.gnd_cmd(161, 6);  // THRCOM: not a MODECON mode (D-121)
     EXPECT_EQ(LastAck(n).ack_status, 7u);
     EXPECT_EQ(n.obc->mc.n_reason[GRO_MC_RSN_RANGE], 1u);
     EXPECT_EQ(n.obc->cmd.rejected_total, 3u);
@@ -217,9 +206,9 @@ TEST(GroObcModecon, D127_GyroRangeCommandsReachTheIru)
     Node n;
     Tick(n, 0);
     n.out.clear();
-    Cmd(n, 40, 1);  // GY1LO
-    Cmd(n, 41, 2);  // GY2HI
-    Cmd(n, 44, 3);  // GY3LO
+    n.gnd_cmd(40, 1);  // GY1LO
+    n.gnd_cmd(41, 2);  // GY2HI
+    n.gnd_cmd(44, 3);  // GY3LO
     const auto hw = Frames<gro_icd_obc_hw_cmd_t>(n, GRO_ICD_OBC_HW_CMD_FRAME_ID, gro_icd_obc_hw_cmd_unpack);
     ASSERT_EQ(hw.size(), 3u);
     EXPECT_EQ(hw[0].hw_group, 1u);
@@ -240,21 +229,9 @@ TEST(GroObcModecon, R25_SrpmHandoverWithFailedWheel)
 {
     Node n;
     Tick(n, 0);
-    gro_icd_gnd_cmd_t c{};
-    uint8_t b[8];
-    c.cmd_opcode = 205;  // A005 FAILW (I*4)
-    c.cmd_seq = 1;
-    c.cmd_type = 3;
-    c.cmd_value = 3;
-    gro_icd_gnd_cmd_pack(b, &c, 8);
-    n.rx(GRO_ICD_GND_CMD_FRAME_ID, b, 8);
-    c.cmd_opcode = 175;  // D175 XCHANB (Byte)
-    c.cmd_seq = 2;
-    c.cmd_type = 1;
-    c.cmd_value = 0;
-    gro_icd_gnd_cmd_pack(b, &c, 8);
-    n.rx(GRO_ICD_GND_CMD_FRAME_ID, b, 8);
-    Cmd(n, 154, 3);  // SUNREF
+    n.gnd_cmd(205, 1, 3, 3);  // A005 FAILW (I*4) = 3
+    n.gnd_cmd(175, 2, 1, 0);  // D175 XCHANB (Byte)
+    n.gnd_cmd(154, 3);  // SUNREF
     ASSERT_EQ(LastAck(n).ack_status, 0u);
     n.out.clear();
     Tick(n, 1);

@@ -22,17 +22,6 @@ namespace {
 
 using Node = GroObcTestNode;
 
-void Cmd(Node& n, uint16_t op, uint8_t seq, uint8_t type = 3, uint32_t bits = 0)
-{
-    gro_icd_gnd_cmd_t c{};
-    c.cmd_opcode = op;
-    c.cmd_seq = seq;
-    c.cmd_type = type;
-    c.cmd_value = bits;
-    uint8_t b[8];
-    gro_icd_gnd_cmd_pack(b, &c, 8);
-    n.rx(GRO_ICD_GND_CMD_FRAME_ID, b, 8);
-}
 
 // IRU counts of tick k with a constant rate on X only: channels 1 and 2 (XA, XB, App. A.7) advance by nx per
 // tick, the Y and Z channels stand still; high range (TMM's C.GHR).
@@ -84,7 +73,7 @@ TEST(GroObcThrust, R14_TmmSendsTheLltconCommandEveryCycle)
         IruX(n, k, 0);
         n.step(k);
     }
-    Cmd(n, 162, 1);  // THRMAN
+    n.gnd_cmd(162, 1);  // THRMAN
     gro_lltcon_state_t ref;
     gro_lltcon_init(&ref);
     int n_cmd = 0, n_x = 0;
@@ -151,18 +140,18 @@ TEST(GroObcThrust, D153_PrefilterBypassedInTmm)
     n.iru(0, 0);
     n.step(0);
     EXPECT_EQ(n.obc->gyro.cfg.fltron, 1u);
-    Cmd(n, 162, 1);  // THRMAN
+    n.gnd_cmd(162, 1);  // THRMAN
     n.iru(1, 0);
     n.step(1);
     n.iru(2, 0);
     n.step(2);
     ASSERT_EQ(n.obc->acadmd, 6u);
     EXPECT_EQ(n.obc->gyro.cfg.fltron, 0u);
-    Cmd(n, 28, 2, 2);  // FLTRON (L*1) in TMM: recorded, the prefilter stays bypassed
+    n.gnd_cmd(28, 2, 2);  // FLTRON (L*1) in TMM: recorded, the prefilter stays bypassed
     n.iru(3, 0);
     n.step(3);
     EXPECT_EQ(n.obc->gyro.cfg.fltron, 0u);
-    Cmd(n, 153, 3);  // STAND
+    n.gnd_cmd(153, 3);  // STAND
     n.iru(4, 0);
     n.step(4);
     ASSERT_EQ(n.obc->acadmd, 1u);
@@ -199,13 +188,13 @@ TEST(GroObcThrust, D150_NonUnitDinitRefusedAndCounted)
         std::memcpy(&b, &x, 4);
         return b;
     };
-    Cmd(n, 105, 1, 4, f32(0.5f));  // Q1 = 0.5 with Q4 = 1 from App. D: |q| = 1.118
+    n.gnd_cmd(105, 1, 4, f32(0.5f));  // Q1 = 0.5 with Q4 = 1 from App. D: |q| = 1.118
     n.iru(1, 0);
     n.step(1);
     EXPECT_EQ(n.obc->thr.n_rejected_dinit, 1u);
     EXPECT_EQ(n.obc->thr.dinit[0], 0.0);
     EXPECT_EQ(n.obc->thr.dinit[3], 1.0);
-    Cmd(n, 108, 2, 4, f32(std::sqrt(0.75f)));  // Q4 = sqrt(0.75): (0.5, 0, 0, 0.866) is unit
+    n.gnd_cmd(108, 2, 4, f32(std::sqrt(0.75f)));  // Q4 = sqrt(0.75): (0.5, 0, 0, 0.866) is unit
     n.iru(2, 0);
     n.step(2);
     EXPECT_EQ(n.obc->thr.n_rejected_dinit, 1u);

@@ -22,17 +22,6 @@ namespace {
 
 using Node = GroObcTestNode;
 
-void Cmd(Node& n, uint16_t op, uint8_t seq, uint8_t type = 3, uint32_t value = 0)
-{
-    gro_icd_gnd_cmd_t c{};
-    c.cmd_opcode = op;
-    c.cmd_seq = seq;
-    c.cmd_type = type;
-    c.cmd_value = value;
-    uint8_t b[8];
-    gro_icd_gnd_cmd_pack(b, &c, 8);
-    n.rx(GRO_ICD_GND_CMD_FRAME_ID, b, 8);
-}
 
 // one tick: IRU channels at 3 counts per tick (a constant body rate), the four tachometers, TAM1 with a field
 void Tick(Node& n, uint32_t k)
@@ -83,7 +72,7 @@ TEST(GroObcWheels, R19_NpmSendsWheconCountsEvery512ms)
     gro_whecon_init(&ref);
     int nonzero = 0, sent = 0;
     for (uint32_t k = 0; k < 200; ++k) {
-        if (k == 40) Cmd(n, 74, 1);  // NORPNT after 5 s in SM
+        if (k == 40) n.gnd_cmd(74, 1);  // NORPNT after 5 s in SM
         n.out.clear();
         Tick(n, k);
         const auto rw = Frames<gro_icd_obc_rw_t>(n.out, GRO_ICD_OBC_RW_FRAME_ID, gro_icd_obc_rw_unpack);
@@ -121,7 +110,7 @@ TEST(GroObcWheels, R19_NpmSendsWheconCountsEvery512ms)
     EXPECT_GE(sent, 38);
     EXPECT_GT(nonzero, sent / 2);  // the constant rate makes the law torque: the comparison is not 0 == 0
     // back to SM (STAND): the entry's C.RWTZ, then no law frame
-    Cmd(n, 153, 2);
+    n.gnd_cmd(153, 2);
     n.out.clear();
     for (uint32_t e = k + 40; k < e; ++k) Tick(n, k);
     EXPECT_EQ(n.obc->acadmd, 1u);
@@ -141,7 +130,7 @@ TEST(GroObcWheels, R13_NpmSendsMagconCountsAndCmdmagStopsThem)
     int sent = 0, nonzero = 0;
     uint8_t seq_prev = 0;
     for (uint32_t k = 0; k < 200; ++k) {
-        if (k == 40) Cmd(n, 74, 1);  // NORPNT
+        if (k == 40) n.gnd_cmd(74, 1);  // NORPNT
         n.out.clear();
         Tick(n, k);
         const auto mt = Frames<gro_icd_obc_mta_t>(n.out, GRO_ICD_OBC_MTA_FRAME_ID, gro_icd_obc_mta_unpack);
@@ -180,7 +169,7 @@ TEST(GroObcWheels, R13_NpmSendsMagconCountsAndCmdmagStopsThem)
     EXPECT_GE(sent, 38);
     EXPECT_GT(nonzero, sent / 2);
     // CMDMAG 0 from the ground (A012, L*1 = CMD_TYPE 2): one zero frame in the next MAGCON cycle, then none
-    Cmd(n, 212, 2, 2, 0);
+    n.gnd_cmd(212, 2, 2, 0);
     EXPECT_EQ(n.out.back().id, GRO_ICD_OBC_CMD_ACK_FRAME_ID);
     n.out.clear();
     for (uint32_t e = k + 40; k < e; ++k) Tick(n, k);
@@ -202,13 +191,13 @@ TEST(GroObcWheels, NmmAndNpmEntriesLoadTheirWheconTables)
     ASSERT_NE(nmm.wkp[0], npm.wkp[0]);  // the two tables differ where the test looks
     uint32_t k = 0;
     for (; k < 8; ++k) Tick(n, k);
-    Cmd(n, 73, 1);  // NORMAN
+    n.gnd_cmd(73, 1);  // NORMAN
     for (uint32_t e = k + 8; k < e; ++k) Tick(n, k);
     ASSERT_EQ(n.obc->acadmd, 3u);
     EXPECT_EQ(n.obc->whe.cfg.wkp[0], nmm.wkp[0]);
     EXPECT_EQ(n.obc->whe.cfg.wki[1], nmm.wki[1]);
     EXPECT_EQ(n.obc->whe.cfg.vel[2], nmm.vel[2]);
-    Cmd(n, 74, 2);  // NORPNT
+    n.gnd_cmd(74, 2);  // NORPNT
     for (uint32_t e = k + 8; k < e; ++k) Tick(n, k);
     ASSERT_EQ(n.obc->acadmd, 2u);
     EXPECT_EQ(n.obc->whe.cfg.wkp[0], npm.wkp[0]);
@@ -228,8 +217,8 @@ uint32_t FloatBits(float f)
 // DBCSEL id (A063, I*4) then DBCPATCH x (A064, R*4); returns the DBCPATCH acknowledgement
 gro_icd_obc_cmd_ack_t Patch(Node& n, int32_t id, float x, uint8_t& seq)
 {
-    Cmd(n, 263, seq++, 3, uint32_t(id));
-    Cmd(n, 264, seq++, 4, FloatBits(x));
+    n.gnd_cmd(263, seq++, 3, uint32_t(id));
+    n.gnd_cmd(264, seq++, 4, FloatBits(x));
     const auto a = n.frames(GRO_ICD_OBC_CMD_ACK_FRAME_ID);
     gro_icd_obc_cmd_ack_t r{};
     if (!a.empty()) gro_icd_obc_cmd_ack_unpack(&r, a.back().data, 8);
@@ -249,7 +238,7 @@ TEST(GroObcWheels, D146_GainPatchChangesTheNextWheelCommand)
     uint8_t seq = 1;
     int differ = 0, compared = 0;
     for (uint32_t k = 0; k < 160; ++k) {
-        if (k == 8) Cmd(n, 74, seq++);  // NORPNT
+        if (k == 8) n.gnd_cmd(74, seq++);  // NORPNT
         if (k == 81) {                  // between two WHECON cycles (80, 84)
             unpatched = ref;
             gro_whecon_cfg_t c = ref.cfg;
@@ -333,7 +322,7 @@ TEST(GroObcWheels, D146_InvalidPatchesRefusedAndCounted)
     EXPECT_EQ(a.ack_status, 0u);
     EXPECT_EQ(n.obc->whe_tab[GRO_OBC_WHE_TAB_NMM].wkp[1], double(float(0.5 * nmm.wkp[1])));
     EXPECT_EQ(n.obc->whe.cfg.wkp[1], before.wkp[1]);
-    Cmd(n, 73, seq++);  // NORMAN
+    n.gnd_cmd(73, seq++);  // NORMAN
     for (uint32_t k = 4; k < 12; ++k) Tick(n, k);
     ASSERT_EQ(n.obc->acadmd, 3u);
     EXPECT_EQ(n.obc->whe.cfg.wkp[1], double(float(0.5 * nmm.wkp[1])));
