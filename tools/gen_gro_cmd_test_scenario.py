@@ -662,19 +662,28 @@ def dumps(sc):
     return "{\n" + ",\n".join(parts) + "\n}\n"
 
 
-def main():
-    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+def generator_main(tool, doc, out, build_fn, source=""):
+    """The command line of a scenario generator: write `out` from build_fn(), or with --check compare it (exit 1
+    when it differs). `source` names what the scenario is generated from, for the --check message."""
+    ap = argparse.ArgumentParser(description=doc, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--check", action="store_true", help="compare with the committed scenario instead of writing")
     a = ap.parse_args()
-    text = dumps(build())
+    text = dumps(build_fn())
     if a.check:
-        same = os.path.exists(OUT) and open(OUT).read() == text
-        print(f"gen_gro_cmd_test_scenario: {OUT} {'matches' if same else 'DIFFERS from'} the dictionary")
+        same = os.path.exists(out) and open(out).read() == text
+        verdict = "matches" if same else "DIFFERS"
+        if source:
+            verdict += (" " if same else " from ") + source
+        print(f"{tool}: {out} {verdict}")
         return 0 if same else 1
-    with open(OUT, "w") as f:
+    with open(out, "w") as f:
         f.write(text)
-    print(f"gen_gro_cmd_test_scenario: wrote {OUT}")
+    print(f"{tool}: wrote {out}")
     return 0
+
+
+def main():
+    return generator_main("gen_gro_cmd_test_scenario", __doc__, OUT, build, "the dictionary")
 
 
 if __name__ == "__main__":

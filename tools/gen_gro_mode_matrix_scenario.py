@@ -21,7 +21,6 @@ Epoch, orbit, attitude and sensor settings are copied from gro-obc-sensing.json.
 
     .venv/bin/python tools/gen_gro_mode_matrix_scenario.py [--check]
 """
-import argparse
 import json
 import os
 import sys
@@ -187,23 +186,9 @@ def build():
     }
 
 
-# the same one-line-per-entry JSON layout as the command test scenario (one writer for both files)
-dumps = gen_gro_cmd_test_scenario.dumps
-
-
 def main():
-    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    ap.add_argument("--check", action="store_true", help="compare with the committed scenario instead of writing")
-    a = ap.parse_args()
-    text = dumps(build())
-    if a.check:
-        same = os.path.exists(OUT) and open(OUT).read() == text
-        print(f"gen_gro_mode_matrix_scenario: {OUT} {'matches' if same else 'DIFFERS'}")
-        return 0 if same else 1
-    with open(OUT, "w") as f:
-        f.write(text)
-    print(f"gen_gro_mode_matrix_scenario: wrote {OUT}")
-    return 0
+    # the command test scenario's writer and command line (one JSON layout for both files)
+    return gen_gro_cmd_test_scenario.generator_main("gen_gro_mode_matrix_scenario", __doc__, OUT, build)
 
 
 if __name__ == "__main__":
