@@ -72,19 +72,53 @@ int gro_obc_commands_actuators(const gro_obc_t *obc)
     return (obc != NULL && obc->acadmd != GRO_MODE_SRPM && obc->acadmd != GRO_MODE_SHM) ? 1 : 0;
 }
 
-/* OBC_ACT carrying only the PE levels (no valve, on-time 0): C.LLTD / C.LLTE / C.LLTDR / C.LLTDP and the
- * B-side thruster switch (digest I 0x040 b4). */
-static void send_pe_act(gro_obc_t *obc)
+/* OBC_ACT (digest I 0x040; D-113): the PE levels always (C.LLTD / C.LLTE / C.LLTDR / C.LLTDP and the B-side
+ * thruster switch, b4), with an LLTCON command's valves, on-time and axis code, or 0, 0, 0 for the levels alone. */
+void gro_obc_send_act(gro_obc_t *obc, uint8_t valve_mask, uint16_t on_time_ms, uint8_t axis_code)
 {
     uint8_t buf[8];
     struct gro_icd_obc_act_t a;
     memset(&a, 0, sizeof(a));
     a.act_seq = ++obc->seq_act;
+    a.valve_mask = valve_mask;
+    a.on_time = on_time_ms;
+    a.axis_code = axis_code;
     a.llt_en = obc->pe_llt_en;
     a.roll_dis = obc->pe_roll_dis;
     a.pitch_dis = obc->pe_pitch_dis;
     a.b_side_set = obc->pe_b_side;
+    a.inhibit = 0u;
     gro_obc_tx_push(obc, GRO_ICD_OBC_ACT_FRAME_ID, buf, gro_icd_obc_act_pack(buf, &a, sizeof(buf)));
+}
+
+void gro_obc_send_rw(gro_obc_t *obc, const int32_t cnt[4])
+{
+    uint8_t buf[8];
+    struct gro_icd_obc_rw_t r;
+    memset(&r, 0, sizeof(r));
+    if (cnt != NULL) {
+        r.rw1_cmd = (int16_t)cnt[0]; /* |cnt| <= cnt_max <= 2047 (gro_whecon_cfg_check) */
+        r.rw2_cmd = (int16_t)cnt[1];
+        r.rw3_cmd = (int16_t)cnt[2];
+        r.rw4_cmd = (int16_t)cnt[3];
+    }
+    gro_obc_tx_push(obc, GRO_ICD_OBC_RW_FRAME_ID, buf, gro_icd_obc_rw_pack(buf, &r, sizeof(buf)));
+}
+
+void gro_obc_send_mta(gro_obc_t *obc, const int32_t cnt[3])
+{
+    uint8_t buf[8];
+    struct gro_icd_obc_mta_t m;
+    memset(&m, 0, sizeof(m));
+    if (cnt != NULL) {
+        m.mtorq1 = (int16_t)cnt[0]; /* |cnt| <= KMD <= 2047 (gro_magcon_cfg_check) */
+        m.mtorq2 = (int16_t)cnt[1];
+        m.mtorq3 = (int16_t)cnt[2];
+    }
+    m.mta_tde_side = obc->mta_tde_side;
+    m.mta_zero_cmd = (cnt == NULL) ? 1u : 0u;
+    m.mta_seq = ++obc->seq_mta;
+    gro_obc_tx_push(obc, GRO_ICD_OBC_MTA_FRAME_ID, buf, gro_icd_obc_mta_pack(buf, &m, sizeof(buf)));
 }
 
 /* C.HLTD: every OAT off (ARM = 0, no fire bit, timer 0), the bank and per-OAT enables as commanded. */
@@ -169,25 +203,16 @@ static void send_mode_commands(gro_obc_t *obc)
         if ((c & GRO_MC_C_LLTB) != 0u) {
             obc->pe_b_side = 1u;
         }
-        send_pe_act(obc);
+        gro_obc_send_act(obc, 0u, 0u, 0u);
     }
     if ((c & GRO_MC_C_HLTD) != 0u) {
         send_hltd(obc);
     }
     if ((c & GRO_MC_C_RWTZ) != 0u) {
-        uint8_t buf[8];
-        struct gro_icd_obc_rw_t r;
-        memset(&r, 0, sizeof(r));
-        gro_obc_tx_push(obc, GRO_ICD_OBC_RW_FRAME_ID, buf, gro_icd_obc_rw_pack(buf, &r, sizeof(buf)));
+        gro_obc_send_rw(obc, NULL);
     }
     if ((c & GRO_MC_C_MGTZ) != 0u) {
-        uint8_t buf[8];
-        struct gro_icd_obc_mta_t m;
-        memset(&m, 0, sizeof(m));
-        m.mta_tde_side = obc->mta_tde_side;
-        m.mta_zero_cmd = 1u;
-        m.mta_seq = ++obc->seq_mta;
-        gro_obc_tx_push(obc, GRO_ICD_OBC_MTA_FRAME_ID, buf, gro_icd_obc_mta_pack(buf, &m, sizeof(buf)));
+        gro_obc_send_mta(obc, NULL);
     }
     if ((c & GRO_MC_C_GHR) != 0u) {
         gro_obc_send_hw_cmd(obc, 1u, 0x07u, 0u); /* IRU range of gyros 1..3 = high (digest I 0x048 example) */

@@ -26,6 +26,14 @@ void gro_obc_cycle(gro_obc_t *obc, uint32_t k);
 /* OBC_HW_CMD: discrete `group` (gro.dbc VAL_ 72), the units in `mask` set to the bits of `value`. */
 void gro_obc_send_hw_cmd(gro_obc_t *obc, uint8_t group, uint8_t mask, uint8_t value);
 
+/* The actuator frames, one packer each for every sender (MODECON's Table 5-8 commands and the laws):
+ * OBC_ACT with a new ACT_SEQ, the valves, on-time [ms] and AXIS_CODE given (0, 0, 0: the PE levels alone) and
+ * the PE levels as MODECON's commands left them; OBC_RW with the four wheel counts (NULL: zero, C.RWTZ);
+ * OBC_MTA with a new MTA_SEQ and the three torquer counts (NULL: ZERO_CMD = 1, C.MGTZ). */
+void gro_obc_send_act(gro_obc_t *obc, uint8_t valve_mask, uint16_t on_time_ms, uint8_t axis_code);
+void gro_obc_send_rw(gro_obc_t *obc, const int32_t cnt[4]);
+void gro_obc_send_mta(gro_obc_t *obc, const int32_t cnt[3]);
+
 /* ---------------------------------------------------------------- wheels (gro_obc_wheels.c) */
 
 /* Power-on: WHECON and MAGCON with their default tables, the stored NPM / NMM WHECON tables. */

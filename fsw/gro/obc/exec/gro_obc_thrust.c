@@ -92,23 +92,11 @@ const double *gro_obc_thrust_dtcp(const gro_obc_t *obc)
     return obc->thr.valid ? obc->thr.dtcp : NULL;
 }
 
-/* OBC_ACT for the command LLTCON issued this cycle (digest I 0x040; D-113): a new ACT_SEQ, the pair's valves,
- * the on-time, AXIS_CODE = the command and the PE levels as MODECON's Table 5-8 commands left them. */
+/* OBC_ACT for the command LLTCON issued this cycle (digest I 0x040; D-113): the pair's valves, the on-time,
+ * AXIS_CODE = the command (gro_obc_send_act adds a new ACT_SEQ and the PE levels). */
 static void send_llt_act(gro_obc_t *obc)
 {
-    uint8_t buf[8];
-    struct gro_icd_obc_act_t a;
-    memset(&a, 0, sizeof(a));
-    a.act_seq = ++obc->seq_act;
-    a.valve_mask = obc->llt.out.valve_mask;
-    a.on_time = obc->llt.out.on_time_ms;
-    a.axis_code = obc->llt.out.cmd;
-    a.llt_en = obc->pe_llt_en;
-    a.roll_dis = obc->pe_roll_dis;
-    a.pitch_dis = obc->pe_pitch_dis;
-    a.b_side_set = obc->pe_b_side;
-    a.inhibit = 0u;
-    gro_obc_tx_push(obc, GRO_ICD_OBC_ACT_FRAME_ID, buf, gro_icd_obc_act_pack(buf, &a, sizeof(buf)));
+    gro_obc_send_act(obc, obc->llt.out.valve_mask, obc->llt.out.on_time_ms, obc->llt.out.cmd);
     obc->n_llt_act_sent++;
 }
 

@@ -67,31 +67,16 @@ void gro_obc_wheels_mode_entry(gro_obc_t *obc)
     }
 }
 
+/* the laws' frames (counted apart from MODECON's C.RWTZ / C.MGTZ) */
 static void send_rw(gro_obc_t *obc, const int32_t cnt[4])
 {
-    uint8_t buf[8];
-    struct gro_icd_obc_rw_t r;
-    memset(&r, 0, sizeof(r));
-    r.rw1_cmd = (int16_t)cnt[0]; /* |cnt| <= cnt_max <= 2047 (gro_whecon_cfg_check) */
-    r.rw2_cmd = (int16_t)cnt[1];
-    r.rw3_cmd = (int16_t)cnt[2];
-    r.rw4_cmd = (int16_t)cnt[3];
-    gro_obc_tx_push(obc, GRO_ICD_OBC_RW_FRAME_ID, buf, gro_icd_obc_rw_pack(buf, &r, sizeof(buf)));
+    gro_obc_send_rw(obc, cnt);
     obc->n_rw_frames++;
 }
 
 static void send_mta(gro_obc_t *obc, const int32_t cnt[3])
 {
-    uint8_t buf[8];
-    struct gro_icd_obc_mta_t m;
-    memset(&m, 0, sizeof(m));
-    m.mtorq1 = (int16_t)cnt[0]; /* |cnt| <= KMD <= 2047 (gro_magcon_cfg_check) */
-    m.mtorq2 = (int16_t)cnt[1];
-    m.mtorq3 = (int16_t)cnt[2];
-    m.mta_tde_side = obc->mta_tde_side;
-    m.mta_zero_cmd = 0u;
-    m.mta_seq = ++obc->seq_mta;
-    gro_obc_tx_push(obc, GRO_ICD_OBC_MTA_FRAME_ID, buf, gro_icd_obc_mta_pack(buf, &m, sizeof(buf)));
+    gro_obc_send_mta(obc, cnt); /* a zero law command is counts 0 with ZERO_CMD 0, not C.MGTZ */
     obc->n_mta_frames++;
 }
 
