@@ -317,7 +317,7 @@ static void run_modecon(gro_obc_t *obc)
 }
 
 /* ACSINT as MODECON set it on the last mode entry (GRO-5.2.4.6-R32: 512 ms in modes 1-5, 256 ms in 6-7). */
-static uint32_t acsint_ms(const gro_obc_t *obc)
+uint32_t gro_obc_acsint_ms(const gro_obc_t *obc)
 {
     return (obc->mc.f.acsint_ms != 0u) ? (uint32_t)obc->mc.f.acsint_ms : 512u;
 }
@@ -471,13 +471,13 @@ static void run_attest(gro_obc_t *obc)
  * ATTEST update (SE1..6) enters KININT, a new drift estimate THETB goes to GYROCOMP at once. */
 static void run_kinint(gro_obc_t *obc)
 {
-    gro_gyrocomp(&obc->gyro, acsint_ms(obc));
+    gro_gyrocomp(&obc->gyro, gro_obc_acsint_ms(obc));
     if (obc->gyro.rates_valid) {
         double se[6];
         if (gro_attest_take(&obc->att, se)) { /* UPDATE = 1: SE1..6 for this KININT (R3) */
             (void)gro_kinint_set_estimate(&obc->kin, se, 1u);
         }
-        (void)gro_kinint_step(&obc->kin, obc->gyro.theta, acsint_ms(obc));
+        (void)gro_kinint_step(&obc->kin, obc->gyro.theta, gro_obc_acsint_ms(obc));
         memcpy(obc->epa, obc->kin.epa, sizeof(obc->epa));
         if (obc->kin.thetb_changed) { /* K-9: the new drift compensation goes to GYROCOMP */
             (void)gro_gyro_set_bias(&obc->gyro, obc->kin.thetb);

@@ -23,6 +23,9 @@
  * (seed Sec 5.1, Table 5-5 note 4; D-059, D-069). Called by the STEP handler before DONE_OBC(k). */
 void gro_obc_cycle(gro_obc_t *obc, uint32_t k);
 
+/* ACSINT [ms] as MODECON set it on the last mode entry (512 before the first; GRO-5.2.4.6-R32). */
+uint32_t gro_obc_acsint_ms(const gro_obc_t *obc);
+
 /* OBC_HW_CMD: discrete `group` (gro.dbc VAL_ 72), the units in `mask` set to the bits of `value`. */
 void gro_obc_send_hw_cmd(gro_obc_t *obc, uint8_t group, uint8_t mask, uint8_t value);
 

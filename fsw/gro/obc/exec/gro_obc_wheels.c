@@ -98,7 +98,7 @@ void gro_obc_run_whecon(gro_obc_t *obc)
     }
     in.failw = failw_in(obc);
     in.cmdwhe = obc->v.cmdwhe ? 1u : 0u;
-    in.acsint_ms = (obc->mc.f.acsint_ms != 0u) ? obc->mc.f.acsint_ms : (uint16_t)512u;
+    in.acsint_ms = (uint16_t)gro_obc_acsint_ms(obc);
     (void)gro_whecon_step(&obc->whe, &in);
     send = (in.cmdwhe != 0u && gro_obc_commands_actuators(obc)) ? 1 : 0;
     if (send) {
