@@ -25,20 +25,19 @@ bool HessiGroundOperator::balance_tick(OperatorState& op, const HessiBalanceSpec
   // a pass wants measure_s of SAS data: 8 valid pairs per 1-s packet (sec 4.4), waiting at most max_wait_s
   const int need_pairs = int(std::lround(spec.measure_s * 8.0));
   const uint64_t wait_us = uint64_t(std::llround(spec.max_wait_s * 1e6));
-  if (!b.active) {  // start: the first measurement
-    b.active = b.ran = true;
+  const auto start_measurement = [&b, t, wait_us] {
     b.settling = false;
     b.avg.clear();
     b.have_x = false;
     b.phase_end_us = t + wait_us;
+  };
+  if (!b.active) {  // start: the first measurement
+    b.active = b.ran = true;
+    start_measurement();
     return false;
   }
   if (b.settling) {
-    if (t < b.phase_end_us) return false;
-    b.settling = false;  // settled after a move: measure again
-    b.avg.clear();
-    b.have_x = false;
-    b.phase_end_us = t + wait_us;
+    if (t >= b.phase_end_us) start_measurement();  // settled after a move: measure again
     return false;
   }
   if (b.avg.pairs() < need_pairs && t < b.phase_end_us) return false;
