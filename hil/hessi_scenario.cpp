@@ -148,6 +148,14 @@ void parse_sim_config(const json& sc, sim::Rng& ic, HessiRunSetup& setup) {
   cfg.css.noise_sigma_A = num(s, "css_noise_sigma_A", cfg.css.noise_sigma_A, "sim");
 }
 
+/// What a sequential entry waits for: when_mode (and with it when_flag, D-142), then delay_s.
+void parse_wait(const json& g, const std::string& where, HessiSequentialCommand& q) {
+  q.when_mode = number_as<int>(g, "when_mode", -1, where);
+  q.when_flag = number_as<int>(g, "when_flag", -1, where);
+  if (q.when_flag >= 0 && q.when_mode < 0) throw std::runtime_error("scenario: " + where + ": when_flag needs when_mode");
+  q.delay_us = uint64_t(std::llround(num(g, "delay_s", 0.0, where) * 1e6));
+}
+
 /// Ground commands: timed entries ({t_s, ...}) go out at their time; sequential entries ({when_mode, delay_s, ...}
 /// or {delay_s, ...}) fire in order, each after the previous one, once telemetry (TLM_A.MODE of the last tick)
 /// shows `when_mode`, plus `delay_s`.
@@ -165,11 +173,7 @@ void parse_ground(const json& sc, HessiRunSetup& setup) {
       const std::string bw = where + ".balance";
       const json b = scenario::object(g, "balance", where);
       HessiSequentialCommand q;
-      q.when_mode = number_as<int>(g, "when_mode", -1, where);
-      q.when_flag = number_as<int>(g, "when_flag", -1, where);
-      if (q.when_flag >= 0 && q.when_mode < 0)
-        throw std::runtime_error("scenario: " + where + ": when_flag needs when_mode");
-      q.delay_us = uint64_t(std::llround(num(g, "delay_s", 0.0, where) * 1e6));
+      parse_wait(g, where, q);
       q.balance = true;
       q.bal.measure_s = num(b, "measure_s", q.bal.measure_s, bw);
       q.bal.settle_s = num(b, "settle_s", q.bal.settle_s, bw);
@@ -204,11 +208,7 @@ void parse_ground(const json& sc, HessiRunSetup& setup) {
       setup.run.ground.push_back(sf);
     } else {
       HessiSequentialCommand q;
-      q.when_mode = number_as<int>(g, "when_mode", -1, where);
-      q.when_flag = number_as<int>(g, "when_flag", -1, where);
-      if (q.when_flag >= 0 && q.when_mode < 0)
-        throw std::runtime_error("scenario: " + where + ": when_flag needs when_mode");
-      q.delay_us = uint64_t(std::llround(num(g, "delay_s", 0.0, where) * 1e6));
+      parse_wait(g, where, q);
       q.frame = fr;
       q.what = scenario::str(g, "cmd", std::string("id ") + std::to_string(m.param_id), where) + " = " +
                std::to_string(g["value"].get<double>());
